@@ -1,0 +1,13 @@
+# Test suites, one folder each. Host suites use GoogleTest; the target suite runs on QEMU mps2-an386.
+if(CMAKE_CROSSCOMPILING)
+  set(suites target)
+else()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  set(suites core protocol hal sim app integration vcan layering)
+endif()
+foreach(suite ${suites})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()
