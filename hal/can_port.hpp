@@ -36,7 +36,10 @@ struct CanPortCounters {
 
 // send():    non-blocking; never waits for the bus.
 // receive(): non-blocking; returns true and fills `out` when a frame that passes the filters is waiting.
-// set_filters(): replaces the acceptance filters (at most the port's capacity; returns false if too many).
+// set_filters(): replaces the acceptance filters (at most the port's capacity; returns false if too many, and
+//                then the previous filters stay in force). A frame passes when ANY filter accepts it.
+//                count == 0 accepts every frame: that is also the state of a freshly opened port. (A kernel
+//                CAN_RAW_FILTER list of length 0 receives nothing, so a SocketCAN port installs {0, 0} for it.)
 template <class Port>
 concept CanPort = requires(Port& port, const CanFrame& frame, CanFrame& out, const CanFilter* filters,
                            std::uint8_t count) {

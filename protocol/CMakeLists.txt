@@ -1,0 +1,10 @@
+# vertebra_protocol: the CAN message set (identifiers, payload codecs with range checks, bus-load arithmetic).
+# Freestanding: builds for the host and for the Cortex-M4F module firmware alike.
+add_library(vertebra_protocol STATIC
+  codec_cycle.cpp
+  codec_status.cpp
+  codec_service.cpp
+  rule_record.cpp)
+add_library(vertebra::protocol ALIAS vertebra_protocol)
+target_include_directories(vertebra_protocol PUBLIC ${PROJECT_SOURCE_DIR})
+vertebra_firmware(vertebra_protocol)

@@ -1,0 +1,159 @@
+// Codecs of the per-cycle messages: SYNC, REWARD, SENSOR, MOTOR, SAMPLE.
+#include "protocol/codec.hpp"
+#include "protocol/codec_detail.hpp"
+#include "protocol/wire.hpp"
+
+namespace vertebra::protocol {
+
+using detail::check_frame;
+using detail::out_of_range;
+using detail::start_frame;
+
+CodecResult encode(const Sync& message, CanFrame& out) {
+  CanFrame frame;
+  const CodecResult started = start_frame(MessageType::kSync, kPlantNodeId, kSyncLength, frame);
+  if (!started.ok()) return started;
+  wire::put_u32(frame.data, message.cycle);
+  frame.data[4] = static_cast<std::uint8_t>((message.episode_start ? kSyncEpisodeStart : 0u) |
+                                            (message.learning_enabled ? kSyncLearningEnabled : 0u));
+  out = frame;
+  return CodecResult::success();
+}
+
+CodecResult decode(const CanFrame& frame, Sync& out) {
+  std::uint8_t node = 0;
+  const CodecResult checked = check_frame(frame, MessageType::kSync, kSyncLength, node);
+  if (!checked.ok()) return checked;
+  const std::uint8_t flags = frame.data[4];
+  if ((flags & ~kSyncFlagsMask) != 0) return out_of_range(4);
+  out.cycle = wire::get_u32(frame.data);
+  out.episode_start = (flags & kSyncEpisodeStart) != 0;
+  out.learning_enabled = (flags & kSyncLearningEnabled) != 0;
+  return CodecResult::success();
+}
+
+CodecResult encode(const Reward& message, CanFrame& out) {
+  if (!speed_raw_in_range(message.reward)) return out_of_range(4);
+  CanFrame frame;
+  const CodecResult started = start_frame(MessageType::kReward, kPlantNodeId, kRewardLength, frame);
+  if (!started.ok()) return started;
+  wire::put_u32(frame.data, message.cycle);
+  wire::put_i16(frame.data + 4, message.reward);
+  out = frame;
+  return CodecResult::success();
+}
+
+CodecResult decode(const CanFrame& frame, Reward& out) {
+  std::uint8_t node = 0;
+  const CodecResult checked = check_frame(frame, MessageType::kReward, kRewardLength, node);
+  if (!checked.ok()) return checked;
+  const std::int16_t reward = wire::get_i16(frame.data + 4);
+  if (!speed_raw_in_range(reward)) return out_of_range(4);
+  out.cycle = wire::get_u32(frame.data);
+  out.reward = reward;
+  return CodecResult::success();
+}
+
+CodecResult encode(const Sensor& message, CanFrame& out) {
+  if (!angle_raw_in_range(message.horizontal)) return out_of_range(2);
+  if (!angle_raw_in_range(message.vertical)) return out_of_range(4);
+  CanFrame frame;
+  const CodecResult started = start_frame(MessageType::kSensor, message.node, kSensorLength, frame);
+  if (!started.ok()) return started;
+  wire::put_u16(frame.data, message.cycle);
+  wire::put_i16(frame.data + 2, message.horizontal);
+  wire::put_i16(frame.data + 4, message.vertical);
+  out = frame;
+  return CodecResult::success();
+}
+
+CodecResult decode(const CanFrame& frame, Sensor& out) {
+  std::uint8_t node = 0;
+  const CodecResult checked = check_frame(frame, MessageType::kSensor, kSensorLength, node);
+  if (!checked.ok()) return checked;
+  const std::int16_t horizontal = wire::get_i16(frame.data + 2);
+  const std::int16_t vertical = wire::get_i16(frame.data + 4);
+  if (!angle_raw_in_range(horizontal)) return out_of_range(2);
+  if (!angle_raw_in_range(vertical)) return out_of_range(4);
+  out = Sensor{node, wire::get_u16(frame.data), horizontal, vertical};
+  return CodecResult::success();
+}
+
+CodecResult encode(const Motor& message, CanFrame& out) {
+  if (!angle_raw_in_range(message.horizontal)) return out_of_range(2);
+  if (!angle_raw_in_range(message.vertical)) return out_of_range(4);
+  CanFrame frame;
+  const CodecResult started = start_frame(MessageType::kMotor, message.node, kMotorLength, frame);
+  if (!started.ok()) return started;
+  wire::put_u16(frame.data, message.cycle);
+  wire::put_i16(frame.data + 2, message.horizontal);
+  wire::put_i16(frame.data + 4, message.vertical);
+  frame.data[6] = message.limp ? kMotorLimp : 0u;
+  out = frame;
+  return CodecResult::success();
+}
+
+CodecResult decode(const CanFrame& frame, Motor& out) {
+  std::uint8_t node = 0;
+  const CodecResult checked = check_frame(frame, MessageType::kMotor, kMotorLength, node);
+  if (!checked.ok()) return checked;
+  const std::int16_t horizontal = wire::get_i16(frame.data + 2);
+  const std::int16_t vertical = wire::get_i16(frame.data + 4);
+  const std::uint8_t flags = frame.data[6];
+  if (!angle_raw_in_range(horizontal)) return out_of_range(2);
+  if (!angle_raw_in_range(vertical)) return out_of_range(4);
+  if ((flags & ~kMotorFlagsMask) != 0) return out_of_range(6);
+  out = Motor{node, wire::get_u16(frame.data), horizontal, vertical, (flags & kMotorLimp) != 0};
+  return CodecResult::success();
+}
+
+namespace {
+
+constexpr bool sample_flags_valid(bool no_rule, bool specific_rule) { return !(no_rule && specific_rule); }
+
+}  // namespace
+
+CodecResult encode(const Sample& message, CanFrame& out) {
+  if (message.output > kMaxLevel) return out_of_range(2);
+  for (std::uint8_t k = 0; k < kMaxInputs; ++k) {
+    if (!is_level_or_absent(message.inputs[k])) return out_of_range(static_cast<std::uint8_t>(3 + k));
+  }
+  if (!sample_flags_valid(message.no_rule, message.specific_rule)) return out_of_range(7);
+  CanFrame frame;
+  const CodecResult started = start_frame(MessageType::kSample, message.node, kSampleLength, frame);
+  if (!started.ok()) return started;
+  wire::put_u16(frame.data, message.cycle);
+  frame.data[2] = message.output;
+  for (std::uint8_t k = 0; k < kMaxInputs; ++k) frame.data[3 + k] = message.inputs[k];
+  frame.data[7] = static_cast<std::uint8_t>((message.no_rule ? kSampleNoRule : 0u) |
+                                            (message.exploration ? kSampleExploration : 0u) |
+                                            (message.specific_rule ? kSampleSpecificRule : 0u));
+  out = frame;
+  return CodecResult::success();
+}
+
+CodecResult decode(const CanFrame& frame, Sample& out) {
+  std::uint8_t node = 0;
+  const CodecResult checked = check_frame(frame, MessageType::kSample, kSampleLength, node);
+  if (!checked.ok()) return checked;
+  Sample sample;
+  sample.node = node;
+  sample.cycle = wire::get_u16(frame.data);
+  sample.output = frame.data[2];
+  if (sample.output > kMaxLevel) return out_of_range(2);
+  for (std::uint8_t k = 0; k < kMaxInputs; ++k) {
+    sample.inputs[k] = frame.data[3 + k];
+    if (!is_level_or_absent(sample.inputs[k])) return out_of_range(static_cast<std::uint8_t>(3 + k));
+  }
+  const std::uint8_t flags = frame.data[7];
+  sample.no_rule = (flags & kSampleNoRule) != 0;
+  sample.exploration = (flags & kSampleExploration) != 0;
+  sample.specific_rule = (flags & kSampleSpecificRule) != 0;
+  if ((flags & ~kSampleFlagsMask) != 0 || !sample_flags_valid(sample.no_rule, sample.specific_rule)) {
+    return out_of_range(7);
+  }
+  out = sample;
+  return CodecResult::success();
+}
+
+}  // namespace vertebra::protocol

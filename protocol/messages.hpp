@@ -1,0 +1,138 @@
+// The messages of one control cycle and the STATUS heartbeat, as plain structs holding wire units.
+// Byte layouts (little-endian; offsets in bytes) are given per message; docs/protocol.md has the full tables
+// and protocol/vertebra.dbc the same in DBC form.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "protocol/ids.hpp"
+#include "protocol/units.hpp"
+
+namespace vertebra::protocol {
+
+// Quantized levels and output indices travel as uint8: 0..kMaxLevel, or kAbsentLevel for an input the neuron
+// does not have.
+inline constexpr std::uint8_t kMaxLevel = 63;
+inline constexpr std::uint8_t kAbsentLevel = 0xFF;
+inline constexpr std::uint8_t kMaxInputs = 4;  // inputs per neuron carried by SAMPLE
+
+constexpr bool is_level_or_absent(std::uint8_t level) { return level <= kMaxLevel || level == kAbsentLevel; }
+
+// SYNC, plant -> all, DLC 5: [0..3] cycle uint32, [4] flags.
+inline constexpr std::uint8_t kSyncLength = 5;
+inline constexpr std::uint8_t kSyncEpisodeStart = 0x01;    // first cycle of an episode: forget cycle k-1
+inline constexpr std::uint8_t kSyncLearningEnabled = 0x02; // modules learn (else they act on the rules they have)
+inline constexpr std::uint8_t kSyncFlagsMask = kSyncEpisodeStart | kSyncLearningEnabled;
+struct Sync {
+  std::uint32_t cycle = 0;
+  bool episode_start = false;
+  bool learning_enabled = false;
+  friend constexpr bool operator==(const Sync&, const Sync&) = default;
+};
+
+// REWARD, plant -> all, DLC 6: [0..3] rewarded cycle uint32, [4..5] reward int16 (1e-4 m/s, |raw| <= 32767).
+inline constexpr std::uint8_t kRewardLength = 6;
+struct Reward {
+  std::uint32_t cycle = 0;    // the cycle whose outputs earned this reward (k-1 when sent after SYNC(k))
+  std::int16_t reward = 0;    // forward speed of the centre of mass over that period, 1e-4 m/s
+  friend constexpr bool operator==(const Reward&, const Reward&) = default;
+};
+
+// SENSOR about module j, DLC 6: [0..1] cycle low 16 bits, [2..3] horizontal, [4..5] vertical angle
+// (int16, 1e-4 rad, |raw| <= 31416). In simulation the plant sends it; on a real robot module j broadcasts its
+// own. The identifier carries j either way, so a neighbour that needs j's leg position hears it.
+inline constexpr std::uint8_t kSensorLength = 6;
+struct Sensor {
+  std::uint8_t node = 0;        // module j the angles belong to
+  std::uint16_t cycle = 0;      // low 16 bits of the cycle the measurement belongs to
+  std::int16_t horizontal = 0;  // 1e-4 rad
+  std::int16_t vertical = 0;    // 1e-4 rad
+  friend constexpr bool operator==(const Sensor&, const Sensor&) = default;
+};
+
+// MOTOR from module j, DLC 7: [0..1] cycle low, [2..3] horizontal, [4..5] vertical target (int16, 1e-4 rad,
+// |raw| <= 31416), [6] flags: bit 0 limp (motors off; targets ignored).
+inline constexpr std::uint8_t kMotorLength = 7;
+inline constexpr std::uint8_t kMotorLimp = 0x01;
+inline constexpr std::uint8_t kMotorFlagsMask = kMotorLimp;
+struct Motor {
+  std::uint8_t node = 0;
+  std::uint16_t cycle = 0;
+  std::int16_t horizontal = 0;
+  std::int16_t vertical = 0;
+  bool limp = false;
+  friend constexpr bool operator==(const Motor&, const Motor&) = default;
+};
+
+// SAMPLE from module j, DLC 8: [0..1] cycle low, [2] output index (0..63), [3..6] input levels (0..63 or
+// 0xFF absent), [7] flags. What peers take as delayed input and as pooled experience.
+inline constexpr std::uint8_t kSampleLength = 8;
+inline constexpr std::uint8_t kSampleNoRule = 0x01;        // no rule applied: the output was drawn at random
+inline constexpr std::uint8_t kSampleExploration = 0x02;   // exploration: random output despite a rule
+inline constexpr std::uint8_t kSampleSpecificRule = 0x04;  // the deciding rule was specific to this module
+inline constexpr std::uint8_t kSampleFlagsMask = kSampleNoRule | kSampleExploration | kSampleSpecificRule;
+struct Sample {
+  std::uint8_t node = 0;
+  std::uint16_t cycle = 0;
+  std::uint8_t output = 0;
+  std::array<std::uint8_t, kMaxInputs> inputs = {kAbsentLevel, kAbsentLevel, kAbsentLevel, kAbsentLevel};
+  bool no_rule = false;        // kSampleNoRule
+  bool exploration = false;    // kSampleExploration
+  bool specific_rule = false;  // kSampleSpecificRule; never together with no_rule
+  friend constexpr bool operator==(const Sample&, const Sample&) = default;
+};
+
+// STATUS from module j, DLC 8, paged: [0] page, then per page. Counters are 32-bit in the node and saturate at
+// 65535 on the wire (see saturate_counter).
+inline constexpr std::uint8_t kStatusLength = 8;
+enum class StatusPage : std::uint8_t {
+  kSummary = 0,         // [1] state, [2..3] common rules, [4..5] specific rules, [6..7] cycle low
+  kFrameErrors = 1,     // [1] 0, [2..3] malformed frames, [4..5] unknown frames, [6..7] receive overruns
+  kLearningErrors = 2,  // [1] 0, [2..3] missing rewards, [4..5] missing samples, [6..7] rule table overflows
+  kIoErrors = 3,        // [1] 0, [2..3] send failures, [4..5] storage errors, [6..7] late frames
+};
+inline constexpr std::uint8_t kStatusPageCount = 4;
+
+enum class NodeState : std::uint8_t {
+  kBooting = 0,
+  kRunning = 1,      // acting and learning
+  kLearningOff = 2,  // acting on its rules, not learning
+  kError = 3,        // a fault stopped it (joint limp)
+};
+inline constexpr std::uint8_t kNodeStateCount = 4;
+
+struct StatusSummary {
+  std::uint8_t node = 0;
+  NodeState state = NodeState::kBooting;
+  std::uint16_t common_rules = 0;
+  std::uint16_t specific_rules = 0;
+  std::uint16_t cycle = 0;  // low 16 bits of the last SYNC seen
+  friend constexpr bool operator==(const StatusSummary&, const StatusSummary&) = default;
+};
+
+struct StatusFrameErrors {
+  std::uint8_t node = 0;
+  std::uint16_t malformed_frames = 0;  // known identifier, bad length or field
+  std::uint16_t unknown_frames = 0;    // identifier outside the message set
+  std::uint16_t receive_overruns = 0;  // frames lost in the port's receive queue
+  friend constexpr bool operator==(const StatusFrameErrors&, const StatusFrameErrors&) = default;
+};
+
+struct StatusLearningErrors {
+  std::uint8_t node = 0;
+  std::uint16_t missing_rewards = 0;   // cycles closed without their REWARD
+  std::uint16_t missing_samples = 0;   // peers' SAMPLEs not heard for a closed cycle
+  std::uint16_t table_overflows = 0;   // rules dropped because the rule table was full
+  friend constexpr bool operator==(const StatusLearningErrors&, const StatusLearningErrors&) = default;
+};
+
+struct StatusIoErrors {
+  std::uint8_t node = 0;
+  std::uint16_t send_failures = 0;   // frames the port refused (queue full, bus off)
+  std::uint16_t storage_errors = 0;  // failed save/load/erase of the rule table
+  std::uint16_t late_frames = 0;     // frames for a cycle already closed
+  friend constexpr bool operator==(const StatusIoErrors&, const StatusIoErrors&) = default;
+};
+
+}  // namespace vertebra::protocol
