@@ -1,0 +1,11 @@
+# vertebra_hal: the interfaces the module firmware sees (C++20 concepts, header-only, freestanding):
+# can_port.hpp, joint_io.hpp, cycle_clock.hpp, storage.hpp, entropy.hpp.
+# The host implementations live in hal/host (target vertebra_hal_host) and never build for the MCU.
+add_library(vertebra_hal INTERFACE)
+add_library(vertebra::hal ALIAS vertebra_hal)
+target_include_directories(vertebra_hal INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(vertebra_hal INTERFACE vertebra_protocol)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(host)
+endif()

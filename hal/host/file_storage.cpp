@@ -1,0 +1,125 @@
+#include "hal/host/file_storage.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "hal/host/crc32.hpp"
+
+namespace vertebra::hal {
+
+namespace {
+
+constexpr std::uint8_t kMagic[4] = {'V', 'T', 'B', 'S'};
+
+void put_u32(std::uint8_t* p, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>((v >> (8 * i)) & 0xFFu);
+}
+
+std::uint32_t get_u32(const std::uint8_t* p) {
+  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) | (std::uint32_t{p[3]} << 24);
+}
+
+struct FileCloser {
+  void operator()(std::FILE* file) const {
+    if (file != nullptr) std::fclose(file);
+  }
+};
+
+std::string errno_text() { return std::strerror(errno); }
+
+}  // namespace
+
+StorageStatus FileStorage::fail(StorageStatus status, const std::string& what) {
+  last_error_ = path_ + ": " + what;
+  return status;
+}
+
+StorageStatus FileStorage::save(const std::uint8_t* data, std::size_t size) {
+  if (size > capacity_) {
+    return fail(StorageStatus::kTooLarge,
+                "blob of " + std::to_string(size) + " bytes exceeds capacity " + std::to_string(capacity_));
+  }
+  std::uint8_t header[kHeaderSize] = {};
+  std::memcpy(header, kMagic, sizeof kMagic);
+  put_u32(header + 4, kFormatVersion);
+  put_u32(header + 8, static_cast<std::uint32_t>(size));
+  put_u32(header + 12, crc32(data, size));
+
+  const std::string temp = path_ + ".tmp";
+  std::FILE* file = std::fopen(temp.c_str(), "wb");
+  if (file == nullptr) return fail(StorageStatus::kIoError, "cannot create " + temp + ": " + errno_text());
+  bool written = std::fwrite(header, 1, kHeaderSize, file) == kHeaderSize;
+  if (written && size > 0) written = std::fwrite(data, 1, size, file) == size;
+  written = std::fflush(file) == 0 && written;
+  written = std::fclose(file) == 0 && written;
+  if (!written) {
+    std::remove(temp.c_str());
+    return fail(StorageStatus::kIoError, "cannot write " + temp + ": " + errno_text());
+  }
+  if (std::rename(temp.c_str(), path_.c_str()) != 0) {
+    const std::string reason = errno_text();
+    std::remove(temp.c_str());
+    return fail(StorageStatus::kIoError, "cannot replace the file: " + reason);
+  }
+  last_error_.clear();
+  return StorageStatus::kOk;
+}
+
+LoadResult FileStorage::load(std::uint8_t* out, std::size_t capacity) {
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path_.c_str(), "rb"));
+  if (!file) {
+    if (errno == ENOENT) {
+      last_error_.clear();
+      return {StorageStatus::kEmpty, 0};
+    }
+    return {fail(StorageStatus::kIoError, "cannot open: " + errno_text()), 0};
+  }
+  std::uint8_t header[kHeaderSize] = {};
+  if (std::fread(header, 1, kHeaderSize, file.get()) != kHeaderSize) {
+    return {fail(StorageStatus::kCorrupt, "truncated header (shorter than 16 bytes)"), 0};
+  }
+  if (std::memcmp(header, kMagic, sizeof kMagic) != 0) {
+    return {fail(StorageStatus::kCorrupt, "not a rule-table file (bad magic)"), 0};
+  }
+  const std::uint32_t version = get_u32(header + 4);
+  if (version != kFormatVersion) {
+    return {fail(StorageStatus::kCorrupt, "format version " + std::to_string(version) + ", expected " +
+                                              std::to_string(kFormatVersion)),
+            0};
+  }
+  const std::uint32_t size = get_u32(header + 8);
+  if (size > capacity_) {
+    return {fail(StorageStatus::kCorrupt, "blob length " + std::to_string(size) + " exceeds capacity " +
+                                              std::to_string(capacity_)),
+            0};
+  }
+  if (size > capacity) {
+    return {fail(StorageStatus::kBufferTooSmall, "blob of " + std::to_string(size) + " bytes, buffer of " +
+                                                     std::to_string(capacity)),
+            0};
+  }
+  std::vector<std::uint8_t> blob(size);
+  if (std::fread(blob.data(), 1, size, file.get()) != size) {
+    return {fail(StorageStatus::kCorrupt, "truncated blob (header says " + std::to_string(size) + " bytes)"), 0};
+  }
+  if (std::fgetc(file.get()) != EOF) return {fail(StorageStatus::kCorrupt, "trailing bytes after the blob"), 0};
+  if (crc32(blob.data(), size) != get_u32(header + 12)) {
+    return {fail(StorageStatus::kCorrupt, "CRC mismatch"), 0};
+  }
+  if (size > 0) std::memcpy(out, blob.data(), size);
+  last_error_.clear();
+  return {StorageStatus::kOk, size};
+}
+
+StorageStatus FileStorage::erase() {
+  if (std::remove(path_.c_str()) != 0 && errno != ENOENT) {
+    return fail(StorageStatus::kIoError, "cannot remove: " + errno_text());
+  }
+  last_error_.clear();
+  return StorageStatus::kOk;
+}
+
+}  // namespace vertebra::hal

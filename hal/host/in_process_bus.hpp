@@ -1,0 +1,115 @@
+// A CAN bus inside one process: the plant and every module node attach an endpoint; a frame one endpoint
+// sends is copied, at once and in send order, into the receive queue of every other endpoint whose filters
+// accept it (own frames are not looped back, as with SocketCAN's default). Delivery is therefore
+// deterministic: the lockstep runner drives everything from one thread (the bus is not thread-safe).
+//
+// Each endpoint's receive queue has a capacity fixed when it attaches; a frame arriving at a full queue is
+// dropped for that endpoint and counted (receive_overruns), like a CAN controller's FIFO overrun. The bus
+// counts frames per message type and the worst-case bits they occupy on a real bus (protocol/bus_load.hpp),
+// so a run can report the load it would put on a 500 kbit/s or 1 Mbit/s bus.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "hal/can_port.hpp"
+#include "protocol/bus_load.hpp"
+
+namespace vertebra::hal {
+
+struct BusStats {
+  protocol::TypeCounts frames_by_type = {};  // indexed by static_cast<size_t>(protocol::MessageType)
+  std::uint64_t frames = 0;                  // frames put on the bus
+  std::uint64_t bits = 0;                    // worst-case bits with stuffing and intermission
+  std::uint64_t unstuffed_bits = 0;
+  std::uint64_t deliveries = 0;              // copies placed into receive queues
+  std::uint64_t overruns = 0;                // copies dropped at full receive queues (all endpoints)
+  std::uint64_t rejected = 0;                // malformed frames send() refused
+
+  std::uint64_t frames_of(protocol::MessageType type) const {
+    return frames_by_type[static_cast<std::size_t>(type)];
+  }
+  // Worst-case share of a bus at `bitrate` these frames used over `seconds`.
+  double load(double seconds, std::uint32_t bitrate) const { return protocol::bus_load(bits, seconds, bitrate); }
+};
+
+class InProcessBus;
+
+// One endpoint. Satisfies hal::CanPort. Owned by its bus; neither copyable nor movable.
+class InProcessPort {
+ public:
+  static constexpr std::uint8_t kMaxFilters = 16;
+
+  InProcessPort(const InProcessPort&) = delete;
+  InProcessPort& operator=(const InProcessPort&) = delete;
+
+  SendStatus send(const CanFrame& frame);
+  bool receive(CanFrame& out);
+  bool set_filters(const CanFilter* filters, std::uint8_t count);
+  CanPortCounters counters() const { return counters_; }
+
+  // Whether a frame with this identifier passes the filters.
+  bool accepts(std::uint32_t id) const;
+  std::size_t pending() const { return count_; }
+  std::size_t queue_capacity() const { return queue_.size(); }
+  std::size_t index() const { return index_; }  // attach order, 0-based
+
+  // A disconnected endpoint (a module cut off the bus) sends nothing (kBusOff, counted as send_dropped) and
+  // receives nothing; frames already queued stay readable.
+  void set_connected(bool connected) { connected_ = connected; }
+  bool connected() const { return connected_; }
+
+ private:
+  friend class InProcessBus;
+  InProcessPort(InProcessBus& bus, std::size_t index, std::size_t queue_capacity);
+  bool deliver(const CanFrame& frame);  // false when the queue was full (counted)
+
+  InProcessBus* bus_;
+  std::size_t index_;
+  std::vector<CanFrame> queue_;  // ring buffer, allocated once at attach
+  std::size_t head_ = 0;
+  std::size_t count_ = 0;
+  std::array<CanFilter, kMaxFilters> filters_ = {};
+  std::uint8_t filter_count_ = 0;
+  CanPortCounters counters_ = {};
+  bool connected_ = true;
+};
+
+class InProcessBus {
+ public:
+  static constexpr std::size_t kDefaultQueueCapacity = 256;
+
+  // Called with every frame put on the bus and the sender's index, after delivery (a trace, a recorder).
+  using Monitor = std::function<void(const CanFrame& frame, std::size_t sender)>;
+
+  InProcessBus() = default;
+  InProcessBus(const InProcessBus&) = delete;
+  InProcessBus& operator=(const InProcessBus&) = delete;
+
+  // A new endpoint whose receive queue holds `queue_capacity` frames (>= 1, else std::invalid_argument).
+  // The reference stays valid as long as the bus lives.
+  InProcessPort& attach(std::size_t queue_capacity = kDefaultQueueCapacity);
+
+  std::size_t endpoint_count() const { return ports_.size(); }
+  InProcessPort& endpoint(std::size_t index) { return *ports_.at(index); }
+
+  const BusStats& stats() const { return stats_; }
+  void reset_stats() { stats_ = BusStats{}; }
+  void set_monitor(Monitor monitor) { monitor_ = std::move(monitor); }
+
+ private:
+  friend class InProcessPort;
+  void transmit(const InProcessPort& sender, const CanFrame& frame);
+
+  std::vector<std::unique_ptr<InProcessPort>> ports_;
+  BusStats stats_;
+  Monitor monitor_;
+};
+
+static_assert(CanPort<InProcessPort>);
+
+}  // namespace vertebra::hal
