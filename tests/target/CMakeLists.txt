@@ -1,0 +1,64 @@
+# Target tests: images for QEMU mps2-an386, run by ctest through CMAKE_CROSSCOMPILING_EMULATOR (semihosting carries
+# each image's exit status out as QEMU's). Few images, many cases each: QEMU starts in ~0.1 s, linking dominates.
+
+# The harness: registry, check macros, runner and main(); every test image links it.
+add_library(vertebra_target_harness OBJECT harness/target_test.cpp harness/main.cpp)
+target_include_directories(vertebra_target_harness PUBLIC ${PROJECT_SOURCE_DIR})
+vertebra_firmware(vertebra_target_harness)
+
+string(REPLACE ";" "|" target_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+set(run_expect ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+
+# vertebra_target_test(<name> SOURCES <files...> [LIBRARIES <libs...>]): a harness image registered with ctest.
+function(vertebra_target_test name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE vertebra_target_harness ${arg_LIBRARIES})
+  vertebra_firmware(${name})
+  vertebra_target_image(${name})
+  add_test(NAME target.${name} COMMAND ${name})
+  set_tests_properties(target.${name} PROPERTIES TIMEOUT 120 LABELS target)
+endfunction()
+
+# --- Board and harness self-test -----------------------------------------------------------------------------------
+vertebra_target_test(vertebra_target_selftest SOURCES selftest.cpp)
+
+# A deliberately failing image: exactly five failed checks, each reported with file:line.
+add_executable(vertebra_target_expect_failures expect_failures.cpp)
+target_link_libraries(vertebra_target_expect_failures PRIVATE vertebra_target_harness)
+vertebra_firmware(vertebra_target_expect_failures)
+vertebra_target_image(vertebra_target_expect_failures)
+add_test(NAME target.harness.failing_image_fails COMMAND vertebra_target_expect_failures)
+set_tests_properties(target.harness.failing_image_fails PROPERTIES WILL_FAIL TRUE TIMEOUT 60 LABELS target)
+add_test(NAME target.harness.failures_are_counted_and_located
+  COMMAND ${CMAKE_COMMAND} -DEMULATOR=${target_emulator} -DIMAGE=$<TARGET_FILE:vertebra_target_expect_failures>
+          -DEXPECT_STATUS=5
+          "-DEXPECT_OUTPUT=expect_failures.cpp:13: check failed!!expect_failures.cpp:14: check failed!!left:  5!!expect_failures.cpp:15: check failed!!expect_failures.cpp:16: check failed!!\"abd\"!!expect_failures.cpp:21: check failed!!OK . ExpectFailures.PassingCaseStillRuns!!3 cases ran, 2 failed, 5 failed checks"
+          "-DREJECT_OUTPUT=expect_failures.cpp:22:"
+          -P ${run_expect})
+set_tests_properties(target.harness.failures_are_counted_and_located PROPERTIES TIMEOUT 60 LABELS target)
+add_test(NAME target.harness.filter_selects_cases
+  COMMAND ${CMAKE_COMMAND} -DEMULATOR=${target_emulator} -DIMAGE=$<TARGET_FILE:vertebra_target_expect_failures>
+          -DAPPEND=PassingCase -DEXPECT_STATUS=0 "-DEXPECT_OUTPUT=1 cases ran, 0 failed"
+          -P ${run_expect})
+set_tests_properties(target.harness.filter_selects_cases PROPERTIES TIMEOUT 60 LABELS target)
+
+# Faults end the image with a report and board::kExitFault (254) or kExitAbort (252), never a hang.
+add_executable(vertebra_target_fault_probe fault_probe.cpp)
+vertebra_firmware(vertebra_target_fault_probe)
+vertebra_target_image(vertebra_target_fault_probe)
+foreach(probe IN ITEMS "udf|254|UsageFault!!UNDEFINSTR!!pc=0x"
+                       "div0|254|UsageFault!!DIVBYZERO"
+                       "overflow|254|MemManage!!stack"
+                       "abort|252|abort\\(\\)")
+  string(REPLACE "|" ";" probe "${probe}")
+  list(GET probe 0 kind)
+  list(GET probe 1 status)
+  list(GET probe 2 expected)
+  add_test(NAME target.board.fault_${kind}_is_reported
+    COMMAND ${CMAKE_COMMAND} -DEMULATOR=${target_emulator} -DIMAGE=$<TARGET_FILE:vertebra_target_fault_probe>
+            -DAPPEND=${kind} -DEXPECT_STATUS=${status} "-DEXPECT_OUTPUT=${expected}" -DTIMEOUT=30
+            "-DREJECT_OUTPUT=no fault happened"
+            -P ${run_expect})
+  set_tests_properties(target.board.fault_${kind}_is_reported PROPERTIES TIMEOUT 60 LABELS target)
+endforeach()
