@@ -62,3 +62,43 @@ foreach(probe IN ITEMS "udf|254|UsageFault!!UNDEFINSTR!!pc=0x"
             -P ${run_expect})
   set_tests_properties(target.board.fault_${kind}_is_reported PROPERTIES TIMEOUT 60 LABELS target)
 endforeach()
+
+# --- Heap freedom ----------------------------------------------------------------------------------------------------
+# Probes linked exactly like the production image (module layout, heap wrapped). They are not part of "all": the
+# tests build them and expect the allocating ones to fail with an undefined __wrap_ symbol, the control to link.
+set(expect_build ${CMAKE_CURRENT_SOURCE_DIR}/heap/expect_build.cmake)
+foreach(probe IN ITEMS uses_malloc uses_new no_heap)
+  add_executable(vertebra_heap_probe_${probe} EXCLUDE_FROM_ALL heap/${probe}.cpp)
+  vertebra_firmware(vertebra_heap_probe_${probe})
+  vertebra_target_image(vertebra_heap_probe_${probe} MODULE NO_HEAP)
+endforeach()
+foreach(probe IN ITEMS "uses_malloc|failure|undefined reference to `__wrap_malloc'"
+                       "uses_new|failure|undefined reference to `__wrap_malloc'"
+                       "no_heap|success|")
+  string(REPLACE "|" ";" probe "${probe}")
+  list(GET probe 0 name)
+  list(GET probe 1 expect)
+  list(GET probe 2 pattern)
+  add_test(NAME target.heap.link_${name}_${expect}
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DTARGET=vertebra_heap_probe_${name}
+            -DEXPECT=${expect} "-DEXPECT_OUTPUT=${pattern}" -P ${expect_build})
+  # The probes build in this tree: one build at a time.
+  set_tests_properties(target.heap.link_${name}_${expect} PROPERTIES
+    TIMEOUT 120 LABELS target RESOURCE_LOCK vertebra_build_tree)
+endforeach()
+
+# The production-style image (firmware/boards/mps2_an386/module_image): no heap symbols, within the module
+# budget, and it runs.
+if(TARGET vertebra_module_image)
+  add_test(NAME target.heap.module_image_has_no_heap_symbols
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=$<TARGET_FILE:vertebra_module_image>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/heap/check_symbols.cmake)
+  add_test(NAME target.size.module_image_within_budget
+    COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DIMAGE=$<TARGET_FILE:vertebra_module_image>
+            -DRAM_BUDGET=${VERTEBRA_MODULE_RAM_BYTES} -DFLASH_BUDGET=${VERTEBRA_MODULE_FLASH_BYTES}
+            -DSTACK_RESERVE=${VERTEBRA_MODULE_STACK_BYTES}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_size.cmake)
+  add_test(NAME target.module_image_runs COMMAND vertebra_module_image)
+  set_tests_properties(target.heap.module_image_has_no_heap_symbols target.size.module_image_within_budget
+                       target.module_image_runs PROPERTIES TIMEOUT 120 LABELS target)
+endif()
