@@ -21,7 +21,7 @@ function(vertebra_target_test name)
 endfunction()
 
 # --- Board and harness self-test -----------------------------------------------------------------------------------
-vertebra_target_test(vertebra_target_selftest SOURCES selftest.cpp)
+vertebra_target_test(vertebra_target_selftest SOURCES selftest.cpp board_hal.cpp)
 
 # A deliberately failing image: exactly five failed checks, each reported with file:line.
 add_executable(vertebra_target_expect_failures expect_failures.cpp)

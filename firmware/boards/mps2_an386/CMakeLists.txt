@@ -1,5 +1,6 @@
-# QEMU mps2-an386 (Cortex-M4F): startup, vector table, fault reporting, semihosting, console, tick counter and the
-# linker scripts; vertebra_target_image() turns an executable target into a runnable image.
+# QEMU mps2-an386 (Cortex-M4F): startup, vector table, fault reporting, semihosting, console, tick counter, the
+# board's hal implementations (clock, entropy, loopback CAN port) and the linker scripts.
+# vertebra_target_image() turns an executable target into a runnable image.
 
 # The module MCU budget (issue 2): 24 KiB RAM including a 2 KiB main stack reserve, 64 KiB flash.
 set(VERTEBRA_MODULE_RAM_BYTES 24576 CACHE INTERNAL "module MCU RAM budget (bytes, stack reserve included)")
@@ -18,6 +19,7 @@ set(VERTEBRA_MPS2_MODULE_SCRIPT ${CMAKE_CURRENT_BINARY_DIR}/module_mcu.ld CACHE 
 
 add_library(vertebra_board_mps2_an386 OBJECT
   board.cpp
+  board_clock.cpp
   console.cpp
   faults.cpp
   runtime.cpp
