@@ -46,12 +46,12 @@ struct Fixed {
 template <class Raw, std::floating_point F>
 Fixed<Raw> to_fixed(F value, F units_per_one, Raw lo, Raw hi) {
   if (std::isnan(value)) return {Raw{0}, Saturation::kNotANumber};
-  const F scaled = value * units_per_one;
+  const F rounded = std::round(value * units_per_one);
   // Compare in floating point before converting: converting an out-of-range float to an integer is undefined.
-  if (scaled < static_cast<F>(lo)) return {lo, Saturation::kLow};
-  if (scaled > static_cast<F>(hi)) return {hi, Saturation::kHigh};
-  // lo and hi are integers, so rounding a value inside [lo, hi] stays inside.
-  return {static_cast<Raw>(std::round(scaled)), Saturation::kNone};
+  // A value less than half a unit beyond a limit rounds onto the limit and is not a saturation.
+  if (rounded < static_cast<F>(lo)) return {lo, Saturation::kLow};
+  if (rounded > static_cast<F>(hi)) return {hi, Saturation::kHigh};
+  return {static_cast<Raw>(rounded), Saturation::kNone};
 }
 
 template <std::floating_point F>

@@ -1,0 +1,15 @@
+# Protocol suite: identifiers, units, every codec (round trips, boundaries, each decode error), the rule
+# record transfer, bus-load arithmetic, a seeded fuzz test, and the DBC check.
+add_executable(protocol_tests
+  ids_test.cpp
+  units_test.cpp
+  codec_cycle_test.cpp
+  codec_status_test.cpp
+  service_test.cpp
+  rule_record_test.cpp
+  bus_load_test.cpp
+  fuzz_test.cpp)
+target_include_directories(protocol_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(protocol_tests PRIVATE vertebra_protocol GTest::gtest_main)
+vertebra_strict(protocol_tests)
+gtest_discover_tests(protocol_tests TEST_PREFIX "protocol." DISCOVERY_TIMEOUT 30)
