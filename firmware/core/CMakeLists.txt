@@ -1,0 +1,19 @@
+# firmware/core: the allocation-free logical-neuron runtime and SPI rule learner. Mostly templates over a
+# Capacity; the floating-point pieces are compiled once here, without FMA contraction and without errno
+# handling, so their results are the same bits on the host and on the Cortex-M4F.
+add_library(vertebra_core STATIC
+  config_error.cpp
+  format.cpp
+  law_test.cpp
+  math.cpp
+  stats.cpp
+)
+target_include_directories(vertebra_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(vertebra_core PUBLIC cxx_std_20)
+target_compile_options(vertebra_core PRIVATE -ffp-contract=off -fno-math-errno)
+vertebra_firmware(vertebra_core)
+add_library(vertebra::core ALIAS vertebra_core)
+
+if(NOT CMAKE_CROSSCOMPILING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

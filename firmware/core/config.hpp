@@ -1,0 +1,83 @@
+// The runtime description of a robot's neurons (NetworkConfig) and the learner's parameters (LearnerParams).
+// Both are plain values: a module can keep them in flash, a host can build them from a file.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+
+#include "firmware/core/config_error.hpp"
+#include "firmware/core/quantizer.hpp"
+
+namespace vertebra::core {
+
+template <class Cap>
+struct NeuronSpec {
+  std::array<Quantizer<Cap::kLevels>, Cap::kInputs> inputs{};  // absent by default
+  std::uint8_t outputs = 0;                                     // output alphabet size y_0..y_{outputs-1}
+};
+
+template <class Cap>
+struct NetworkConfig {
+  std::uint8_t neurons = 0;
+  std::array<NeuronSpec<Cap>, Cap::kNeurons> neuron{};
+  // real reward = raw * reward_scale (the protocol's REWARD carries 1e-4 m/s per unit).
+  float reward_scale = 1e-4f;
+
+  constexpr ConfigStatus validate() const {
+    if (neurons == 0) return {ConfigError::kNoNeurons};
+    if (neurons > Cap::kNeurons) return {ConfigError::kTooManyNeurons};
+    if (!(reward_scale > 0.0f) || !(reward_scale <= std::numeric_limits<float>::max())) {
+      return {ConfigError::kBadRewardScale};
+    }
+    for (std::uint8_t j = 0; j < neurons; ++j) {
+      const NeuronSpec<Cap>& spec = neuron[j];
+      if (spec.outputs == 0) return {ConfigError::kNoOutputs, j};
+      if (spec.outputs > Cap::kOutputs) return {ConfigError::kTooManyOutputs, j};
+      for (std::uint8_t k = 0; k < Cap::kInputs; ++k) {
+        const ConfigError e = spec.inputs[k].validate();
+        if (e != ConfigError::kOk) return {e, j, k};
+      }
+    }
+    return {};
+  }
+};
+
+enum class TestKind : std::uint8_t {
+  kWelch,   // one-sided Welch t-test on the reward means (default: uses the real-valued reward as it is)
+  kFisher,  // one-sided Fisher exact test on the reward binarised at the window mean
+};
+
+struct LearnerParams {
+  static constexpr std::uint32_t kMaxSliceBudget = 1u << 24;
+
+  float alpha = 0.05f;                 // significance level of every one-sided comparison
+  std::uint16_t min_support = 5;       // samples required in R and in S \ R for every sub-rule S
+  std::uint8_t d0 = 2;                 // rules shorter than d0 are refined whatever their status
+  std::uint8_t d_max = 4;              // longest premise (Y included) the search builds
+  TestKind test = TestKind::kWelch;
+  float exploration = 0.05f;           // probability of a random output even when a rule applies
+  std::uint32_t slice_budget = 2048;   // work units one learn_slice() may spend (see docs/learner.md)
+  std::uint32_t window = 0;            // samples kept, 0 = the capacity
+  // Fisher binarisation: a sample is "high" when its raw reward is above the window mean at the moment it
+  // enters (the default), or above `threshold` when `fixed_threshold` is set (rulemine uses the data's mean).
+  bool fixed_threshold = false;
+  std::int16_t threshold = 0;
+};
+
+template <class Cap>
+constexpr ConfigStatus validate(const LearnerParams& p) {
+  if (!(p.alpha >= 1e-6f && p.alpha <= 0.5f)) return {ConfigError::kBadAlpha};
+  if (p.test != TestKind::kWelch && p.test != TestKind::kFisher) return {ConfigError::kBadTest};
+  const std::uint32_t window = p.window == 0 ? static_cast<std::uint32_t>(Cap::kWindow) : p.window;
+  if (window < 2 || window > Cap::kWindow) return {ConfigError::kBadWindow};
+  if (p.min_support < 2 || p.min_support > window) return {ConfigError::kBadMinSupport};
+  if (p.d0 < 1 || p.d0 > p.d_max || p.d_max > Cap::kPremise) return {ConfigError::kBadDepth};
+  if (!(p.exploration >= 0.0f && p.exploration <= 1.0f)) return {ConfigError::kBadExploration};
+  if (p.slice_budget == 0 || p.slice_budget > LearnerParams::kMaxSliceBudget) {
+    return {ConfigError::kBadSliceBudget};
+  }
+  return {};
+}
+
+}  // namespace vertebra::core

@@ -1,0 +1,68 @@
+// Rules as text, without printf or the heap: the caller gives the buffer. The form is the issue's
+//   forall i: (i=3) & (x1=2) & (y=4) -> r=0.173 (n=57)
+// with neurons and inputs numbered from 1, levels and outputs from 0, and r the mean reward in real units
+// (raw mean * scale) with `digits` decimals.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/core/premise.hpp"
+#include "firmware/core/stats.hpp"
+
+namespace vertebra::core {
+
+// Appends to a caller-provided buffer, always NUL-terminated, counting what did not fit (snprintf style).
+class TextSink {
+ public:
+  TextSink(char* buffer, std::size_t size);
+  void put(char c);
+  void put(const char* text);
+  void put_unsigned(std::uint32_t value);
+  // value rounded half away from zero to `digits` decimals (0..9); "nan", "inf", "-inf" when not finite.
+  void put_fixed(double value, int digits);
+  // Characters the whole text needs (excluding the NUL); > size - 1 means it was truncated.
+  std::size_t needed() const { return needed_; }
+
+ private:
+  char* buffer_;
+  std::size_t size_;
+  std::size_t needed_ = 0;
+};
+
+struct FormatOptions {
+  int digits = 3;        // decimals of r
+  bool support = true;   // append " (n=...)"
+};
+
+template <class Cap>
+std::size_t format_rule(const Premise<Cap>& p, const Stats& s, float scale, char* buffer, std::size_t size,
+                        FormatOptions options = {}) {
+  TextSink out(buffer, size);
+  out.put("forall i: ");
+  if (p.neuron != kNone) {
+    out.put("(i=");
+    out.put_unsigned(p.neuron + 1u);
+    out.put(") & ");
+  }
+  for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+    if (p.levels[k] == kNone) continue;
+    out.put("(x");
+    out.put_unsigned(static_cast<std::uint32_t>(k + 1));
+    out.put('=');
+    out.put_unsigned(p.levels[k]);
+    out.put(") & ");
+  }
+  out.put("(y=");
+  out.put_unsigned(p.output);
+  out.put(") -> r=");
+  out.put_fixed(s.n > 0 ? static_cast<double>(s.sum) * static_cast<double>(scale) / s.n : 0.0, options.digits);
+  if (options.support) {
+    out.put(" (n=");
+    out.put_unsigned(s.n);
+    out.put(')');
+  }
+  return out.needed();
+}
+
+}  // namespace vertebra::core

@@ -1,0 +1,115 @@
+// A rule as the learner stores it: its premise as attribute bytes plus the exact statistics of the window
+// samples it covers and of those covered by each immediate sub-rule (the rule with one P or X predicate
+// removed; Y always stays). One pass over a sample updates all of them: count the premise predicates the
+// sample fails; none -> the rule and every sub-rule cover it; exactly one -> only the sub-rule without that
+// predicate does; two or more -> none does.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/core/premise.hpp"
+#include "firmware/core/sample.hpp"
+#include "firmware/core/stats.hpp"
+#include "firmware/core/window.hpp"
+
+namespace vertebra::core {
+
+template <class Cap>
+struct RuleEntry {
+  static constexpr std::uint8_t kLaw = 0x01;   // passed its last law test
+  static constexpr std::uint8_t kBase = 0x02;  // brute-force rule (length < d0, or a root (y=c)): never dropped
+
+  Stats own;
+  std::array<Stats, Cap::kSubRules> sub{};  // in the order of the premise's removable predicates (P, x1, x2..)
+  std::array<std::uint8_t, Cap::kAttributes> key = none_key();  // [0] neuron, [1 + k] input k; kNone = none
+  std::uint8_t output = 0;
+  std::uint8_t flags = 0;
+
+  static constexpr std::array<std::uint8_t, Cap::kAttributes> none_key() {
+    std::array<std::uint8_t, Cap::kAttributes> k{};
+    k.fill(kNone);
+    return k;
+  }
+
+  constexpr bool law() const { return (flags & kLaw) != 0; }
+  constexpr bool base() const { return (flags & kBase) != 0; }
+
+  // Removable predicates (P and X), i.e. length - 1.
+  constexpr std::uint8_t removable() const {
+    std::uint8_t count = 0;
+    for (std::uint8_t v : key) count = static_cast<std::uint8_t>(count + (v != kNone ? 1u : 0u));
+    return count;
+  }
+  constexpr std::uint8_t length() const { return static_cast<std::uint8_t>(removable() + 1u); }
+
+  constexpr bool same_premise(const RuleEntry& other) const {
+    return output == other.output && key == other.key;
+  }
+
+  constexpr void clear_stats() {
+    own = Stats{};
+    sub.fill(Stats{});
+  }
+
+  // Adds (sign > 0) or removes (sign < 0) one window sample from the statistics it belongs to.
+  constexpr void apply(const typename Window<Cap>::Slot& s, bool is_high, int sign) {
+    if (s.output != output) return;
+    std::uint8_t fails = 0;
+    std::uint8_t failed = 0;
+    std::uint8_t index = 0;
+    for (std::size_t a = 0; a < Cap::kAttributes; ++a) {
+      const std::uint8_t v = key[a];
+      if (v == kNone) continue;
+      if (s.key[a] != v) {
+        if (++fails > 1) return;
+        failed = index;
+      }
+      ++index;
+    }
+    if (fails == 0) {
+      update(own, s.reward, is_high, sign);
+      for (std::uint8_t i = 0; i < index; ++i) update(sub[i], s.reward, is_high, sign);
+    } else {
+      update(sub[failed], s.reward, is_high, sign);
+    }
+  }
+
+  constexpr Premise<Cap> premise() const {
+    Premise<Cap> p;
+    p.neuron = key[0];
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) p.levels[k] = key[1 + k];
+    p.output = output;
+    return p;
+  }
+
+  static constexpr RuleEntry from_premise(const Premise<Cap>& p) {
+    RuleEntry e;
+    e.key[0] = p.neuron;
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) e.key[1 + k] = p.levels[k];
+    e.output = p.output;
+    return e;
+  }
+
+ private:
+  static constexpr void update(Stats& s, std::int16_t r, bool is_high, int sign) {
+    if (sign > 0) {
+      s.add(r, is_high);
+    } else {
+      s.remove(r, is_high);
+    }
+  }
+};
+
+// What the API shows of a stored rule.
+template <class Cap>
+struct RuleInfo {
+  Premise<Cap> premise;
+  Stats stats;        // the samples the rule covers (estimate = stats.sum / stats.n raw units)
+  bool law = false;   // passed its last law test
+  bool base = false;  // brute-force base rule (kept whatever its status)
+  std::uint8_t length = 1;
+};
+
+}  // namespace vertebra::core
