@@ -102,3 +102,23 @@ if(TARGET vertebra_module_image)
   set_tests_properties(target.heap.module_image_has_no_heap_symbols target.size.module_image_within_budget
                        target.module_image_runs PROPERTIES TIMEOUT 120 LABELS target)
 endif()
+
+# --- Instructions per control cycle (issue 2, part 6) ----------------------------------------------------------------
+# Built like the module image (module layout, heap wrapped). tools/target-cycle-count runs it for the figures; the
+# test only proves the measurement works (calibration under -icount shift=0, a short run): speed is reported in
+# docs/target.md, not asserted.
+if(TARGET vertebra_synthetic_robot)
+  add_executable(vertebra_cycle_count cycle_count/cycle_count.cpp)
+  target_link_libraries(vertebra_cycle_count PRIVATE vertebra_synthetic_robot)
+  vertebra_firmware(vertebra_cycle_count)
+  vertebra_target_image(vertebra_cycle_count MODULE NO_HEAP)
+  set(icount_emulator ${CMAKE_CROSSCOMPILING_EMULATOR})
+  list(INSERT icount_emulator 1 -icount shift=0)
+  string(REPLACE ";" "|" icount_emulator "${icount_emulator}")
+  add_test(NAME target.cycle_count_measures
+    COMMAND ${CMAKE_COMMAND} -DEMULATOR=${icount_emulator} -DIMAGE=$<TARGET_FILE:vertebra_cycle_count>
+            "-DAPPEND=cycles=100 expect-icount" -DEXPECT_STATUS=0
+            "-DEXPECT_OUTPUT=icount shift=0 in effect!!instructions per cycle: mean [0-9]+, worst [0-9]+!!window=1024/1024"
+            -DTIMEOUT=120 -P ${run_expect})
+  set_tests_properties(target.cycle_count_measures PROPERTIES TIMEOUT 180 LABELS target)
+endif()

@@ -3,6 +3,7 @@
 #   -DRAM_BUDGET=<bytes> -DFLASH_BUDGET=<bytes> -DSTACK_RESERVE=<bytes>
 # flash = everything stored in flash: vector table, code and read-only data (.text), unwind index, .data's image
 # RAM   = .data + .bss + the main stack reserve + the fault-report stack
+cmake_policy(VERSION 3.25)
 execute_process(COMMAND ${SIZE} -A -d ${IMAGE} RESULT_VARIABLE status OUTPUT_VARIABLE table ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "${SIZE} failed on ${IMAGE}: ${err}")

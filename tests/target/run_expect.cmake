@@ -5,6 +5,7 @@
 #   -DEXPECT_OUTPUT=<regex>[!!<regex>...]   each must match the combined stdout+stderr
 #   -DREJECT_OUTPUT=<regex>[!!<regex>...]   none may match
 #   -DTIMEOUT=<seconds>     default 60: a hang is a failure, not a stuck test run
+cmake_policy(VERSION 3.25)
 string(REPLACE "|" ";" emulator "${EMULATOR}")
 set(command ${emulator} ${IMAGE})
 if(DEFINED APPEND AND NOT APPEND STREQUAL "")

@@ -62,6 +62,8 @@ function(vertebra_target_image target)
   endif()
 endfunction()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/module_image/CMakeLists.txt)
+# Images that run the core need its library (firmware/core).
+if(TARGET vertebra_core)
+  add_subdirectory(synthetic)
   add_subdirectory(module_image)
 endif()

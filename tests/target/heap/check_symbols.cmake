@@ -1,9 +1,14 @@
 # Fails if an image contains (defines or references) any heap or exception-allocation symbol.
 #   -DNM=<arm-none-eabi-nm>  -DIMAGE=<elf>
+cmake_policy(VERSION 3.25)
 execute_process(COMMAND ${NM} -C ${IMAGE} RESULT_VARIABLE status OUTPUT_VARIABLE symbols ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "${NM} failed on ${IMAGE}: ${err}")
 endif()
+# Square brackets ("[clone .part.0]") would group list elements; semicolons would split them.
+string(REPLACE "[" "(" symbols "${symbols}")
+string(REPLACE "]" ")" symbols "${symbols}")
+string(REPLACE ";" "," symbols "${symbols}")
 string(REPLACE "\n" ";" lines "${symbols}")
 list(LENGTH lines count)
 if(count LESS 20)

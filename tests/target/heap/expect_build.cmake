@@ -2,6 +2,7 @@
 #   -DBUILD_DIR=<build tree>  -DTARGET=<target>
 #   -DEXPECT=success|failure
 #   -DEXPECT_OUTPUT=<regex>   must match the build output (for failure: the reason, e.g. the undefined symbol)
+cmake_policy(VERSION 3.25)
 execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target ${TARGET}
   RESULT_VARIABLE status
   OUTPUT_VARIABLE out
