@@ -104,14 +104,15 @@ if(TARGET vertebra_module_image)
 endif()
 
 # --- Instructions per control cycle (issue 2, part 6) ----------------------------------------------------------------
-# Built like the module image (module layout, heap wrapped). tools/target-cycle-count runs it for the figures; the
+# Heap wrapped like the module image, but in the QEMU layout: its instrumentation (a profile buffer) does not
+# belong in the module budget, which the module image checks. tools/target-cycle-count runs it for the figures; the
 # test only proves the measurement works (calibration under -icount shift=0, a short run): speed is reported in
 # docs/target.md, not asserted.
 if(TARGET vertebra_synthetic_robot)
   add_executable(vertebra_cycle_count cycle_count/cycle_count.cpp)
   target_link_libraries(vertebra_cycle_count PRIVATE vertebra_synthetic_robot)
   vertebra_firmware(vertebra_cycle_count)
-  vertebra_target_image(vertebra_cycle_count MODULE NO_HEAP)
+  vertebra_target_image(vertebra_cycle_count NO_HEAP)
   set(icount_emulator ${CMAKE_CROSSCOMPILING_EMULATOR})
   list(INSERT icount_emulator 1 -icount shift=0)
   string(REPLACE ";" "|" icount_emulator "${icount_emulator}")

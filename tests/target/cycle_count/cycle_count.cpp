@@ -10,6 +10,9 @@
 //   learner=robot   one learner keeping every neuron's rules (the host's in-process form)
 //   test=welch|fisher   the law test (default: the core's default)
 //   expect-icount   exit 1 unless the calibration loop shows -icount shift=0 is in effect
+//   profile=N       sample the program counter every ~440 instructions during measured cycle N (SysTick) and
+//                   print the samples ("pc 0x..."); tools/target-cycle-count --profile maps them to functions.
+//                   The run is deterministic, so the worst cycle of one run is the same cycle in the next.
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -36,12 +39,51 @@ constexpr std::uint64_t kSeed = 7u;
 
 core::Learner<synthetic::Cap> learner;
 
+// SysTick program-counter sampling (profile=N).
+constexpr std::uint32_t kMaxProfileSamples = 1024;
+std::uint32_t profile_samples[kMaxProfileSamples];
+std::uint32_t profile_count = 0;
+std::uint32_t profile_dropped = 0;
+
+volatile std::uint32_t& systick(std::uintptr_t offset) {
+  return *reinterpret_cast<volatile std::uint32_t*>(0xE000E010u + offset);
+}
+
+void start_profiling() {
+  // Reload 10 at the 25 MHz processor clock: an interrupt every 11 ticks = 440 instructions under -icount.
+  systick(0x4u) = 10u;
+  systick(0x8u) = 0u;
+  systick(0x0u) = 0x7u;  // enable, interrupt, processor clock
+}
+
+void stop_profiling() { systick(0x0u) = 0u; }
+
+}  // namespace
+
+extern "C" void vertebra_profile_sample(const std::uint32_t* frame) {
+  if (profile_count < kMaxProfileSamples) {
+    profile_samples[profile_count++] = frame[6];  // stacked PC
+  } else {
+    ++profile_dropped;
+  }
+}
+
+// Overrides the board's weak SysTick handler. Thread code runs on the main stack, so the frame is at MSP.
+extern "C" __attribute__((naked)) void SysTick_Handler() noexcept {
+  __asm__ volatile(
+      "mrs r0, msp\n"
+      "b vertebra_profile_sample\n");
+}
+
+namespace {
+
 struct Options {
   std::uint32_t cycles = 3000;
   bool robot_learner = false;
   bool fisher = false;
   bool welch = false;
   bool expect_icount = false;
+  std::uint32_t profile_cycle = 0;  // 0 = no profiling
 };
 
 Options parse_options() {
@@ -61,6 +103,8 @@ Options parse_options() {
       options.fisher = true;
     } else if (std::strncmp(word, "test=welch", 10) == 0) {
       options.welch = true;
+    } else if (std::strncmp(word, "profile=", 8) == 0) {
+      options.profile_cycle = static_cast<std::uint32_t>(std::strtoul(word + 8, nullptr, 10));
     } else if (std::strncmp(word, "expect-icount", 13) == 0) {
       options.expect_icount = true;
     }
@@ -130,7 +174,6 @@ int main() {
     return 1;
   }
 
-  static constexpr core::NetworkConfig<synthetic::Cap> kConfig = synthetic::robot_config();
   core::LearnerParams params = synthetic::learner_params();
   if (options.fisher) {
     params.test = core::TestKind::kFisher;
@@ -138,7 +181,7 @@ int main() {
     params.test = core::TestKind::kWelch;
   }
   const std::uint8_t own = options.robot_learner ? core::kAllNeurons : std::uint8_t{0};
-  const core::ConfigStatus status = learner.configure(kConfig, params, own);
+  const core::ConfigStatus status = learner.configure(synthetic::kRobotConfig, params, own);
   if (!status.ok()) {
     console::write("cycle count: configuration refused: ");
     console::write(core::describe(status.error));
@@ -158,13 +201,26 @@ int main() {
   Figure add;
   Figure learn;
   Figure decide;
+  Figure units;
+  std::uint32_t worst_ticks_per_100_units = 0;
   for (std::uint32_t cycle = 1; cycle <= options.cycles; ++cycle) {
     synthetic::CycleTicks t;
+    if (cycle == options.profile_cycle) {
+      start_profiling();
+    }
     loop.run_cycle(&t);
+    if (cycle == options.profile_cycle) {
+      stop_profiling();
+    }
     total.add(t.total, cycle);
     add.add(t.add, cycle);
     learn.add(t.learn, cycle);
     decide.add(t.decide, cycle);
+    units.add(t.learn_units, cycle);
+    if (t.learn_units != 0u) {
+      const std::uint32_t per_100 = t.learn * 100u / t.learn_units;
+      worst_ticks_per_100_units = per_100 > worst_ticks_per_100_units ? per_100 : worst_ticks_per_100_units;
+    }
   }
 
   console::write("cycle count: learner=");
@@ -188,6 +244,17 @@ int main() {
   write_figure("  add 6 samples", add, options.cycles);
   write_figure("  learning slice", learn, options.cycles);
   write_figure("  6 decisions, quantizing, plant", decide, options.cycles);
+  console::write("  learning slice work units: mean ");
+  console::write_unsigned(units.sum / (options.cycles == 0u ? 1u : options.cycles));
+  console::write(", worst ");
+  console::write_unsigned(units.worst);
+  console::write(" (cycle ");
+  console::write_unsigned(units.worst_cycle);
+  console::write("); instructions per unit: mean ");
+  console::write_unsigned(units.sum == 0u ? 0u : learn.sum * TickCounter::kInstructionsPerTickAtIcount0 / units.sum);
+  console::write(", worst slice ");
+  console::write_unsigned(worst_ticks_per_100_units * TickCounter::kInstructionsPerTickAtIcount0 / 100u);
+  console::write("\n");
   const std::uint64_t worst = static_cast<std::uint64_t>(total.worst) * TickCounter::kInstructionsPerTickAtIcount0;
   console::write("budget ");
   console::write_unsigned(kBudget);
@@ -199,5 +266,19 @@ int main() {
   console::write(" bytes; samples rejected ");
   console::write_unsigned(loop.rejected_samples());
   console::write("\n");
+  if (options.profile_cycle != 0u) {
+    console::write("profile of cycle ");
+    console::write_unsigned(options.profile_cycle);
+    console::write(": ");
+    console::write_unsigned(profile_count);
+    console::write(" samples (");
+    console::write_unsigned(profile_dropped);
+    console::write(" dropped)\n");
+    for (std::uint32_t i = 0; i < profile_count; ++i) {
+      console::write("pc ");
+      console::write_hex(profile_samples[i]);
+      console::write("\n");
+    }
+  }
   return loop.rejected_samples() == 0u ? 0 : 1;
 }

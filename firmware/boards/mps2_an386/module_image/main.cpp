@@ -54,8 +54,7 @@ std::uint32_t count_laws() {
 
 int main() {
   console::select(console::Sink::kUart0);
-  static constexpr core::NetworkConfig<synthetic::Cap> kConfig = synthetic::robot_config();
-  const core::ConfigStatus status = learner.configure(kConfig, synthetic::learner_params(), kOwnNeuron);
+  const core::ConfigStatus status = learner.configure(synthetic::kRobotConfig, synthetic::learner_params(), kOwnNeuron);
   if (!status.ok()) {
     console::write("module image: configuration refused: ");
     console::write(core::describe(status.error));

@@ -5,15 +5,10 @@
 namespace vertebra::board::synthetic {
 namespace {
 
-const core::NetworkConfig<Cap>& config() {
-  static constexpr core::NetworkConfig<Cap> kConfig = robot_config();
-  return kConfig;
-}
-
 core::Levels<Cap> quantize(std::uint8_t j, const SyntheticRobot::Inputs& x) {
   core::Levels<Cap> levels = core::absent_levels<Cap>();
   for (std::size_t k = 0; k < Cap::kInputs; ++k) {
-    levels[k] = config().neuron[j].inputs[k].quantize(x[k]);
+    levels[k] = kRobotConfig.neuron[j].inputs[k].quantize(x[k]);
   }
   return levels;
 }
@@ -30,7 +25,7 @@ void ControlLoop::run_cycle(CycleTicks* ticks) {
     }
   }
   const std::uint32_t t1 = TickCounter::now();
-  learner_.learn_slice();
+  const std::uint32_t units = learner_.learn_slice();
   const std::uint32_t t2 = TickCounter::now();
 
   SyntheticRobot::Outputs outputs{};
@@ -62,6 +57,7 @@ void ControlLoop::run_cycle(CycleTicks* ticks) {
     ticks->learn = t2 - t1;
     ticks->decide = t3 - t2;
     ticks->total = t3 - t0;
+    ticks->learn_units = units;
   }
 }
 

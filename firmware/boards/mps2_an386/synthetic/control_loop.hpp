@@ -21,6 +21,7 @@ struct CycleTicks {
   std::uint32_t learn = 0;
   std::uint32_t decide = 0;  // quantizing, deciding and the robot's step
   std::uint32_t total = 0;
+  std::uint32_t learn_units = 0;  // work units the slice reported (core::Learner::learn_slice)
 };
 
 enum class Deciders : std::uint8_t {

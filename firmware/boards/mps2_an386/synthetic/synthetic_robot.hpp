@@ -41,6 +41,9 @@ constexpr core::NetworkConfig<Cap> robot_config() {
   return config;
 }
 
+// The one copy of it every image uses (an inline variable: one definition in flash however many files use it).
+inline constexpr core::NetworkConfig<Cap> kRobotConfig = robot_config();
+
 // The learner's parameters: the core's defaults with the full 1,024-sample window.
 constexpr core::LearnerParams learner_params() {
   core::LearnerParams params;
