@@ -1,0 +1,27 @@
+# HAL suite: the in-process bus, the simulated joint's frames, clocks, storage, entropy, and the interfaces
+# compiled as firmware code.
+add_executable(hal_tests
+  in_process_bus_test.cpp
+  simulated_joint_io_test.cpp
+  clocks_entropy_test.cpp
+  storage_test.cpp)
+target_include_directories(hal_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(hal_tests PRIVATE vertebra_hal_host GTest::gtest_main)
+vertebra_strict(hal_tests)
+target_compile_options(hal_tests PRIVATE -Wconversion -Wsign-conversion)
+gtest_discover_tests(hal_tests TEST_PREFIX "hal." DISCOVERY_TIMEOUT 30)
+
+# The interface headers with the firmware flags, in their own object library (those flags forbid exceptions,
+# which GoogleTest's own translation units use).
+add_library(hal_firmware_interface_probe OBJECT firmware_interfaces_probe.cpp)
+target_link_libraries(hal_firmware_interface_probe PRIVATE vertebra_hal)
+vertebra_firmware(hal_firmware_interface_probe)
+target_sources(hal_tests PRIVATE firmware_interfaces_test.cpp $<TARGET_OBJECTS:hal_firmware_interface_probe>)
+
+# The interface and protocol headers compile for the Cortex-M4F with the firmware flags and no host header.
+find_program(VERTEBRA_ARM_CXX arm-none-eabi-g++)
+if(VERTEBRA_ARM_CXX)
+  add_test(NAME hal.interfaces_compile_for_cortex_m4
+           COMMAND ${CMAKE_COMMAND} -DCXX=${VERTEBRA_ARM_CXX} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware_headers.cmake)
+endif()
