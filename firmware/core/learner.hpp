@@ -109,6 +109,25 @@ class Learner {
 
   bool configured() const { return configured_; }
 
+  // Changes the parameters of a running learner (a service write) without forgetting the window or the rules:
+  // the law test, exploration and search depths apply from the next slice; the window size cannot change
+  // (params.window must equal the current one, or 0 for the capacity). Invalid parameters change nothing.
+  ConfigStatus set_params(const LearnerParams& params) {
+    if (!configured_) return {ConfigError::kBadWindow};
+    ConfigStatus status = validate<Cap>(params);
+    if (!status.ok()) return status;
+    const std::uint32_t window = params.window == 0 ? static_cast<std::uint32_t>(Cap::kWindow) : params.window;
+    if (window != window_.capacity()) return {ConfigError::kBadWindow};
+    LawTest law = law_;
+    status = law.configure(params.test, params.alpha, params.min_support);
+    if (!status.ok()) return status;
+    law_ = law;
+    params_ = params;
+    exploration_threshold_ = Rng::probability_threshold(params.exploration);
+    converged_ = false;
+    return {};
+  }
+
   // Adds one sample (evicting the oldest when the window is full) and updates every statistic it belongs to.
   // Cost: 2 * (rules + batch) sample-rule matches at most (eviction and insertion).
   SampleStatus add_sample(const Sample<Cap>& s) {
@@ -235,6 +254,8 @@ class Learner {
     info.length = e.length();
     return info;
   }
+  // The stored form of a rule, with its sub-rule statistics (for tests and diagnostics).
+  const Entry& entry(std::size_t index) const { return table_[index < size_ ? index : 0]; }
   // Table index of the rule with this premise, or kNoRule.
   std::uint16_t find(const Premise<Cap>& p) const { return find_entry(Entry::from_premise(p)); }
   // The p-value of the rule's law test: the largest one-sided p over its sub-rule comparisons (exact tails;

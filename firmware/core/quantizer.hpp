@@ -41,7 +41,7 @@ class Quantizer {
   static constexpr Quantizer thresholds(const float* values, std::size_t count) {
     Quantizer q;
     q.kind_ = QuantizerKind::kThresholds;
-    if (values == nullptr || count + 1 > MaxLevels) {
+    if ((values == nullptr && count > 0) || count + 1 > MaxLevels) {
       q.levels_ = 0;
       q.overflow_ = true;
       return q;
