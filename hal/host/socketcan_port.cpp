@@ -24,7 +24,13 @@
 namespace vertebra::hal {
 namespace {
 
-std::string quoted(std::string_view name) { return "'" + std::string(name) + "'"; }
+// Built with append: GCC 12 at -O3 reports a false -Wrestrict on "'" + std::string (GCC bug 105329).
+std::string quoted(std::string_view name) {
+  std::string text(1, '\'');
+  text.append(name);
+  text.push_back('\'');
+  return text;
+}
 
 std::string system_error(const char* what, int error_number) {
   return std::string(what) + ": " + std::strerror(error_number);
