@@ -25,3 +25,11 @@ if(VERTEBRA_ARM_CXX)
            COMMAND ${CMAKE_COMMAND} -DCXX=${VERTEBRA_ARM_CXX} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware_headers.cmake)
 endif()
+
+# Benchmark of the codecs and the in-process bus (not a test; see docs/protocol.md for figures).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_protocol_bus bench_bus.cpp)
+  target_link_libraries(bench_protocol_bus PRIVATE vertebra_hal_host benchmark::benchmark)
+  vertebra_strict(bench_protocol_bus)
+endif()
