@@ -1,0 +1,51 @@
+# sim_host: the ODE simulator (library vertebra_sim), the `vertebra` command line and the physics benchmark.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_library(vertebra_sim STATIC
+  config_error.cpp
+  toml_reader.cpp
+  robot_config.cpp
+  world.cpp
+  robot_model.cpp
+  snake.cpp
+  multiped.cpp
+  plant.cpp
+  gaits.cpp
+  gait_runner.cpp
+  trajectory.cpp
+  recorder.cpp
+  sweep.cpp
+  reference_speeds.cpp
+)
+target_include_directories(vertebra_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vertebra_sim PUBLIC PkgConfig::ODE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_compile_definitions(vertebra_sim PRIVATE VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vertebra_strict(vertebra_sim)
+
+# Command-line pieces in a library so tests can drive the same parser; main.cpp only registers subcommands.
+add_library(vertebra_cli STATIC
+  cli/run_flags.cpp
+  cli/gait_flags.cpp
+  cli/cmd_gait.cpp
+  cli/cmd_sweep.cpp
+  cli/app.cpp
+)
+target_include_directories(vertebra_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vertebra_cli PUBLIC vertebra_sim CLI11::CLI11)
+vertebra_strict(vertebra_cli)
+
+add_executable(vertebra cli/main.cpp)
+target_link_libraries(vertebra PRIVATE vertebra_cli)
+vertebra_strict(vertebra)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_sim_physics bench/bench_physics.cpp)
+  target_link_libraries(bench_sim_physics PRIVATE vertebra_sim benchmark::benchmark)
+  target_compile_definitions(bench_sim_physics PRIVATE VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vertebra_strict(bench_sim_physics)
+endif()

@@ -1,0 +1,26 @@
+// The `vertebra` command line: one executable, one subcommand per file (cmd_<name>.cpp), each registered from
+// main.cpp with add_<name>_command(app). A subcommand does its work in its CLI11 callback and reports a user
+// mistake (a bad flag value, an unreadable or invalid file) by throwing CommandError; run_app() prints it and
+// exits with status 2, as it does for CLI11's own parse errors. --help works on every subcommand.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace vertebra::sim::cli {
+
+inline constexpr int kExitUsage = 2;  // bad flag, bad file, bad config
+
+struct CommandError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parses argv and runs the chosen subcommand; returns the process exit status.
+int run_app(CLI::App& app, int argc, const char* const* argv);
+
+void add_gait_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+
+}  // namespace vertebra::sim::cli

@@ -1,0 +1,9 @@
+// vertebra: the simulator and the tools around it. Each subcommand lives in its own cmd_<name>.cpp.
+#include "sim_host/cli/app.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Vertebra: a learning locomotion controller for modular robots (simulator and tools)", "vertebra"};
+  vertebra::sim::cli::add_gait_command(app);
+  vertebra::sim::cli::add_sweep_command(app);
+  return vertebra::sim::cli::run_app(app, argc, argv);
+}

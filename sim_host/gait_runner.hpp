@@ -1,0 +1,28 @@
+// Runs a scripted gait on a plant. By default the targets are sampled once per control period and held, as a
+// controller that decides every period (the learner) would do; `continuous` updates them every physics step.
+#pragma once
+
+#include "sim_host/gaits.hpp"
+#include "sim_host/plant.hpp"
+#include "sim_host/recorder.hpp"
+
+namespace vertebra::sim {
+
+struct GaitRunOptions {
+  double seconds = 20.0;       // simulated time of the run (whole control periods, rounded up)
+  double warmup = 0.0;         // s at the start left out of measured_speed_mps (the gait's start transient)
+  bool continuous = false;     // update targets every physics step instead of every control period
+  RunRecorder* recorder = nullptr;  // when set, gets every period
+};
+
+struct GaitRunResult {
+  double seconds = 0.0;             // simulated
+  double distance_m = 0.0;          // sum of reward x period (progress along the moving heading)
+  double speed_mps = 0.0;           // distance_m / seconds
+  double measured_speed_mps = 0.0;  // the same over the periods after `warmup`
+  double wall_seconds = 0.0;
+};
+
+GaitRunResult run_gait(Plant& plant, const Gait& gait, const GaitRunOptions& options);
+
+}  // namespace vertebra::sim

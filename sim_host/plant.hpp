@@ -1,0 +1,108 @@
+// The robot as a plant for a controller: it owns the ODE world and the robot, takes joint targets, steps the
+// physics for a control period and returns the reward. Controllers (scripted gaits, the learning runner) never
+// touch ODE.
+//
+// Joints are numbered from 0 here (log.csv and CAN node ids count from 1). A snake has N-1 joints (joint i between
+// segments i and i+1, from the head); a multiped has N, joint i being module i's left leg; the right leg follows
+// in counterphase (multiped.hpp). Angle signs: robot_model.hpp.
+//
+// A Plant must not be moved while a step hook (a RunRecorder) is attached to it.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim_host/result.hpp"
+#include "sim_host/robot_config.hpp"
+#include "sim_host/robot_model.hpp"
+#include "sim_host/vec3.hpp"
+
+namespace vertebra::sim {
+
+struct JointAngles {
+  double h = 0.0;  // horizontal-plane angle, rad
+  double v = 0.0;  // vertical-plane angle, rad
+};
+
+struct StepResult {
+  double time = 0.0;        // s, simulated time at the end of the period
+  double period = 0.0;      // s actually simulated (a whole number of physics steps)
+  double reward_mps = 0.0;  // COM displacement over the period projected on the start heading, / period
+  Vec3 com;                 // at the end of the period
+  Vec3 heading;             // unit, horizontal, tail-to-head, at the start of the period
+};
+
+struct BodyInfo {
+  std::string name;
+  double mass = 0.0;  // kg
+};
+
+class Plant {
+ public:
+  // Builds the world and the robot and lets it settle for world.settle_time with every target at 0; time then
+  // starts at 0. The seed fixes ODE's solver ordering; nothing else in the plant is random.
+  static Result<Plant> create(const RobotConfig& config, std::uint64_t seed);
+
+  Plant(Plant&&) noexcept;
+  Plant& operator=(Plant&&) noexcept;
+  ~Plant();
+
+  const RobotConfig& config() const;
+  std::uint64_t seed() const;
+  RobotKind kind() const;
+
+  int joint_count() const;
+  // Measured angles of joint `joint` (the multiped: module `joint`'s left leg).
+  JointAngles angles(int joint) const;
+  JointAngles targets(int joint) const;
+  // Servo position targets, clamped to the joint limits. Out-of-range joint indices are ignored.
+  void set_targets(int joint, double h, double v);
+  // A limp joint's motors are off (zero torque); for a multiped both legs of the module.
+  void set_limp(int joint, bool limp);
+  bool limp(int joint) const;
+
+  // Steps the physics for `control_period` (rounded to whole steps, at least one) and returns the reward.
+  StepResult advance(double control_period);
+  // One config().control.period.
+  StepResult advance();
+
+  double time() const;
+  double step_size() const;
+  Vec3 com() const;
+  // Unit horizontal tail-to-head direction (a multiped's trunk axis).
+  Vec3 heading() const;
+  double body_length() const;
+  double total_mass() const;
+
+  int body_count() const;
+  BodyInfo body(int index) const;
+  Pose body_pose(int index) const;
+  // Every collision/render box, in its body's frame.
+  const std::vector<BoxShape>& shapes() const;
+
+  // Every motorised universal joint (a multiped has two per module): its measured angles in its own convention
+  // and the command it follows.
+  int actuator_count() const;
+  const Actuator& actuator(int index) const;
+  JointAngles actuator_angles(int index) const;
+
+  // Ground contacts in the last physics step.
+  int contact_count() const;
+
+  // Called after every physics step (the recorder's trajectory frames). One hook; an empty function removes it.
+  using StepHook = std::function<void(const Plant&)>;
+  void set_step_hook(StepHook hook);
+
+ private:
+  struct Impl;
+  explicit Plant(std::unique_ptr<Impl> impl);
+  void physics_step();
+
+  std::unique_ptr<Impl> impl_;
+  StepHook hook_;
+};
+
+}  // namespace vertebra::sim

@@ -1,0 +1,143 @@
+#include "sim_host/recorder.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace vertebra::sim {
+
+void append_csv_number(std::string& line, double value) {
+  char text[48];
+  // Negative zero would print as "-0.000000" on one run and "0.000000" on another for the same physics: fold it.
+  std::snprintf(text, sizeof text, "%.6f", value == 0.0 ? 0.0 : value);
+  if (std::strcmp(text, "-0.000000") == 0) std::strcpy(text, "0.000000");
+  line += text;
+}
+
+RunRecorder::RunRecorder(std::string dir, Plant& plant)
+    : dir_(std::move(dir)),
+      plant_(plant),
+      start_time_(plant.time()),
+      start_com_(plant.com()),
+      wall_start_(std::chrono::steady_clock::now()) {}
+
+Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const std::string& out_dir, Plant& plant,
+                                                       RecorderOptions options) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) return Error{out_dir + ": cannot create the output directory: " + ec.message()};
+  std::unique_ptr<RunRecorder> recorder(new RunRecorder(out_dir, plant));
+
+  const std::string log_path = out_dir + "/log.csv";
+  recorder->log_ = std::fopen(log_path.c_str(), "w");
+  if (recorder->log_ == nullptr) return Error{log_path + ": cannot create the file: " + std::strerror(errno)};
+  std::string header = "t,com_x,com_y,com_z,speed_mps";
+  for (int j = 1; j <= plant.joint_count(); ++j) {
+    // Appends one piece at a time: g++ 12 -O3 warns falsely (-Wrestrict) on chained std::string additions.
+    const std::string p = std::to_string(j);
+    for (const char* suffix : {"_h", "_v", "_h_target", "_v_target"}) {
+      header += ",j";
+      header += p;
+      header += suffix;
+    }
+  }
+  header += '\n';
+  if (std::fputs(header.c_str(), recorder->log_) < 0) recorder->log_failed_ = true;
+
+  if (options.trajectory) {
+    auto writer = TrajectoryWriter::create(out_dir + "/trajectory.bin", plant, options.frame_rate);
+    if (!writer) return writer.error();
+    recorder->trajectory_.emplace(std::move(*writer));
+    RunRecorder* self = recorder.get();
+    plant.set_step_hook([self](const Plant& p) { self->trajectory_->on_step(p); });
+  }
+  return recorder;
+}
+
+RunRecorder::~RunRecorder() {
+  if (!finished_) {
+    if (trajectory_) plant_.set_step_hook({});
+    if (log_ != nullptr) std::fclose(log_);
+  }
+}
+
+void RunRecorder::record(const StepResult& period) {
+  distance_ += period.reward_mps * period.period;
+  seconds_ += period.period;
+  if (log_ == nullptr) return;
+  std::string line;
+  line.reserve(64 + 48 * static_cast<std::size_t>(plant_.joint_count()));
+  append_csv_number(line, period.time);
+  for (double v : {period.com.x, period.com.y, period.com.z, period.reward_mps}) {
+    line += ',';
+    append_csv_number(line, v);
+  }
+  for (int j = 0; j < plant_.joint_count(); ++j) {
+    const JointAngles a = plant_.angles(j);
+    const JointAngles t = plant_.targets(j);
+    for (double v : {a.h, a.v, t.h, t.v}) {
+      line += ',';
+      append_csv_number(line, v);
+    }
+  }
+  line += '\n';
+  if (std::fputs(line.c_str(), log_) < 0) log_failed_ = true;
+}
+
+nlohmann::json RunRecorder::summary_now() const {
+  const RobotConfig& c = plant_.config();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  const Vec3 com = plant_.com();
+  const Vec3 d = com - start_com_;
+  const double speed = seconds_ > 0.0 ? distance_ / seconds_ : 0.0;
+  nlohmann::json s = {
+      {"seconds", seconds_},
+      {"distance_m", distance_},
+      {"speed_mps", speed},
+      {"speed_body_lengths_per_s", speed / plant_.body_length()},
+      {"body_length_m", plant_.body_length()},
+      {"seed", plant_.seed()},
+      {"robot", c.name()},
+      {"robot_kind", std::string(to_string(c.kind))},
+      {"modules", c.module_count()},
+      {"joints", plant_.joint_count()},
+      {"friction", std::string(to_string(c.friction.model))},
+      {"physics_step_s", c.world.step},
+      {"solver_iterations", c.world.solver_iterations},
+      {"control_period_s", c.control.period},
+      {"config", c.source},
+      {"start_time_s", start_time_},
+      {"displacement_m", std::sqrt(d.x * d.x + d.y * d.y)},
+      {"final_com", {com.x, com.y, com.z}},
+      {"wall_seconds", wall},
+      {"real_time_factor", wall > 0.0 ? seconds_ / wall : 0.0},
+  };
+  s.update(extra_);
+  return s;
+}
+
+Result<void> RunRecorder::finish() {
+  if (finished_) return {};
+  finished_ = true;
+  if (trajectory_) plant_.set_step_hook({});
+  std::string failures;
+  if (log_ != nullptr && std::fclose(log_) != 0) log_failed_ = true;
+  log_ = nullptr;
+  if (log_failed_) failures += dir_ + "/log.csv: write error\n";
+  if (trajectory_ && !trajectory_->close()) failures += dir_ + "/trajectory.bin: write error\n";
+
+  const std::string summary_path = dir_ + "/summary.json";
+  std::ofstream out(summary_path);
+  out << summary_now().dump(2) << '\n';
+  out.close();
+  if (!out) failures += summary_path + ": write error\n";
+  if (!failures.empty()) {
+    failures.pop_back();
+    return Error{failures};
+  }
+  return {};
+}
+
+}  // namespace vertebra::sim

@@ -1,0 +1,198 @@
+#include "sim_host/robot_config.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim_host/config_error.hpp"
+#include "sim_host/toml_reader.hpp"
+
+namespace vertebra::sim {
+namespace {
+
+constexpr int kMaxModules = 64;
+constexpr double kMaxSize = 10.0;       // m
+constexpr double kMaxMass = 1000.0;     // kg
+constexpr double kMaxJointLimit = 1.4;  // rad: "well inside +/-90 degrees" (80 degrees)
+
+void read_world(TableReader& t, WorldConfig& w) {
+  t.number("gravity", w.gravity, -100.0, 100.0);
+  t.number("step", w.step, 1e-4, 0.02);
+  t.integer("solver_iterations", w.solver_iterations, 1, 1000);
+  t.number("erp", w.erp, 0.0, 1.0);
+  t.number("cfm", w.cfm, 0.0, 1.0);
+  t.number("contact_erp", w.contact_erp, 0.0, 1.0);
+  t.number("contact_cfm", w.contact_cfm, 0.0, 1.0);
+  t.integer("contacts_per_geom", w.contacts_per_geom, 1, 8);
+  t.number("settle_time", w.settle_time, 0.0, 10.0);
+  t.finish();
+}
+
+void read_friction(TableReader& t, FrictionConfig& f) {
+  std::string model(to_string(f.model));
+  if (t.choice("model", model, {"anisotropic", "isotropic"})) {
+    f.model = model == "isotropic" ? FrictionModel::kIsotropic : FrictionModel::kAnisotropic;
+  }
+  t.number("mu_along", f.mu_along, 0.0, 100.0);
+  t.number("mu_across", f.mu_across, 0.0, 100.0);
+  t.number("mu_isotropic", f.mu_isotropic, 0.0, 100.0);
+  t.finish();
+}
+
+void read_robot(TableReader& t, RobotConfig& c, ConfigErrors& errors) {
+  std::string kind(to_string(c.kind));
+  if (!t.has("kind")) {
+    errors.add(t.where("kind"), t.dotted("kind"), "missing (\"snake\" or \"multiped\")");
+  }
+  if (t.choice("kind", kind, {"snake", "multiped"})) {
+    c.kind = kind == "multiped" ? RobotKind::kMultiped : RobotKind::kSnake;
+  }
+  t.number("horizontal_limit", c.limits.horizontal, 0.0, kMaxJointLimit, true);
+  t.number("vertical_limit", c.limits.vertical, 0.0, kMaxJointLimit, true);
+  if (c.kind == RobotKind::kSnake) {
+    SnakeConfig& s = c.snake;
+    t.integer("segments", s.segments, 2, kMaxModules);
+    t.number("segment_length", s.segment_length, 0.0, kMaxSize, true);
+    t.number("segment_width", s.segment_width, 0.0, kMaxSize, true);
+    t.number("segment_height", s.segment_height, 0.0, kMaxSize, true);
+    t.number("segment_mass", s.segment_mass, 0.0, kMaxMass, true);
+    t.number("gap", s.gap, 0.0, kMaxSize);
+  } else {
+    MultipedConfig& m = c.multiped;
+    t.integer("modules", m.modules, 1, kMaxModules);
+    t.number("module_length", m.module_length, 0.0, kMaxSize, true);
+    t.number("module_width", m.module_width, 0.0, kMaxSize, true);
+    t.number("module_height", m.module_height, 0.0, kMaxSize, true);
+    t.number("module_mass", m.module_mass, 0.0, kMaxMass, true);
+    t.number("gap", m.gap, 0.0, kMaxSize);
+    t.number("thigh_length", m.thigh_length, 0.0, kMaxSize, true);
+    t.number("shin_length", m.shin_length, 0.0, kMaxSize, true);
+    t.number("leg_thickness", m.leg_thickness, 0.0, kMaxSize, true);
+    t.number("leg_mass", m.leg_mass, 0.0, kMaxMass, true);
+  }
+  t.finish();
+}
+
+void read_servo(TableReader& t, ServoConfig& s) {
+  t.number("gain", s.gain, 0.0, 1000.0, true);
+  t.number("max_speed", s.max_speed, 0.0, 100.0, true);
+  t.number("max_torque", s.max_torque, 0.0, 1000.0);
+  t.finish();
+}
+
+void read_control(TableReader& t, ControlConfig& c) {
+  t.number("period", c.period, 0.0, 10.0, true);
+  t.finish();
+}
+
+std::string number_text(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+}  // namespace
+
+std::string_view to_string(FrictionModel model) {
+  return model == FrictionModel::kIsotropic ? "isotropic" : "anisotropic";
+}
+
+std::string_view to_string(RobotKind kind) { return kind == RobotKind::kMultiped ? "multiped" : "snake"; }
+
+int RobotConfig::module_count() const { return kind == RobotKind::kSnake ? snake.segments : multiped.modules; }
+
+void RobotConfig::set_module_count(int count) {
+  if (kind == RobotKind::kSnake) {
+    snake.segments = count;
+  } else {
+    multiped.modules = count;
+  }
+}
+
+std::string RobotConfig::name() const { return std::string(to_string(kind)) + std::to_string(module_count()); }
+
+int steps_per_period(const RobotConfig& config) {
+  return static_cast<int>(std::lround(config.control.period / config.world.step));
+}
+
+Result<LoadedConfig> load_robot_config(const std::string& path) {
+  auto parsed = parse_toml_file(path);
+  if (!parsed) return parsed.error();
+  const toml::table& root_table = **parsed;
+
+  LoadedConfig loaded;
+  loaded.path = path;
+  loaded.table = *parsed;
+  loaded.robot.source = path;
+
+  ConfigErrors errors;
+  TableReader root(&root_table, path, "", errors);
+  // [robot] first: its kind decides which keys the table may hold.
+  const toml::table* robot = root.table("robot");
+  if (robot == nullptr && !root.has("robot")) {
+    errors.add({path, 0, 0}, "robot", "missing table (it must give at least kind = \"snake\" or \"multiped\")");
+  }
+  {
+    TableReader t(robot, path, "robot", errors);
+    if (robot != nullptr) read_robot(t, loaded.robot, errors);
+  }
+  {
+    TableReader t(root.table("world"), path, "world", errors);
+    read_world(t, loaded.robot.world);
+  }
+  {
+    TableReader t(root.table("friction"), path, "friction", errors);
+    read_friction(t, loaded.robot.friction);
+  }
+  {
+    TableReader t(root.table("servo"), path, "servo", errors);
+    read_servo(t, loaded.robot.servo);
+  }
+  {
+    TableReader t(root.table("control"), path, "control", errors);
+    read_control(t, loaded.robot.control);
+  }
+  for (std::string_view reserved : kReservedTables) root.reserve(reserved);
+  root.finish();
+
+  if (errors.empty()) {
+    if (auto valid = validate(loaded.robot); !valid) {
+      errors.add(path + ": " + valid.error().message);
+    }
+  }
+  if (!errors.empty()) return Error{errors.joined()};
+  return loaded;
+}
+
+Result<void> validate(const RobotConfig& c) {
+  if (c.kind == RobotKind::kSnake && (c.snake.segments < 2 || c.snake.segments > kMaxModules)) {
+    return Error{"robot.segments = " + std::to_string(c.snake.segments) + " is out of range [2, " +
+                 std::to_string(kMaxModules) + "]"};
+  }
+  if (c.kind == RobotKind::kMultiped && (c.multiped.modules < 1 || c.multiped.modules > kMaxModules)) {
+    return Error{"robot.modules = " + std::to_string(c.multiped.modules) + " is out of range [1, " +
+                 std::to_string(kMaxModules) + "]"};
+  }
+  if (!(c.world.step > 0.0) || !(c.control.period >= c.world.step)) {
+    return Error{"control.period = " + number_text(c.control.period) + " must be at least world.step = " +
+                 number_text(c.world.step)};
+  }
+  const double steps = c.control.period / c.world.step;
+  if (std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+    return Error{"control.period = " + number_text(c.control.period) + " is not a whole number of world.step = " +
+                 number_text(c.world.step)};
+  }
+  if (c.kind == RobotKind::kMultiped) {
+    const MultipedConfig& m = c.multiped;
+    if (!(m.shin_length > m.module_height / 2.0)) {
+      return Error{"robot.shin_length = " + number_text(m.shin_length) +
+                   " must exceed half of robot.module_height, or the body rests on the ground"};
+    }
+    if (!(m.leg_thickness < m.thigh_length) || !(m.leg_thickness < m.shin_length)) {
+      return Error{"robot.leg_thickness = " + number_text(m.leg_thickness) +
+                   " must be smaller than robot.thigh_length and robot.shin_length"};
+    }
+  }
+  return {};
+}
+
+}  // namespace vertebra::sim

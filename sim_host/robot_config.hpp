@@ -1,0 +1,124 @@
+// The robot-and-world description read from a TOML file (configs/snake6.toml, configs/multiped6.toml). Units are
+// SI (m, kg, s, rad, N m). Every key has a default (the values below); a key the parser does not know is an
+// error, except in the tables reserved for other parsers ([learner], [neurons]), which are kept in `table` for
+// them. docs/simulator.md lists every key.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim_host/result.hpp"
+
+namespace toml {
+inline namespace v3 {
+class table;
+}
+}  // namespace toml
+
+namespace vertebra::sim {
+
+enum class FrictionModel { kAnisotropic, kIsotropic };
+enum class RobotKind { kSnake, kMultiped };
+
+std::string_view to_string(FrictionModel model);
+std::string_view to_string(RobotKind kind);
+
+struct WorldConfig {
+  double gravity = -9.81;        // m/s^2 along the world's z axis
+  double step = 0.005;           // s, fixed physics step (docs/simulator.md shows why 5 ms)
+  int solver_iterations = 10;    // dWorldQuickStep iterations
+  double erp = 0.2;              // joint error reduction
+  double cfm = 1e-5;             // joint constraint force mixing
+  double contact_erp = 0.5;      // ground contact softness (dContactSoftERP)
+  double contact_cfm = 1e-4;     // ground contact softness (dContactSoftCFM)
+  int contacts_per_geom = 4;     // at most this many ground contacts per collision box
+  double settle_time = 0.5;      // s simulated before t = 0 with all targets at 0, so runs start at rest
+};
+
+struct FrictionConfig {
+  FrictionModel model = FrictionModel::kAnisotropic;
+  double mu_along = 0.1;     // anisotropic: along a body's long axis (scales / passive wheels slide)
+  double mu_across = 1.0;    // anisotropic: across it
+  double mu_isotropic = 0.5; // isotropic: every direction
+};
+
+struct SnakeConfig {
+  int segments = 6;
+  double segment_length = 0.10;  // m, along the body
+  double segment_width = 0.05;   // m
+  double segment_height = 0.04;  // m
+  double segment_mass = 0.2;     // kg
+  double gap = 0.005;            // m between neighbouring segments (the universal joint sits in the middle)
+};
+
+struct MultipedConfig {
+  int modules = 6;
+  double module_length = 0.10;  // m, along the body
+  double module_width = 0.06;   // m
+  double module_height = 0.04;  // m
+  double module_mass = 0.2;     // kg
+  double gap = 0.005;           // m between neighbouring modules (rigidly joined)
+  double thigh_length = 0.05;   // m, the L's horizontal bar, from the module's side outwards
+  double shin_length = 0.06;    // m, the L's vertical bar, from the thigh down to the foot
+  double leg_thickness = 0.015; // m, square cross-section of both bars
+  double leg_mass = 0.05;       // kg per leg
+};
+
+struct JointLimitsConfig {
+  double horizontal = 1.2;  // rad, stop at +/- this (well inside 90 degrees); targets are clamped to it
+  double vertical = 1.2;    // rad
+};
+
+// A hobby-servo-like position servo: velocity = gain * (target - angle), capped at max_speed, applied with at most
+// max_torque (ODE's dParamFMax), recomputed every physics step.
+struct ServoConfig {
+  double gain = 10.0;      // 1/s
+  double max_speed = 6.0;  // rad/s
+  double max_torque = 1.0; // N m
+};
+
+struct ControlConfig {
+  double period = 0.1;  // s between controller decisions (a whole number of physics steps)
+};
+
+struct RobotConfig {
+  std::string source;  // the file it came from ("" when built in code)
+  WorldConfig world;
+  FrictionConfig friction;
+  RobotKind kind = RobotKind::kSnake;
+  SnakeConfig snake;
+  MultipedConfig multiped;
+  JointLimitsConfig limits;
+  ServoConfig servo;
+  ControlConfig control;
+
+  // Segments of a snake, modules of a multiped.
+  int module_count() const;
+  void set_module_count(int count);
+  // "snake6", "multiped6": the key of configs/reference_speeds.toml.
+  std::string name() const;
+};
+
+// The whole file: the robot, plus the parsed TOML document so the learning code can read its own tables with
+// the same TableReader and error style.
+struct LoadedConfig {
+  RobotConfig robot;
+  std::shared_ptr<const toml::table> table;
+  std::string path;
+};
+
+// Top-level tables the robot parser accepts without reading them.
+inline constexpr std::string_view kReservedTables[] = {"learner", "neurons"};
+
+Result<LoadedConfig> load_robot_config(const std::string& path);
+
+// Checks the relations between keys, after command-line overrides (counts in range, the control period a whole
+// number of steps). Messages name the key.
+Result<void> validate(const RobotConfig& config);
+
+// Physics steps per control period (period / step, rounded).
+int steps_per_period(const RobotConfig& config);
+
+}  // namespace vertebra::sim

@@ -1,0 +1,17 @@
+# Simulator tests: config parsing and errors, model construction, servo, gaits, recorder, sweep, CLI.
+add_executable(sim_tests
+  test_config.cpp
+  test_model.cpp
+  test_servo.cpp
+  test_gaits.cpp
+  test_recorder.cpp
+  test_sweep.cpp
+  test_cli.cpp
+)
+target_link_libraries(sim_tests PRIVATE vertebra_cli GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE
+  VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VERTEBRA_CLI="$<TARGET_FILE:vertebra>")
+add_dependencies(sim_tests vertebra)
+vertebra_strict(sim_tests)
+gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim)

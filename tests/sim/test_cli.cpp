@@ -1,0 +1,127 @@
+// The `vertebra` executable: --help everywhere, flag and file errors exit with status 2 and name the flag or
+// file, flags override the TOML file, a sweep writes its files.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support.hpp"
+
+namespace vertebra::sim {
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome vertebra(const std::string& args) {
+  const std::string command = std::string("cd ") + VERTEBRA_SOURCE_DIR + " && " + VERTEBRA_CLI + " " + args + " 2>&1";
+  Outcome outcome;
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) outcome.output.append(buffer, n);
+  const int status = pclose(pipe);
+  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
+bool mentions(const Outcome& outcome, const std::string& text) { return outcome.output.find(text) != std::string::npos; }
+
+TEST(Cli, HelpOnEverySubcommand) {
+  const Outcome top = vertebra("--help");
+  EXPECT_EQ(top.status, 0);
+  EXPECT_TRUE(mentions(top, "gait"));
+  EXPECT_TRUE(mentions(top, "sweep"));
+  for (const char* sub : {"gait", "sweep"}) {
+    const Outcome help = vertebra(std::string(sub) + " --help");
+    EXPECT_EQ(help.status, 0) << sub;
+    for (const char* flag : {"--robot", "--segments", "--friction", "--seconds", "--seed", "--out", "--amplitude",
+                             "--phase-lag", "--swing-amplitude"}) {
+      EXPECT_TRUE(mentions(help, flag)) << sub << " --help lacks " << flag;
+    }
+  }
+}
+
+TEST(Cli, NoSubcommandIsAUsageError) { EXPECT_EQ(vertebra("").status, 2); }
+
+TEST(Cli, FlagErrorsNameTheFlagAndExitWithTwo) {
+  const std::string dir = test::scratch_dir();
+  const std::string base = "gait --robot configs/snake6.toml --out " + dir + " ";
+  const struct {
+    std::string args;
+    std::string mention;
+  } cases[] = {
+      {"gait --out " + dir, "--robot"},
+      {"gait --robot configs/snake6.toml", "--out"},
+      {base + "--seconds -1", "--seconds"},
+      {base + "--seconds soon", "--seconds"},
+      {base + "--friction sticky", "--friction"},
+      {base + "--segments 0", "--segments"},
+      {base + "--segments 1", "--segments 1: a snake needs at least 2 segments"},
+      {base + "--gait metachronal", "--gait metachronal does not drive a snake"},
+      {base + "--gait crawl", "--gait"},
+      {base + "--swing-amplitude 0.3", "--swing-amplitude is not a parameter of the serpenoid gait"},
+      {base + "--amplitude 3", "--amplitude: 3 is out of range"},
+      {base + "--step 0.003", "control.period"},
+      {base + "--bogus", "--bogus"},
+      {base + "--warmup 30", "--warmup"},
+  };
+  for (const auto& c : cases) {
+    const Outcome outcome = vertebra(c.args);
+    EXPECT_EQ(outcome.status, 2) << c.args << "\n" << outcome.output;
+    EXPECT_TRUE(mentions(outcome, c.mention)) << c.args << "\n" << outcome.output;
+  }
+}
+
+TEST(Cli, FileErrorsNameTheFile) {
+  const std::string dir = test::scratch_dir();
+  const Outcome missing = vertebra("gait --robot " + dir + "/nope.toml --out " + dir);
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_TRUE(mentions(missing, dir + "/nope.toml: cannot open")) << missing.output;
+
+  const std::string bad = test::write_file(dir, "bad.toml", "[robot]\nkind = \"snake\"\n[servo]\ngian = 3\n");
+  const Outcome invalid = vertebra("sweep --robot " + bad + " --out " + dir);
+  EXPECT_EQ(invalid.status, 2);
+  EXPECT_TRUE(mentions(invalid, bad + ":4:1: key 'servo.gian': unknown key")) << invalid.output;
+}
+
+TEST(Cli, FlagsOverrideTheFile) {
+  const std::string dir = test::scratch_dir();
+  const Outcome run = vertebra("gait --robot configs/snake6.toml --segments 4 --friction isotropic --seconds 1 "
+                               "--seed 5 --amplitude 0.5 --out " + dir);
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/summary.json"));
+  EXPECT_EQ(summary["modules"], 4);
+  EXPECT_EQ(summary["joints"], 3);
+  EXPECT_EQ(summary["friction"], "isotropic");
+  EXPECT_EQ(summary["seed"], 5);
+  EXPECT_DOUBLE_EQ(summary["gait_parameters"]["amplitude"].get<double>(), 0.5);
+  const std::string log = test::read_file(dir + "/log.csv");
+  EXPECT_NE(log.find("j3_v_target\n"), std::string::npos);
+  EXPECT_EQ(log.find("j4_h"), std::string::npos);
+}
+
+TEST(Cli, SweepWritesItsFiles) {
+  const std::string dir = test::scratch_dir();
+  const Outcome run = vertebra("sweep --robot configs/multiped6.toml --swing-amplitude 0,0.5 --lift-amplitude 0.3 "
+                               "--frequency 1 --phase-lag 1 --lift-phase 1.5708 --seconds 3 --warmup 1 --quiet --out " +
+                               dir);
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_TRUE(mentions(run, "best:")) << run.output;
+  const auto best = nlohmann::json::parse(test::read_file(dir + "/best.json"));
+  EXPECT_EQ(best["gait"], "metachronal");
+  EXPECT_EQ(best["points"], 2);
+  EXPECT_DOUBLE_EQ(best["parameters"]["swing_amplitude"].get<double>(), 0.5);
+  for (const char* file : {"sweep.csv", "log.csv", "summary.json", "trajectory.bin"}) {
+    EXPECT_FALSE(test::read_file(dir + "/" + file).empty()) << file;
+  }
+}
+
+}  // namespace
+}  // namespace vertebra::sim

@@ -1,0 +1,113 @@
+// Scripted gaits: the formulas, and the stated distances: serpenoid snake6 >= 5 m in 20 s on anisotropic
+// friction and less than a quarter of that on isotropic friction; metachronal multiped6 >= 1 m in 20 s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim_host/gait_runner.hpp"
+#include "support.hpp"
+
+namespace vertebra::sim {
+namespace {
+
+GaitRunResult run(const RobotConfig& config, const Gait& gait, double seconds, std::uint64_t seed = 1) {
+  auto plant = Plant::create(config, seed);
+  EXPECT_TRUE(plant.ok());
+  GaitRunOptions options;
+  options.seconds = seconds;
+  return run_gait(*plant, gait, options);
+}
+
+TEST(GaitFormula, SerpenoidWaveRunsHeadToTail) {
+  Gait gait = Gait::defaults(GaitKind::kSerpenoid);
+  gait.values = {0.8, 1.0, 0.8, 0.2, std::numbers::pi / 2.0};
+  const double t = 0.3;
+  const double phase = 2.0 * std::numbers::pi * t - 2 * 0.8;
+  EXPECT_NEAR(gait.target(2, t).h, 0.8 * std::sin(phase), 1e-12);
+  EXPECT_NEAR(gait.target(2, t).v, 0.2 * std::cos(phase), 1e-12);
+  // Joint 1 repeats joint 0 beta / (2 pi f) later.
+  const double delay = 0.8 / (2.0 * std::numbers::pi);
+  EXPECT_NEAR(gait.target(1, t + delay).h, gait.target(0, t).h, 1e-12);
+  EXPECT_DOUBLE_EQ(gait.value("phase_lag"), 0.8);
+}
+
+TEST(GaitFormula, MetachronalLiftLeadsSwing) {
+  Gait gait = Gait::defaults(GaitKind::kMetachronal);
+  EXPECT_EQ(gait_parameters(GaitKind::kMetachronal)[0].name, "swing_amplitude");
+  // At the cycle's start the foot is mid-swing moving forwards and fully lifted.
+  EXPECT_NEAR(gait.target(0, 0.0).h, 0.0, 1e-12);
+  EXPECT_NEAR(gait.target(0, 0.0).v, gait.value("lift_amplitude"), 1e-12);
+}
+
+TEST(SerpenoidGait, MovesSnake6ForwardOnAnisotropicFriction) {
+  const GaitRunResult r = run(test::shipped("snake6"), Gait::defaults(GaitKind::kSerpenoid), 20.0);
+  EXPECT_GE(r.distance_m, 5.0);
+  EXPECT_NEAR(r.seconds, 20.0, 1e-6);
+}
+
+TEST(SerpenoidGait, IsotropicFrictionGivesClearlyLess) {
+  RobotConfig config = test::shipped("snake6");
+  const double anisotropic = run(config, Gait::defaults(GaitKind::kSerpenoid), 20.0).distance_m;
+  config.friction.model = FrictionModel::kIsotropic;
+  const double isotropic = run(config, Gait::defaults(GaitKind::kSerpenoid), 20.0).distance_m;
+  EXPECT_LT(std::abs(isotropic), 0.25 * anisotropic);
+}
+
+TEST(SerpenoidGait, ReversedWaveMovesBackwards) {
+  Gait gait = Gait::defaults(GaitKind::kSerpenoid);
+  gait.values[2] = -0.8;
+  EXPECT_LT(run(test::shipped("snake6"), gait, 10.0).distance_m, -1.0);
+}
+
+TEST(SerpenoidGait, NoWaveNoMotion) {
+  Gait gait = Gait::defaults(GaitKind::kSerpenoid);
+  gait.values[0] = 0.0;
+  EXPECT_LT(std::abs(run(test::shipped("snake6"), gait, 5.0).distance_m), 0.01);
+}
+
+TEST(MetachronalGait, MovesMultiped6Forward) {
+  auto plant = Plant::create(test::shipped("multiped6"), 1);
+  ASSERT_TRUE(plant.ok());
+  const double x0 = plant->com().x;
+  GaitRunOptions options;
+  options.seconds = 20.0;
+  const GaitRunResult r = run_gait(*plant, Gait::defaults(GaitKind::kMetachronal), options);
+  EXPECT_GE(r.distance_m, 1.0);
+  EXPECT_GE(plant->com().x - x0, 1.0);  // forwards is +x, where the head pointed
+}
+
+TEST(Reward, IsTheComSpeedAlongTheStartHeading) {
+  auto plant = Plant::create(test::shipped("snake6"), 1);
+  ASSERT_TRUE(plant.ok());
+  const Gait gait = Gait::defaults(GaitKind::kSerpenoid);
+  for (int k = 0; k < 30; ++k) {
+    for (int j = 0; j < plant->joint_count(); ++j) {
+      const JointAngles t = gait.target(j, plant->time());
+      plant->set_targets(j, t.h, t.v);
+    }
+    const Vec3 heading = plant->heading();
+    const Vec3 start = plant->com();
+    const StepResult step = plant->advance();
+    EXPECT_NEAR(step.period, 0.1, 1e-12);
+    EXPECT_NEAR(step.time, 0.1 * (k + 1), 1e-9);
+    EXPECT_NEAR(step.reward_mps, dot(step.com - start, heading) / 0.1, 1e-12);
+    EXPECT_NEAR(norm(step.heading), 1.0, 1e-9);
+    EXPECT_DOUBLE_EQ(step.heading.z, 0.0);
+  }
+}
+
+TEST(GaitRunner, ContinuousTargetsAlsoMoveTheSnake) {
+  auto plant = Plant::create(test::shipped("snake6"), 1);
+  ASSERT_TRUE(plant.ok());
+  GaitRunOptions options;
+  options.seconds = 10.0;
+  options.warmup = 2.0;
+  options.continuous = true;
+  const GaitRunResult r = run_gait(*plant, Gait::defaults(GaitKind::kSerpenoid), options);
+  EXPECT_GE(r.measured_speed_mps, 0.25);
+  EXPECT_NEAR(r.seconds, 10.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace vertebra::sim
