@@ -22,6 +22,7 @@
 #include <array>
 #include <cstdint>
 
+#include "protocol/can_frame.hpp"
 #include "protocol/ids.hpp"
 #include "protocol/result.hpp"
 
@@ -181,8 +182,10 @@ inline constexpr std::uint8_t kRequestValueOffset = 2;
 inline constexpr std::uint8_t kRequestRuleOffset = 1;
 inline constexpr std::uint8_t kRequestSegmentOffset = 3;
 
-// The error a node answers with when decode(frame, ServiceRequest&) failed with `result`.
-constexpr ServiceError request_error(const CodecResult& result, std::uint8_t op_byte) {
+// The error a node answers with when decode(frame, ServiceRequest&) returned `result` for `frame` (the op
+// byte decides between "unknown op" and "malformed": a request without any byte counts as an unknown op 0).
+constexpr ServiceError request_error(const CanFrame& frame, const CodecResult& result) {
+  const std::uint8_t op_byte = frame.length > 0 ? frame.data[kRequestOpOffset] : 0;
   switch (result.status) {
     case CodecStatus::kOk: return ServiceError::kOk;
     case CodecStatus::kWrongLength:
@@ -200,6 +203,30 @@ constexpr ServiceError request_error(const CodecResult& result, std::uint8_t op_
     case CodecStatus::kWrongType: break;
   }
   return ServiceError::kMalformedRequest;
+}
+
+// The response a node sends for a request it refuses with `error`: the op echoed as received (so an unknown
+// op gives the 2-byte form), the request's parameter, rule and segment echoed when the op has them.
+constexpr ServiceResponse error_response(std::uint8_t node, const CanFrame& request, ServiceError error) {
+  ServiceResponse response;
+  response.node = node;
+  response.status = error;
+  const std::uint8_t op_byte = request.length > 0 ? request.data[kRequestOpOffset] : 0;
+  response.op = static_cast<ServiceOp>(op_byte);
+  if (!is_known_op(op_byte)) {
+    response.status = ServiceError::kUnknownOp;
+    return response;
+  }
+  const auto op = static_cast<ServiceOp>(op_byte);
+  if ((op == ServiceOp::kReadParam || op == ServiceOp::kWriteParam) && request.length > kRequestParamOffset) {
+    response.param = request.data[kRequestParamOffset];
+  }
+  if (op == ServiceOp::kReadRuleSegment && request.length > kRequestSegmentOffset) {
+    response.rule = static_cast<std::uint16_t>(request.data[kRequestRuleOffset] |
+                                               (request.data[kRequestRuleOffset + 1] << 8));
+    response.segment = static_cast<std::uint8_t>(request.data[kRequestSegmentOffset] & 0x7Fu);
+  }
+  return response;
 }
 
 constexpr const char* to_string(ServiceError error) {

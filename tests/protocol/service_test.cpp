@@ -126,13 +126,49 @@ TEST(ServiceRequest, DecodeErrorsAndTheNodesAnswer) {
     ServiceRequest out = ServiceRequest::save_rules(9);
     const CodecResult result = decode(c.frame, out);
     EXPECT_EQ(result, c.expected) << "length " << int{c.frame.length} << " op " << int{c.frame.data[0]};
-    EXPECT_EQ(request_error(result, c.frame.data[0]), c.answer);
+    EXPECT_EQ(request_error(c.frame, result), c.answer);
     EXPECT_EQ(out, ServiceRequest::save_rules(9));  // untouched
   }
   ServiceRequest out;
   EXPECT_EQ(decode(make_frame(kResponseFrom2, {4}), out).status, CodecStatus::kWrongType);
   EXPECT_EQ(decode(make_frame(0x300, {4}), out).status, CodecStatus::kUnknownId);
-  EXPECT_EQ(request_error(CodecResult{}, 1), ServiceError::kOk);
+  EXPECT_EQ(request_error(make_frame(kRequestTo2, {4}), CodecResult{}), ServiceError::kOk);
+  CanFrame empty_with_stale_byte = make_frame(kRequestTo2, {});
+  empty_with_stale_byte.data[0] = 1;  // not part of the frame
+  EXPECT_EQ(request_error(empty_with_stale_byte, CodecResult::failure(CodecStatus::kWrongLength)),
+            ServiceError::kUnknownOp);
+}
+
+TEST(ServiceRequest, ErrorResponsesEchoWhatTheRequestHad) {
+  CanFrame response_frame;
+  const CanFrame unknown_param = make_frame(kRequestTo2, {2, 99, 1, 0, 0, 0});
+  ServiceResponse r = error_response(2, unknown_param, ServiceError::kUnknownParam);
+  EXPECT_EQ(r.op, ServiceOp::kWriteParam);
+  EXPECT_EQ(r.status, ServiceError::kUnknownParam);
+  EXPECT_EQ(r.param, 99);
+  ASSERT_TRUE(encode(r, response_frame).ok());
+  EXPECT_EQ(response_frame.length, 7);
+
+  r = error_response(2, make_frame(kRequestTo2, {3, 0x34, 0x12, 9}), ServiceError::kNoSuchSegment);
+  EXPECT_EQ(r.rule, 0x1234);
+  EXPECT_EQ(r.segment, 9);
+  ASSERT_TRUE(encode(r, response_frame).ok());
+  EXPECT_EQ(response_frame.length, 8);
+
+  r = error_response(2, make_frame(kRequestTo2, {0x42, 1, 2}), ServiceError::kMalformedRequest);
+  EXPECT_EQ(r.status, ServiceError::kUnknownOp);  // an unknown op can only be answered as such
+  ASSERT_TRUE(encode(r, response_frame).ok());
+  EXPECT_EQ(response_frame.length, kUnknownOpResponseLength);
+  EXPECT_EQ(response_frame.data[0], 0x42);
+
+  r = error_response(2, make_frame(kRequestTo2, {}), ServiceError::kUnknownOp);
+  ASSERT_TRUE(encode(r, response_frame).ok());
+  EXPECT_EQ(response_frame.length, kUnknownOpResponseLength);
+
+  r = error_response(2, make_frame(kRequestTo2, {1}), ServiceError::kMalformedRequest);  // too short for a param
+  EXPECT_EQ(r.param, 0);
+  ASSERT_TRUE(encode(r, response_frame).ok());
+  EXPECT_EQ(response_frame.data[1], static_cast<std::uint8_t>(ServiceError::kMalformedRequest));
 }
 
 TEST(ServiceRequest, WritesToReadOnlyParametersAreTheNodesCall) {
