@@ -1,0 +1,157 @@
+// The decision procedure: the applicable law with the highest estimate; a uniform random output when no law
+// applies; the exploration rate.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <memory>
+
+#include "firmware/core/learner.hpp"
+#include "helpers.hpp"
+
+namespace vertebra::core {
+namespace {
+
+using Cap = test::TestCap;
+
+// One neuron, x1 in {0, 1}, three outputs. With x1 = 0: y=0 pays 300, y=1 pays 200, y=2 pays 0; with x1 = 1
+// every output pays 0 except y=2, which pays 400.
+std::unique_ptr<Learner<Cap>> trained(float exploration) {
+  auto learner = std::make_unique<Learner<Cap>>();
+  LearnerParams p;
+  p.exploration = exploration;
+  EXPECT_TRUE(learner->configure(test::uniform_network<Cap>(1, 3, {2}), p, 0).ok());
+  Rng noise(4);
+  for (int round = 0; round < 60; ++round) {
+    for (std::uint8_t x1 = 0; x1 < 2; ++x1) {
+      for (std::uint8_t y = 0; y < 3; ++y) {
+        Sample<Cap> s;
+        s.levels[0] = x1;
+        s.output = y;
+        const int pay = x1 == 0 ? (y == 0 ? 300 : (y == 1 ? 200 : 0)) : (y == 2 ? 400 : 0);
+        s.reward = static_cast<std::int16_t>(pay + static_cast<int>(noise.below(21)) - 10);
+        learner->add_sample(s);
+      }
+    }
+  }
+  for (int i = 0; i < 5000 && !learner->converged(); ++i) learner->learn_slice();
+  EXPECT_TRUE(learner->converged());
+  return learner;
+}
+
+Levels<Cap> with_x1(std::uint8_t x1) {
+  Levels<Cap> levels = absent_levels<Cap>();
+  levels[0] = x1;
+  return levels;
+}
+
+TEST(Decision, TakesTheApplicableLawWithTheHighestEstimate) {
+  auto learner = trained(0.0f);
+  Rng rng(1);
+  const Decision<Cap> d0 = learner->decide(0, with_x1(0), rng);
+  ASSERT_TRUE(d0.valid);
+  EXPECT_FALSE(d0.random);
+  EXPECT_EQ(d0.output, 0);
+  ASSERT_NE(d0.rule, kNoRule);
+  EXPECT_EQ(d0.premise.levels[0], 0);  // (x1=0)&(y=0), estimate ~300
+  EXPECT_NEAR(static_cast<double>(d0.stats.sum) / d0.stats.n, 300.0, 5.0);
+  const Decision<Cap> d1 = learner->decide(0, with_x1(1), rng);
+  EXPECT_FALSE(d1.random);
+  EXPECT_EQ(d1.output, 2);  // (x1=1)&(y=2), ~400, beats the roots (y=0) ~150 and (y=2) ~200
+  EXPECT_EQ(d1.premise.levels[0], 1);
+  // The choice is the maximum over the applicable laws, recomputed here from the table.
+  for (std::uint8_t x1 = 0; x1 < 2; ++x1) {
+    double best = -1e9;
+    std::uint8_t best_output = 0xFF;
+    for (std::size_t i = 0; i < learner->rule_count(); ++i) {
+      const RuleInfo<Cap> r = learner->rule(i);
+      if (!r.law) continue;
+      if (r.premise.levels[0] != kNone && r.premise.levels[0] != x1) continue;
+      const double estimate = static_cast<double>(r.stats.sum) / r.stats.n;
+      if (estimate > best) {
+        best = estimate;
+        best_output = r.premise.output;
+      }
+    }
+    EXPECT_EQ(learner->decide(0, with_x1(x1), rng).output, best_output);
+  }
+  EXPECT_EQ(learner->counters().decisions_common, learner->counters().decisions);
+}
+
+TEST(Decision, RandomAndUniformWhenNoLawApplies) {
+  auto learner = std::make_unique<Learner<Cap>>();
+  LearnerParams p;
+  p.exploration = 0.0f;
+  ASSERT_TRUE(learner->configure(test::uniform_network<Cap>(1, 4, {2}), p, 0).ok());
+  Rng rng(2);
+  std::array<int, 4> counts{};
+  constexpr int kDraws = 40000;
+  for (int i = 0; i < kDraws; ++i) {
+    const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+    ASSERT_TRUE(d.random);
+    ASSERT_FALSE(d.explored);
+    ASSERT_EQ(d.rule, kNoRule);
+    ++counts[d.output];
+  }
+  for (int c : counts) EXPECT_NEAR(c, kDraws / 4, 400);  // sd ~87
+  EXPECT_EQ(learner->counters().decisions_no_rule, static_cast<std::uint32_t>(kDraws));
+}
+
+TEST(Decision, ExplorationRate) {
+  auto learner = trained(0.2f);
+  Rng rng(3);
+  int explored = 0;
+  std::array<int, 3> explored_outputs{};
+  constexpr int kDraws = 20000;
+  for (int i = 0; i < kDraws; ++i) {
+    const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+    if (d.explored) {
+      ASSERT_TRUE(d.random);
+      ++explored;
+      ++explored_outputs[d.output];
+    } else {
+      ASSERT_EQ(d.output, 0);
+    }
+  }
+  EXPECT_NEAR(explored, kDraws / 5, 250);  // sd ~57
+  for (int c : explored_outputs) EXPECT_NEAR(c, explored / 3, 150);
+  EXPECT_EQ(learner->counters().decisions_explored, static_cast<std::uint32_t>(explored));
+}
+
+TEST(Decision, SpecificRulesAreReportedAsSuch) {
+  // Two neurons; neuron 1 (0-based 0) alone is paid for y=1.
+  auto learner = std::make_unique<Learner<Cap>>();
+  LearnerParams p;
+  p.exploration = 0.0f;
+  ASSERT_TRUE(learner->configure(test::uniform_network<Cap>(2, 2, {2}), p, 0).ok());
+  Rng noise(5);
+  for (int round = 0; round < 100; ++round) {
+    for (std::uint8_t j = 0; j < 2; ++j) {
+      for (std::uint8_t y = 0; y < 2; ++y) {
+        Sample<Cap> s;
+        s.neuron = j;
+        s.levels[0] = static_cast<std::uint8_t>(round % 2);
+        s.output = y;
+        s.reward = static_cast<std::int16_t>((j == 0 && y == 1 ? 500 : 0) + static_cast<int>(noise.below(11)));
+        learner->add_sample(s);
+      }
+    }
+  }
+  for (int i = 0; i < 5000 && !learner->converged(); ++i) learner->learn_slice();
+  Rng rng(6);
+  const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+  EXPECT_EQ(d.output, 1);
+  EXPECT_TRUE(d.specific);
+  EXPECT_EQ(d.premise.neuron, 0);
+  EXPECT_EQ(learner->counters().decisions_specific, 1u);
+}
+
+TEST(Decision, InvalidRequests) {
+  Learner<Cap> unconfigured;
+  Rng rng(7);
+  EXPECT_FALSE(unconfigured.decide(0, with_x1(0), rng).valid);
+  auto learner = trained(0.0f);
+  EXPECT_FALSE(learner->decide(1, with_x1(0), rng).valid);  // only one neuron
+}
+
+}  // namespace
+}  // namespace vertebra::core
