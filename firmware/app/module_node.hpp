@@ -1,0 +1,558 @@
+// The module node: the firmware of one module of the robot. It runs the module's logical neuron and its rule
+// learner, and talks to the rest of the robot only through CAN frames and its joint.
+//
+// One control cycle k, as the node sees it (docs/protocol.md has the plant's side):
+//   SYNC(k)          opens cycle k. Cycle k-1 stays open for its REWARD; an earlier cycle still open is
+//                    closed without reward (counted as a missing reward).
+//   SAMPLE(k'), from every module (this one included, kept locally): staged per cycle; they are the pooled
+//                    experience of cycle k' and, for the feeder, the delayed input x1.
+//   SENSOR(k)        this module's angles arrive through the JointIo; the feeder's, when the wiring needs them,
+//                    as the feeder's SENSOR frame.
+//   REWARD(k-1)      closes cycle k-1: its staged samples enter the window, each with this reward, in neuron
+//                    order (so every module's window is the same).
+//   act              once REWARD(k-1) (or an episode start) and the SENSOR frames are in, or `cycle_timeout_us`
+//                    after SYNC(k): one learning slice, read the inputs, decide, send MOTOR(k) (through the
+//                    JointIo) and SAMPLE(k), and a STATUS page.
+// Frames that are not for the node are ignored; frames with an unknown identifier, and known frames that do not
+// decode, are counted and ignored. Nothing here blocks: poll() drains the port and acts when it can.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "firmware/app/node_counters.hpp"
+#include "firmware/app/robot_profile.hpp"
+#include "firmware/core/learner.hpp"
+#include "firmware/core/rng.hpp"
+#include "hal/can_port.hpp"
+#include "hal/cycle_clock.hpp"
+#include "hal/joint_io.hpp"
+#include "protocol/codec.hpp"
+#include "protocol/ids.hpp"
+#include "protocol/messages.hpp"
+#include "protocol/rule_record.hpp"
+#include "protocol/service.hpp"
+#include "protocol/units.hpp"
+
+namespace vertebra::app {
+
+enum class NodeInitError : std::uint8_t { kOk = 0, kBadModuleId, kBadProfile, kBadLearner, kFilters };
+
+template <hal::CanPort Port, hal::JointIo Joint, hal::CycleClock Clock>
+class ModuleNode {
+ public:
+  using Learner = core::Learner<Cap>;
+
+  ModuleNode(Port& port, Joint& joint, const Clock& clock) : port_(port), joint_(joint), clock_(clock) {}
+  ModuleNode(const ModuleNode&) = delete;
+  ModuleNode& operator=(const ModuleNode&) = delete;
+
+  // Configures the node as module `module_id` (1..profile.modules) of the robot the profile describes.
+  NodeInitError init(const RobotProfile& profile, std::uint8_t module_id, std::uint64_t seed) {
+    state_ = protocol::NodeState::kError;
+    if (profile.validate() != ProfileError::kOk) return NodeInitError::kBadProfile;
+    if (module_id < protocol::kFirstModuleId || module_id > profile.modules) return NodeInitError::kBadModuleId;
+    profile_ = profile;
+    id_ = module_id;
+    neuron_ = static_cast<std::uint8_t>(module_id - 1);
+    feeder_ = RobotProfile::feeder(neuron_);
+    if (!learner_.configure(profile.network(), profile.learner, neuron_).ok()) return NodeInitError::kBadLearner;
+    // Every frame is let through: the node classifies in software so that unknown and malformed frames can be
+    // counted (an MCU with few hardware filters would do the same).
+    const hal::CanFilter all{0, 0};
+    if (!port_.set_filters(&all, 1)) return NodeInitError::kFilters;
+    rng_.reseed(seed);
+    exploration_ = profile.learner.exploration;
+    reset_cycles();
+    learning_ = true;
+    state_ = protocol::NodeState::kRunning;
+    return NodeInitError::kOk;
+  }
+
+  // Drains the port, then acts if cycle k is ready (or timed out). Call often: every frame, or every tick.
+  void poll() {
+    protocol::CanFrame frame;
+    while (port_.receive(frame)) handle(frame);
+    const hal::JointReading r = joint_.read();
+    if (r.valid) own_reading_ = r;
+    if (state_ != protocol::NodeState::kError) try_act();
+  }
+
+  std::uint8_t module_id() const { return id_; }
+  std::uint8_t neuron() const { return neuron_; }
+  protocol::NodeState state() const { return state_; }
+  const NodeCounters& counters() const { return counters_; }
+  const Learner& learner() const { return learner_; }
+  const RobotProfile& profile() const { return profile_; }
+  bool has_cycle() const { return current_.open; }
+  std::uint32_t cycle() const { return current_.cycle; }
+  bool decided() const { return decided_; }
+  std::uint8_t last_output() const { return last_output_; }
+  bool learning() const { return learning_ && sync_learning_; }
+
+  std::uint16_t common_rules() const { return count_rules(false); }
+  std::uint16_t specific_rules() const { return count_rules(true); }
+
+ private:
+  struct Staged {
+    bool open = false;
+    std::uint32_t cycle = 0;
+    std::array<bool, Cap::kNeurons> present{};
+    std::array<core::Sample<Cap>, Cap::kNeurons> samples{};
+  };
+
+  void reset_cycles() {
+    current_ = Staged{};
+    previous_ = Staged{};
+    decided_ = false;
+    reward_in_ = false;
+    feeder_reading_valid_ = false;
+  }
+
+  // --- Frames -------------------------------------------------------------------------------------------------
+  void handle(const protocol::CanFrame& frame) {
+    const protocol::Classified c = protocol::classify(frame.id);
+    if (!protocol::is_well_formed(frame) || !c.known()) {
+      ++counters_.unknown_frames;
+      return;
+    }
+    switch (c.type) {
+      case protocol::MessageType::kSync: on_sync(frame); break;
+      case protocol::MessageType::kReward: on_reward(frame); break;
+      case protocol::MessageType::kSample: on_sample(frame); break;
+      case protocol::MessageType::kSensor: on_sensor(frame, c.node); break;
+      case protocol::MessageType::kServiceRequest:
+        if (c.node == id_) on_service(frame);
+        break;
+      case protocol::MessageType::kMotor:
+      case protocol::MessageType::kServiceResponse:
+      case protocol::MessageType::kStatus:
+      case protocol::MessageType::kUnknown: break;  // other nodes' traffic
+    }
+  }
+
+  bool decoded(protocol::CodecResult r) {
+    if (r.ok()) return true;
+    ++counters_.malformed_frames;
+    return false;
+  }
+
+  void on_sync(const protocol::CanFrame& frame) {
+    protocol::Sync sync;
+    if (!decoded(protocol::decode(frame, sync))) return;
+    if (current_.open && sync.cycle == current_.cycle) return;  // a repeated SYNC: nothing new
+    if (!current_.open || sync.episode_start || sync.cycle != current_.cycle + 1) {
+      // A new episode, the first SYNC heard, or a jump in the cycle count (the plant restarted, or cycles were
+      // lost): nothing staged can be paired with a reward any more.
+      if (previous_.open) ++counters_.missing_rewards;
+      if (current_.open && !sync.episode_start) ++counters_.missing_rewards;
+      reset_cycles();
+      if (!sync.episode_start) ++counters_.cycle_jumps;
+    } else {
+      if (!decided_) ++counters_.missed_decisions;
+      if (previous_.open) {
+        ++counters_.missing_rewards;  // REWARD(k-2) never came
+      }
+      previous_ = current_;
+      decided_ = false;
+      reward_in_ = false;
+    }
+    current_ = Staged{};
+    current_.open = true;
+    current_.cycle = sync.cycle;
+    episode_start_ = sync.episode_start;
+    sync_learning_ = sync.learning_enabled;
+    sync_time_us_ = clock_.now_us();
+    feeder_reading_valid_ = false;
+    ++counters_.cycles;
+  }
+
+  void on_reward(const protocol::CanFrame& frame) {
+    protocol::Reward reward;
+    if (!decoded(protocol::decode(frame, reward))) return;
+    if (!previous_.open || reward.cycle != previous_.cycle) {
+      ++counters_.late_frames;
+      return;
+    }
+    close_previous(reward.reward);
+    reward_in_ = true;
+  }
+
+  void on_sample(const protocol::CanFrame& frame) {
+    protocol::Sample s;
+    if (!decoded(protocol::decode(frame, s))) return;
+    if (s.node == id_ || s.node > profile_.modules) {
+      if (s.node != id_) ++counters_.foreign_samples;  // a module this robot does not have
+      return;
+    }
+    Staged* slot = nullptr;
+    if (current_.open && protocol::is_cycle(s.cycle, current_.cycle)) slot = &current_;
+    else if (previous_.open && protocol::is_cycle(s.cycle, previous_.cycle)) slot = &previous_;
+    if (slot == nullptr) {
+      ++counters_.late_frames;
+      return;
+    }
+    const auto j = static_cast<std::uint8_t>(s.node - 1);
+    core::Sample<Cap> sample;
+    sample.neuron = j;
+    sample.output = s.output;
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+      sample.levels[k] = s.inputs[k] == protocol::kAbsentLevel ? core::kAbsent : s.inputs[k];
+    }
+    slot->samples[j] = sample;
+    slot->present[j] = true;
+  }
+
+  void on_sensor(const protocol::CanFrame& frame, std::uint8_t node) {
+    // This module's own SENSOR is the JointIo's business; the node reads the feeder's when its wiring needs it.
+    if (node == id_ || node != feeder_ + 1 || !profile_.needs_feeder_sensor(neuron_)) return;
+    protocol::Sensor s;
+    if (!decoded(protocol::decode(frame, s))) return;
+    if (!current_.open || !protocol::is_cycle(s.cycle, current_.cycle)) {
+      ++counters_.late_frames;
+      return;
+    }
+    feeder_reading_.horizontal = protocol::raw_to_angle<float>(s.horizontal);
+    feeder_reading_.vertical = protocol::raw_to_angle<float>(s.vertical);
+    feeder_reading_.cycle = s.cycle;
+    feeder_reading_.valid = true;
+    feeder_reading_valid_ = true;
+  }
+
+  // Cycle k-1 got its reward: its samples join the window (in neuron order, the same on every module).
+  void close_previous(std::int16_t reward) {
+    if (learning()) {
+      for (std::uint8_t j = 0; j < profile_.modules; ++j) {
+        if (!previous_.present[j]) {
+          ++counters_.missing_samples;
+          continue;
+        }
+        core::Sample<Cap> s = previous_.samples[j];
+        s.reward = reward;
+        if (learner_.add_sample(s) != core::SampleStatus::kOk) ++counters_.rejected_samples;
+      }
+    }
+    previous_.open = false;
+  }
+
+  // --- Acting -------------------------------------------------------------------------------------------------
+  bool own_sensor_in() const { return own_reading_.valid && protocol::is_cycle(own_reading_.cycle, current_.cycle); }
+
+  void try_act() {
+    if (!current_.open || decided_) return;
+    const bool reward_ready = reward_in_ || episode_start_ || !previous_.open;
+    const bool sensors_ready = own_sensor_in() && (!profile_.needs_feeder_sensor(neuron_) || feeder_reading_valid_);
+    const bool timed_out = hal::elapsed_us(sync_time_us_, clock_.now_us()) >= profile_.cycle_timeout_us;
+    if (!(reward_ready && sensors_ready) && !timed_out) return;
+    if (!reward_ready) {
+      ++counters_.missing_rewards;
+      previous_.open = false;  // its samples are dropped: without the reward they say nothing
+    }
+    if (!sensors_ready) ++counters_.missing_sensors;
+    act();
+  }
+
+  core::Levels<Cap> inputs() const {
+    core::Levels<Cap> levels = core::absent_levels<Cap>();
+    const bool own_ok = own_sensor_in();
+    const hal::JointReading& feeder = feeder_ == neuron_ ? own_reading_ : feeder_reading_;
+    const bool feeder_ok = feeder_ == neuron_ ? own_ok : feeder_reading_valid_;
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+      if (!profile_.input_present(neuron_, k)) continue;
+      const InputSpec& in = profile_.inputs[k];
+      switch (in.source) {
+        case InputSource::kNone: break;
+        case InputSource::kFeederOutput: levels[k] = feeder_output(); break;
+        case InputSource::kOwnAngleH: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.horizontal); break;
+        case InputSource::kOwnAngleV: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.vertical); break;
+        case InputSource::kFeederAngleH: if (feeder_ok) levels[k] = in.quantizer.quantize(feeder.horizontal); break;
+        case InputSource::kFeederAngleV: if (feeder_ok) levels[k] = in.quantizer.quantize(feeder.vertical); break;
+      }
+    }
+    return levels;
+  }
+
+  // The feeder's output of cycle k-1: its SAMPLE (for the head, its own last output), or absent if unheard.
+  std::uint8_t feeder_output() const {
+    // Cycle k-1's samples were moved to the window on REWARD, but the staged copy stays readable until SYNC(k+1).
+    const bool consecutive = !episode_start_ && previous_.cycle + 1 == current_.cycle;
+    if (consecutive && previous_.present[feeder_]) return previous_.samples[feeder_].output;
+    return core::kAbsent;
+  }
+
+  void act() {
+    if (learning()) {
+      counters_.learn_units += learner_.learn_slice();
+    }
+    const core::Levels<Cap> levels = inputs();
+    const core::Decision<Cap> d = learner_.decide(neuron_, levels, rng_);
+    const std::uint8_t y = d.valid ? d.output : std::uint8_t{0};
+    const hal::JointStatus js = joint_.set_targets(profile_.alphabet[y], current_.cycle);
+    if (js == hal::JointStatus::kSendFailed) ++counters_.send_failures;
+
+    protocol::Sample out;
+    out.node = id_;
+    out.cycle = protocol::cycle_low(current_.cycle);
+    out.output = y;
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+      out.inputs[k] = levels[k] == core::kAbsent ? protocol::kAbsentLevel : levels[k];
+    }
+    out.no_rule = d.random && !d.explored;
+    out.exploration = d.explored;
+    out.specific_rule = !d.random && d.specific;
+    send(out);
+
+    core::Sample<Cap> mine;
+    mine.neuron = neuron_;
+    mine.output = y;
+    mine.levels = levels;
+    current_.samples[neuron_] = mine;
+    current_.present[neuron_] = true;
+    last_output_ = y;
+    decided_ = true;
+    ++counters_.decisions;
+    if (d.random) ++counters_.random_decisions;
+    send_status();
+  }
+
+  template <class Message>
+  void send(const Message& m) {
+    protocol::CanFrame f;
+    if (!protocol::encode(m, f).ok()) {
+      ++counters_.encode_failures;
+      return;
+    }
+    if (port_.send(f) != hal::SendStatus::kOk) ++counters_.send_failures;
+  }
+
+  void send_status() {
+    protocol::StatusSummary s;
+    s.node = id_;
+    s.state = learning() ? state_ : protocol::NodeState::kLearningOff;
+    s.common_rules = common_rules();
+    s.specific_rules = specific_rules();
+    s.cycle = protocol::cycle_low(current_.cycle);
+    send(s);
+    if (profile_.error_page_every == 0 || current_.cycle % profile_.error_page_every != 0) return;
+    const std::uint32_t page = (current_.cycle / profile_.error_page_every) % 3u;
+    const auto sat = [](std::uint32_t v) { return protocol::saturate_counter(v).raw; };
+    const hal::CanPortCounters pc = port_.counters();
+    if (page == 0) {
+      protocol::StatusFrameErrors e;
+      e.node = id_;
+      e.malformed_frames = sat(counters_.malformed_frames);
+      e.unknown_frames = sat(counters_.unknown_frames);
+      e.receive_overruns = sat(pc.receive_overruns);
+      send(e);
+    } else if (page == 1) {
+      protocol::StatusLearningErrors e;
+      e.node = id_;
+      e.missing_rewards = sat(counters_.missing_rewards);
+      e.missing_samples = sat(counters_.missing_samples);
+      e.table_overflows = sat(learner_.counters().table_full_evictions + learner_.counters().table_full_rejections);
+      send(e);
+    } else {
+      protocol::StatusIoErrors e;
+      e.node = id_;
+      e.send_failures = sat(counters_.send_failures + pc.send_dropped);
+      e.storage_errors = 0;
+      e.late_frames = sat(counters_.late_frames);
+      send(e);
+    }
+  }
+
+  std::uint16_t count_rules(bool specific) const {
+    std::uint32_t n = 0;
+    for (std::size_t i = 0; i < learner_.rule_count(); ++i) {
+      const core::RuleInfo<Cap> r = learner_.rule(i);
+      if (r.law && r.premise.specific() == specific) ++n;
+    }
+    return static_cast<std::uint16_t>(n > 0xFFFFu ? 0xFFFFu : n);
+  }
+
+  // --- Services -----------------------------------------------------------------------------------------------
+  // A request that does not decode still gets an answer saying why (an unknown op echoes the op byte).
+  void on_service(const protocol::CanFrame& frame) {
+    protocol::ServiceRequest req;
+    const protocol::CodecResult r = protocol::decode(frame, req);
+    if (!r.ok()) {
+      ++counters_.malformed_frames;
+      reply_decode_error(frame, r);
+      return;
+    }
+    ++counters_.service_requests;
+    protocol::ServiceResponse resp;
+    resp.node = id_;
+    resp.op = req.op;
+    switch (req.op) {
+      case protocol::ServiceOp::kReadParam:
+        resp.param = req.param;
+        resp.status = read_param(req.param, resp.value);
+        break;
+      case protocol::ServiceOp::kWriteParam:
+        resp.param = req.param;
+        resp.status = write_param(req.param, req.value);
+        read_param(req.param, resp.value);
+        break;
+      case protocol::ServiceOp::kReadRuleSegment: {
+        protocol::RuleBytes bytes{};
+        resp.status = rule_bytes(req.rule, bytes);
+        if (resp.status == protocol::ServiceError::kOk) {
+          if (!protocol::make_rule_segment(id_, req.rule, bytes, req.segment, resp).ok()) {
+            resp.status = protocol::ServiceError::kNoSuchSegment;
+          }
+        }
+        resp.rule = req.rule;
+        resp.segment = req.segment;
+        break;
+      }
+      case protocol::ServiceOp::kSaveRules:
+      case protocol::ServiceOp::kEraseRules:
+        // Persistent rule storage needs a way to restore rules into the learner, which the rule engine does not
+        // offer yet: refused explicitly rather than pretending to save.
+        resp.status = protocol::ServiceError::kNotPermitted;
+        break;
+    }
+    if (resp.status != protocol::ServiceError::kOk) ++counters_.service_errors;
+    send(resp);
+  }
+
+  void reply_decode_error(const protocol::CanFrame& frame, protocol::CodecResult r) {
+    protocol::ServiceResponse resp;
+    resp.node = id_;
+    const std::uint8_t op = frame.length > 0 ? frame.data[0] : std::uint8_t{0};
+    if (!protocol::is_known_op(op)) {
+      resp.op = static_cast<protocol::ServiceOp>(op);
+      resp.status = protocol::ServiceError::kUnknownOp;
+    } else {
+      resp.op = static_cast<protocol::ServiceOp>(op);
+      if (r.status == protocol::CodecStatus::kWrongLength) {
+        resp.status = protocol::ServiceError::kMalformedRequest;
+      } else if (resp.op == protocol::ServiceOp::kReadRuleSegment) {
+        resp.status = protocol::ServiceError::kNoSuchSegment;
+      } else if (r.offset == 1) {
+        resp.status = protocol::ServiceError::kUnknownParam;
+        resp.param = frame.length > 1 ? frame.data[1] : std::uint8_t{0};
+      } else {
+        resp.status = protocol::ServiceError::kValueOutOfRange;
+        resp.param = frame.length > 1 ? frame.data[1] : std::uint8_t{0};
+      }
+    }
+    ++counters_.service_errors;
+    send(resp);
+  }
+
+  static std::int32_t ratio_to_raw(float x) {
+    return static_cast<std::int32_t>(x * static_cast<float>(protocol::kRatioUnitsPerOne) + 0.5f);
+  }
+
+  protocol::ServiceError read_param(std::uint8_t id, std::int32_t& value) const {
+    const core::LearnerParams& p = learner_.params();
+    switch (static_cast<protocol::ParamId>(id)) {
+      case protocol::ParamId::kExplorationRate: value = ratio_to_raw(p.exploration); break;
+      case protocol::ParamId::kLearningEnabled: value = learning_ ? 1 : 0; break;
+      case protocol::ParamId::kAlpha: value = ratio_to_raw(p.alpha); break;
+      case protocol::ParamId::kMinSupport: value = p.min_support; break;
+      case protocol::ParamId::kBaseDepth: value = p.d0; break;
+      case protocol::ParamId::kMaxDepth: value = p.d_max; break;
+      case protocol::ParamId::kSliceBudget: value = static_cast<std::int32_t>(p.slice_budget); break;
+      case protocol::ParamId::kRuleCount: value = static_cast<std::int32_t>(learner_.rule_count()); break;
+      case protocol::ParamId::kCommonRuleCount: value = common_rules(); break;
+      case protocol::ParamId::kSpecificRuleCount: value = specific_rules(); break;
+      case protocol::ParamId::kWindowFill: value = static_cast<std::int32_t>(learner_.window_size()); break;
+      case protocol::ParamId::kProtocolVersion: value = protocol::kProtocolVersion; break;
+      case protocol::ParamId::kNodeId: value = id_; break;
+      default: return protocol::ServiceError::kUnknownParam;
+    }
+    return protocol::ServiceError::kOk;
+  }
+
+  protocol::ServiceError write_param(std::uint8_t id, std::int32_t value) {
+    const protocol::ParamInfo* info = protocol::find_param(id);
+    if (info == nullptr) return protocol::ServiceError::kUnknownParam;
+    if (!info->writable) return protocol::ServiceError::kReadOnly;
+    if (value < info->min || value > info->max) return protocol::ServiceError::kValueOutOfRange;
+    if (static_cast<protocol::ParamId>(id) == protocol::ParamId::kLearningEnabled) {
+      learning_ = value != 0;
+      return protocol::ServiceError::kOk;
+    }
+    core::LearnerParams p = learner_.params();
+    const float ratio = static_cast<float>(value) / static_cast<float>(protocol::kRatioUnitsPerOne);
+    switch (static_cast<protocol::ParamId>(id)) {
+      case protocol::ParamId::kExplorationRate: p.exploration = ratio; break;
+      case protocol::ParamId::kAlpha: p.alpha = ratio; break;
+      case protocol::ParamId::kMinSupport: p.min_support = static_cast<std::uint16_t>(value); break;
+      case protocol::ParamId::kBaseDepth: p.d0 = static_cast<std::uint8_t>(value); break;
+      case protocol::ParamId::kMaxDepth: p.d_max = static_cast<std::uint8_t>(value); break;
+      case protocol::ParamId::kSliceBudget: p.slice_budget = static_cast<std::uint32_t>(value); break;
+      default: return protocol::ServiceError::kReadOnly;
+    }
+    // The learner keeps its window and rules; a parameter set it rejects (d0 > d_max, ...) changes nothing.
+    if (!learner_.set_params(p).ok()) return protocol::ServiceError::kValueOutOfRange;
+    return protocol::ServiceError::kOk;
+  }
+
+  protocol::ServiceError rule_bytes(std::uint16_t index, protocol::RuleBytes& out) const {
+    if (index >= learner_.rule_count()) return protocol::ServiceError::kNoSuchRule;
+    const core::RuleInfo<Cap> info = learner_.rule(index);
+    protocol::RuleRecord rec;
+    rec.neuron = info.premise.specific() ? static_cast<std::uint8_t>(info.premise.neuron + 1) : protocol::kRuleCommon;
+    rec.output = info.premise.output;
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+      rec.inputs[k] = info.premise.levels[k] == core::kNone ? protocol::kAbsentLevel : info.premise.levels[k];
+    }
+    rec.estimate = saturate_i16(info.stats.n == 0 ? 0 : info.stats.sum / static_cast<std::int64_t>(info.stats.n));
+    rec.support = info.stats.n;
+    rec.spread = spread(info.stats);
+    const double p = learner_.p_value(index);
+    rec.p_value = static_cast<std::uint16_t>(p >= 1.0 ? 65535.0 : p <= 0.0 ? 0.0 : p * 65535.0 + 0.5);
+    rec.law = info.law;
+    return protocol::encode_rule_record(rec, out).ok() ? protocol::ServiceError::kOk
+                                                        : protocol::ServiceError::kNoSuchRule;
+  }
+
+  static std::int16_t saturate_i16(std::int64_t v) {
+    if (v > 32767) return 32767;
+    if (v < -32767) return -32767;
+    return static_cast<std::int16_t>(v);
+  }
+
+  static std::uint16_t spread(const core::Stats& s) {
+    if (s.n < 2) return 0;
+    const double n = static_cast<double>(s.n);
+    const double mean = static_cast<double>(s.sum) / n;
+    double var = (static_cast<double>(s.sum_sq) - n * mean * mean) / (n - 1.0);
+    if (var < 0.0) var = 0.0;
+    const double sd = std::sqrt(var);
+    return sd >= 65535.0 ? std::uint16_t{65535} : static_cast<std::uint16_t>(sd + 0.5);
+  }
+
+  Port& port_;
+  Joint& joint_;
+  const Clock& clock_;
+  RobotProfile profile_{};
+  Learner learner_{};
+  core::Rng rng_{0};
+  NodeCounters counters_{};
+  protocol::NodeState state_ = protocol::NodeState::kBooting;
+  std::uint8_t id_ = 0;
+  std::uint8_t neuron_ = 0;
+  std::uint8_t feeder_ = 0;
+  float exploration_ = 0.0f;
+  bool learning_ = true;       // the service parameter
+  bool sync_learning_ = true;  // the plant's SYNC flag
+
+  Staged current_{};
+  Staged previous_{};
+  bool decided_ = false;
+  bool reward_in_ = false;
+  bool episode_start_ = false;
+  std::uint64_t sync_time_us_ = 0;
+  hal::JointReading own_reading_{};
+  hal::JointReading feeder_reading_{};
+  bool feeder_reading_valid_ = false;
+  std::uint8_t last_output_ = 0;
+};
+
+}  // namespace vertebra::app

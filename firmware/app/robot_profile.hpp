@@ -1,0 +1,209 @@
+// What a module needs to know about the robot it is part of: how many neurons the robot has, how each neuron's
+// inputs are wired (the seed's neural circuits, Fig. 3 and Fig. 5), the output alphabet (which joint targets each
+// output index stands for), and the learner's parameters. Every module of a robot holds the same profile; the
+// module id selects its own neuron. A plain value: compiled into an MCU image, or built from a TOML file on the
+// host (sim_host/learning/profile_config.*).
+//
+// Wiring, as in the seed, generalised to N modules. Neuron N_j (module id j, neuron index j-1) has a *feeder*:
+// itself for the head N_1, its predecessor N_{j-1} otherwise. Each input slot names what it carries:
+//   kFeederOutput : the feeder's output one control period ago (the snake: N_1's own delayed output, N_i's the
+//                   previous neuron's; the delay is the bus's: it arrives in the feeder's SAMPLE of cycle k-1);
+//   kOwnAngleH/V  : this module's measured joint angle (the snake head's "bending angle between the head and the
+//                   subsequent segment");
+//   kFeederAngleH/V: the feeder module's measured leg angles (the multiped: N_1 its own leg, N_i the previous
+//                   module's), heard in the feeder's SENSOR frame of cycle k.
+// An input may exist for the head only (`head_only`): for every other neuron it is absent, so its X predicates
+// are false there (the seed's rule for neuron-specific inputs).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "firmware/core/capacity.hpp"
+#include "firmware/core/config.hpp"
+#include "firmware/core/quantizer.hpp"
+#include "hal/joint_io.hpp"
+#include "protocol/ids.hpp"
+#include "protocol/messages.hpp"
+
+namespace vertebra::app {
+
+using Cap = core::ModuleCapacity;
+static_assert(Cap::kInputs <= protocol::kMaxInputs, "SAMPLE carries at most kMaxInputs levels");
+static_assert(Cap::kNeurons <= protocol::kMaxModuleId, "every neuron needs a module id");
+
+enum class InputSource : std::uint8_t {
+  kNone = 0,
+  kFeederOutput,
+  kOwnAngleH,
+  kOwnAngleV,
+  kFeederAngleH,
+  kFeederAngleV,
+};
+
+struct InputSpec {
+  InputSource source = InputSource::kNone;
+  bool head_only = false;
+  // Real value -> level. For kFeederOutput the level is the output index itself and this is unused.
+  core::Quantizer<Cap::kLevels> quantizer{};
+};
+
+enum class ProfileError : std::uint8_t {
+  kOk = 0,
+  kNoModules,
+  kTooManyModules,
+  kNoOutputs,
+  kTooManyOutputs,
+  kBadTarget,         // an alphabet entry is not finite or beyond pi rad
+  kBadInput,          // a present input without a valid quantizer, or kFeederOutput with too many outputs
+  kBadLearnerParams,
+  kBadTimeout,
+};
+
+constexpr const char* to_string(ProfileError e) {
+  switch (e) {
+    case ProfileError::kOk: return "ok";
+    case ProfileError::kNoModules: return "the robot has no modules";
+    case ProfileError::kTooManyModules: return "more modules than the firmware's neuron capacity";
+    case ProfileError::kNoOutputs: return "the output alphabet is empty";
+    case ProfileError::kTooManyOutputs: return "the output alphabet exceeds the firmware's output capacity";
+    case ProfileError::kBadTarget: return "an output's joint target is not a finite angle within +/-pi rad";
+    case ProfileError::kBadInput: return "an input has no valid quantizer (or more levels than the capacity)";
+    case ProfileError::kBadLearnerParams: return "the learner parameters are invalid";
+    case ProfileError::kBadTimeout: return "the cycle timeout must be positive";
+  }
+  return "invalid profile error";
+}
+
+struct RobotProfile {
+  std::uint8_t modules = 0;  // neurons; module ids 1..modules
+  std::uint8_t outputs = 0;  // output alphabet size
+  std::array<hal::JointTargets, Cap::kOutputs> alphabet{};
+  std::array<InputSpec, Cap::kInputs> inputs{};
+  core::LearnerParams learner{};
+  // How long after SYNC(k) a module waits for REWARD(k-1) and its SENSOR(k) before it acts anyway (counting
+  // what was missing). The plant waits longer than this for MOTOR(k).
+  std::uint32_t cycle_timeout_us = 20000;
+  // A STATUS summary goes out every cycle; one of the error pages every `error_page_every` cycles.
+  std::uint8_t error_page_every = 10;
+
+  // The feeder of neuron `neuron` (0-based).
+  static constexpr std::uint8_t feeder(std::uint8_t neuron) {
+    return neuron == 0 ? std::uint8_t{0} : static_cast<std::uint8_t>(neuron - 1);
+  }
+
+  constexpr bool input_present(std::uint8_t neuron, std::size_t k) const {
+    return inputs[k].source != InputSource::kNone && (!inputs[k].head_only || neuron == 0);
+  }
+
+  // Does neuron `neuron` need the feeder's SENSOR frame (another module's angles)?
+  constexpr bool needs_feeder_sensor(std::uint8_t neuron) const {
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+      if (!input_present(neuron, k)) continue;
+      const InputSource s = inputs[k].source;
+      if ((s == InputSource::kFeederAngleH || s == InputSource::kFeederAngleV) && feeder(neuron) != neuron) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // The rule engine's view of the robot: every neuron with its inputs (absent where not wired) and outputs.
+  constexpr core::NetworkConfig<Cap> network() const {
+    core::NetworkConfig<Cap> net{};
+    net.neurons = modules;
+    net.reward_scale = 1.0f / static_cast<float>(protocol::kSpeedUnitsPerMps);
+    for (std::uint8_t j = 0; j < modules && j < Cap::kNeurons; ++j) {
+      net.neuron[j].outputs = outputs;
+      for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+        if (!input_present(j, k)) continue;
+        net.neuron[j].inputs[k] = inputs[k].source == InputSource::kFeederOutput
+                                      ? core::Quantizer<Cap::kLevels>::uniform(-0.5f, static_cast<float>(outputs) - 0.5f,
+                                                                               outputs)
+                                      : inputs[k].quantizer;
+      }
+    }
+    return net;
+  }
+
+  constexpr ProfileError validate() const {
+    if (modules == 0) return ProfileError::kNoModules;
+    if (modules > Cap::kNeurons) return ProfileError::kTooManyModules;
+    if (outputs == 0) return ProfileError::kNoOutputs;
+    if (outputs > Cap::kOutputs) return ProfileError::kTooManyOutputs;
+    for (std::uint8_t y = 0; y < outputs; ++y) {
+      if (!angle_ok(alphabet[y].horizontal) || !angle_ok(alphabet[y].vertical)) return ProfileError::kBadTarget;
+    }
+    for (const InputSpec& in : inputs) {
+      if (in.source == InputSource::kNone) continue;
+      if (in.source == InputSource::kFeederOutput) {
+        if (outputs > Cap::kLevels) return ProfileError::kBadInput;
+        continue;
+      }
+      if (!in.quantizer.present() || in.quantizer.validate() != core::ConfigError::kOk) {
+        return ProfileError::kBadInput;
+      }
+    }
+    if (!core::validate<Cap>(learner).ok()) return ProfileError::kBadLearnerParams;
+    if (!network().validate().ok()) return ProfileError::kBadInput;
+    if (cycle_timeout_us == 0) return ProfileError::kBadTimeout;
+    return ProfileError::kOk;
+  }
+
+ private:
+  static constexpr bool angle_ok(float a) { return a == a && a >= -3.1415f && a <= 3.1415f; }
+};
+
+// The seed's snake (Fig. 3): one neuron per joint. x1 = the feeder's delayed output (5 levels: the output
+// indices); x2 = the head's bending angle, head only. The alphabet is `levels` horizontal targets evenly spread
+// over [-amplitude, amplitude] with the vertical joint held at 0. The bending-angle bins are centred on the
+// targets and on the midpoints between them (2*levels-1 bins): the servo is still moving when the angle is
+// sampled, so whether the joint sits on its last target or between two targets tells the head which way the
+// body is bending; with its own delayed output that is enough to cycle through the targets.
+constexpr RobotProfile snake_profile(std::uint8_t joints, std::uint8_t levels = 5, float amplitude = 0.8f) {
+  RobotProfile p{};
+  p.modules = joints;
+  p.outputs = levels;
+  for (std::uint8_t y = 0; y < levels && y < Cap::kOutputs; ++y) {
+    const float t = levels > 1 ? static_cast<float>(y) / static_cast<float>(levels - 1) : 0.5f;
+    p.alphabet[y] = {-amplitude + 2.0f * amplitude * t, 0.0f};
+  }
+  p.inputs[0].source = InputSource::kFeederOutput;
+  p.inputs[1].source = InputSource::kOwnAngleH;
+  p.inputs[1].head_only = true;
+  const auto bins = static_cast<std::uint8_t>(2 * levels - 1);
+  const float half_bin = levels > 1 ? amplitude / static_cast<float>(levels - 1) / 2.0f : amplitude;
+  p.inputs[1].quantizer = core::Quantizer<Cap::kLevels>::uniform(-amplitude - half_bin, amplitude + half_bin,
+                                                                  bins <= Cap::kLevels ? bins : std::uint8_t{Cap::kLevels});
+  return p;
+}
+
+// The seed's multiped (Fig. 5): one neuron per module, driving its left leg (the right one follows in
+// counterphase in the body). x1, x2 = the feeder module's leg angles, horizontal (swing) and vertical (lift).
+// The alphabet is a grid of `swings` horizontal by `lifts` vertical targets: with 3 x 2 a leg can be put back,
+// centred or forward, down or up, which is enough for a stance-and-swing cycle that the feeder's position
+// (its own for the head) determines without ambiguity.
+constexpr RobotProfile multiped_profile(std::uint8_t modules, std::uint8_t swings = 3, float swing = 0.5f,
+                                        std::uint8_t lifts = 2, float lift = 0.4f) {
+  RobotProfile p{};
+  p.modules = modules;
+  p.outputs = static_cast<std::uint8_t>(swings * lifts);
+  std::uint8_t y = 0;
+  for (std::uint8_t v = 0; v < lifts; ++v) {
+    for (std::uint8_t h = 0; h < swings && y < Cap::kOutputs; ++h, ++y) {
+      const float th = swings > 1 ? static_cast<float>(h) / static_cast<float>(swings - 1) : 0.5f;
+      const float tv = lifts > 1 ? static_cast<float>(v) / static_cast<float>(lifts - 1) : 0.0f;
+      p.alphabet[y] = {-swing + 2.0f * swing * th, lift * tv};
+    }
+  }
+  const float swing_half_bin = swings > 1 ? swing / static_cast<float>(swings - 1) : swing;
+  const float lift_half_bin = lifts > 1 ? lift / static_cast<float>(lifts - 1) / 2.0f : lift;
+  p.inputs[0].source = InputSource::kFeederAngleH;
+  p.inputs[0].quantizer = core::Quantizer<Cap::kLevels>::uniform(-swing - swing_half_bin / 2.0f,
+                                                                  swing + swing_half_bin / 2.0f, swings);
+  p.inputs[1].source = InputSource::kFeederAngleV;
+  p.inputs[1].quantizer = core::Quantizer<Cap::kLevels>::uniform(-lift_half_bin, lift + lift_half_bin, lifts);
+  return p;
+}
+
+}  // namespace vertebra::app

@@ -1,0 +1,152 @@
+#include "sim_host/learning/learn_runner.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "firmware/app/module_node.hpp"
+#include "hal/host/clocks.hpp"
+#include "hal/host/in_process_bus.hpp"
+#include "hal/host/simulated_joint_io.hpp"
+#include "sim_host/learning/learning_log.hpp"
+#include "sim_host/learning/plant_node.hpp"
+#include "sim_host/learning/rule_text.hpp"
+#include "sim_host/plant.hpp"
+#include "sim_host/recorder.hpp"
+#include "sim_host/reference_speeds.hpp"
+
+namespace vertebra::sim::learning {
+
+std::uint64_t module_seed(std::uint64_t seed, int module) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(module + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+namespace {
+
+using Port = hal::InProcessPort;
+using Joint = hal::SimulatedJointIo<Port>;
+using Node = app::ModuleNode<Port, Joint, hal::ManualClock>;
+
+constexpr std::size_t kNodeQueue = 512;
+
+struct Module {
+  std::unique_ptr<Joint> joint;
+  std::unique_ptr<Node> node;
+  double dies_at = -1.0;  // simulated time from which the node no longer runs (< 0: never)
+};
+
+std::uint64_t to_us(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e6)); }
+
+}  // namespace
+
+Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotProfile& profile,
+                                 const LearnOptions& options) {
+  Result<Plant> created = Plant::create(config.robot, options.seed);
+  if (!created) return created.error();
+  Plant plant = std::move(created.value());
+  if (plant.joint_count() != profile.modules) {
+    return Error{"the profile has " + std::to_string(profile.modules) + " modules but the robot " +
+                 std::to_string(plant.joint_count()) + " joints"};
+  }
+  RecorderOptions rec_options;
+  rec_options.trajectory = options.trajectory;
+  auto recorder = RunRecorder::open(options.out, plant, rec_options);
+  if (!recorder) return recorder.error();
+  auto log = LearningLog::open(options.out, profile.modules);
+  if (!log) return log.error();
+
+  hal::InProcessBus bus;
+  hal::ManualClock clock;
+  Port& plant_port = bus.attach(kNodeQueue);
+  PlantNode<Port> plant_node(plant, plant_port);
+  std::vector<Module> modules(profile.modules);
+  for (int j = 0; j < profile.modules; ++j) {
+    const auto id = static_cast<std::uint8_t>(j + 1);
+    Module& m = modules[static_cast<std::size_t>(j)];
+    m.joint = std::make_unique<Joint>(bus.attach(16), id);
+    m.node = std::make_unique<Node>(bus.attach(kNodeQueue), *m.joint, clock);
+    const app::NodeInitError e = m.node->init(profile, id, module_seed(options.seed, id));
+    if (e != app::NodeInitError::kOk) {
+      return Error{"module " + std::to_string(id) + " refused its profile (error " +
+                   std::to_string(static_cast<int>(e)) + ")"};
+    }
+    for (const ModuleKill& k : options.kills) {
+      if (k.module == id) m.dies_at = k.time_s;
+    }
+  }
+
+  const double period = config.robot.control.period;
+  const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
+  const std::uint64_t timeout_us = to_us(options.plant_timeout_s);
+  const std::uint64_t poll_us = std::max<std::uint64_t>(1, to_us(options.poll_step_s));
+  double next_progress = 10.0;
+  for (std::uint32_t k = 0; k < cycles; ++k) {
+    clock.set_us(to_us(plant.time()));
+    plant_node.begin_cycle(k, k == 0, true);
+    const std::uint64_t start = clock.now_us();
+    for (;;) {
+      for (Module& m : modules) {
+        if (m.dies_at < 0.0 || plant.time() < m.dies_at) m.node->poll();
+      }
+      if (plant_node.absorb()) break;
+      if (clock.now_us() - start >= timeout_us) break;
+      clock.advance_us(poll_us);
+    }
+    const CycleResult c = plant_node.end_cycle();
+    recorder.value()->record(c.step);
+    log->row(c.step.time, c, plant_node.views());
+    if (options.progress && c.step.time >= next_progress) {
+      std::fprintf(stderr, "t=%6.1f s  speed %.3f m/s  rules: common %u specific %u\n", c.step.time,
+                   c.step.reward_mps, plant_node.views()[0].common_rules, plant_node.views()[0].specific_rules);
+      next_progress += 10.0;
+    }
+  }
+
+  nlohmann::json& summary = recorder.value()->summary();
+  summary["mode"] = "in-process";
+  summary["robot"] = config.robot.name();
+  summary["modules"] = profile.modules;
+  summary["control_period_s"] = period;
+  std::optional<double> reference;
+  auto ref = load_reference_speed(default_reference_speeds_path(config.robot), config.robot);
+  if (ref && ref.value()) reference = ref.value()->speed_mps;
+  Result<void> finished = log->finish(summary, period, plant.body_length(), reference);
+  if (!finished) return finished.error();
+
+  nlohmann::json failures = nlohmann::json::array();
+  for (const FailureEvent& f : plant_node.failures()) {
+    failures.push_back({{"module", f.module}, {"cycle", f.cycle}, {"time_s", f.time}, {"recovered", f.recovered}});
+  }
+  summary["module_failures"] = failures;
+  const hal::BusStats& stats = bus.stats();
+  const double seconds = static_cast<double>(cycles) * period;
+  summary["bus"] = {{"frames", stats.frames},
+                    {"frames_per_s", seconds > 0 ? static_cast<double>(stats.frames) / seconds : 0.0},
+                    {"load_500kbit", stats.load(seconds, 500000)},
+                    {"load_1mbit", stats.load(seconds, 1000000)}};
+  nlohmann::json per_module = nlohmann::json::array();
+  for (std::size_t j = 0; j < modules.size(); ++j) {
+    const Node& n = *modules[j].node;
+    auto written = write_rule_file(options.out, static_cast<int>(j + 1), format_laws(n.learner()));
+    if (!written) return written.error();
+    const app::NodeCounters& nc = n.counters();
+    per_module.push_back({{"module", j + 1},
+                          {"common_rules", n.common_rules()},
+                          {"specific_rules", n.specific_rules()},
+                          {"decisions", nc.decisions},
+                          {"random_decisions", nc.random_decisions},
+                          {"missing_rewards", nc.missing_rewards},
+                          {"missing_samples", nc.missing_samples},
+                          {"malformed_frames", nc.malformed_frames},
+                          {"unknown_frames", nc.unknown_frames}});
+  }
+  summary["module_stats"] = per_module;
+  Result<void> closed = recorder.value()->finish();
+  if (!closed) return closed.error();
+  return recorder.value()->summary_now();
+}
+
+}  // namespace vertebra::sim::learning

@@ -1,0 +1,41 @@
+// `vertebra learn`: the simulator and every module node in one process, over the in-process CAN bus, in lockstep
+// on a simulated clock, so a run is deterministic from its seed. The nodes are the firmware's app::ModuleNode
+// over the host HAL (hal/host: InProcessPort, SimulatedJointIo, ManualClock); the plant side is PlantNode.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "firmware/app/robot_profile.hpp"
+#include "sim_host/result.hpp"
+#include "sim_host/robot_config.hpp"
+
+namespace vertebra::sim::learning {
+
+struct ModuleKill {
+  int module = 0;       // module id to stop
+  double time_s = 0.0;  // simulated time from which its node is no longer run
+};
+
+struct LearnOptions {
+  double seconds = 300.0;
+  std::uint64_t seed = 1;
+  std::string out;                 // output directory
+  bool trajectory = true;          // write trajectory.bin
+  double plant_timeout_s = 0.05;   // how long the plant waits for a module's MOTOR (simulated time)
+  double poll_step_s = 0.001;      // simulated time between polls while waiting
+  std::vector<ModuleKill> kills;   // failure injection
+  bool progress = false;           // a line on stderr every 10 simulated seconds
+};
+
+// Runs and writes DIR/{log.csv,summary.json,trajectory.bin,learning.csv,rules/module_<i>.txt}. Returns the summary.
+Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotProfile& profile,
+                                 const LearnOptions& options);
+
+// The seed of module `module`'s node for run seed `seed` (splitmix64 of both; distinct per module).
+std::uint64_t module_seed(std::uint64_t seed, int module);
+
+}  // namespace vertebra::sim::learning

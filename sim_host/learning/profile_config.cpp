@@ -1,0 +1,110 @@
+#include "sim_host/learning/profile_config.hpp"
+
+#include <toml++/toml.h>
+
+#include "firmware/core/config_error.hpp"
+#include "sim_host/toml_reader.hpp"
+
+namespace vertebra::sim::learning {
+
+int module_count(const RobotConfig& robot) {
+  return robot.kind == RobotKind::kSnake ? robot.snake.segments - 1 : robot.multiped.modules;
+}
+
+namespace {
+
+void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot, int modules,
+                  app::RobotProfile& profile) {
+  const auto n = static_cast<std::uint8_t>(modules);
+  const int max_outputs = static_cast<int>(app::Cap::kOutputs);
+  if (robot.kind == RobotKind::kSnake) {
+    int levels = 5;
+    double amplitude = 0.8;
+    t.integer("output_levels", levels, 2, max_outputs);
+    t.number("output_amplitude", amplitude, 0.0, robot.limits.horizontal, true);
+    // The bending-angle quantizer has 2*levels-1 bins: it must fit the firmware's level capacity.
+    if (2 * levels - 1 > static_cast<int>(app::Cap::kLevels)) levels = (static_cast<int>(app::Cap::kLevels) + 1) / 2;
+    profile = app::snake_profile(n, static_cast<std::uint8_t>(levels), static_cast<float>(amplitude));
+  } else {
+    int swings = 3;
+    int lifts = 2;
+    double swing = 0.5;
+    double lift = 0.4;
+    t.integer("swing_levels", swings, 2, max_outputs);
+    t.number("swing_amplitude", swing, 0.0, robot.limits.horizontal, true);
+    t.integer("lift_levels", lifts, 1, max_outputs);
+    t.number("lift_amplitude", lift, 0.0, robot.limits.vertical, true);
+    if (swings * lifts > max_outputs) {
+      errors.add(t.where("swing_levels"), t.dotted("swing_levels"), "swing_levels x lift_levels must be at most " + std::to_string(max_outputs));
+      swings = 3;
+      lifts = 2;
+    }
+    profile = app::multiped_profile(n, static_cast<std::uint8_t>(swings), static_cast<float>(swing),
+                                    static_cast<std::uint8_t>(lifts), static_cast<float>(lift));
+  }
+}
+
+void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profile) {
+  core::LearnerParams& p = profile.learner;
+  double alpha = p.alpha;
+  double exploration = p.exploration;
+  int min_support = p.min_support;
+  int d0 = p.d0;
+  int d_max = p.d_max;
+  int slice = static_cast<int>(p.slice_budget);
+  int window = static_cast<int>(app::Cap::kWindow);
+  double timeout = static_cast<double>(profile.cycle_timeout_us) * 1e-6;
+  std::string test = p.test == core::TestKind::kWelch ? "welch" : "fisher";
+  t.number("alpha", alpha, 0.0, 0.5, true);
+  t.number("exploration", exploration, 0.0, 1.0);
+  t.integer("min_support", min_support, 2, window);
+  t.integer("d0", d0, 1, static_cast<int>(app::Cap::kPremise));
+  t.integer("d_max", d_max, 1, static_cast<int>(app::Cap::kPremise));
+  t.integer("slice_budget", slice, 1, static_cast<int>(core::LearnerParams::kMaxSliceBudget));
+  t.integer("window", window, 2, static_cast<int>(app::Cap::kWindow));
+  t.number("cycle_timeout", timeout, 0.0, 10.0, true);
+  t.choice("test", test, {"welch", "fisher"});
+  if (d0 > d_max) errors.add(t.where("d0"), t.dotted("d0"), "d0 must not exceed d_max");
+  p.alpha = static_cast<float>(alpha);
+  p.exploration = static_cast<float>(exploration);
+  p.min_support = static_cast<std::uint16_t>(min_support);
+  p.d0 = static_cast<std::uint8_t>(d0);
+  p.d_max = static_cast<std::uint8_t>(d_max);
+  p.slice_budget = static_cast<std::uint32_t>(slice);
+  p.window = static_cast<std::uint32_t>(window);
+  p.test = test == "welch" ? core::TestKind::kWelch : core::TestKind::kFisher;
+  profile.cycle_timeout_us = static_cast<std::uint32_t>(timeout * 1e6 + 0.5);
+}
+
+}  // namespace
+
+Result<app::RobotProfile> load_profile(const LoadedConfig& loaded) {
+  const int modules = module_count(loaded.robot);
+  ConfigErrors errors;
+  if (modules < 1 || modules > static_cast<int>(app::Cap::kNeurons)) {
+    errors.add(format_config_error({loaded.path, 0, 0}, "",
+                                   "the robot has " + std::to_string(modules) + " modules; the module firmware "
+                                   "supports 1.." + std::to_string(app::Cap::kNeurons)));
+    return Error{errors.joined()};
+  }
+  const toml::table* root = loaded.table.get();
+  app::RobotProfile profile;
+  {
+    TableReader neurons(root ? root->get_as<toml::table>("neurons") : nullptr, loaded.path, "neurons", errors);
+    read_neurons(neurons, errors, loaded.robot, modules, profile);
+    neurons.finish();
+  }
+  {
+    TableReader learner(root ? root->get_as<toml::table>("learner") : nullptr, loaded.path, "learner", errors);
+    read_learner(learner, errors, profile);
+    learner.finish();
+  }
+  if (errors.empty()) {
+    const app::ProfileError e = profile.validate();
+    if (e != app::ProfileError::kOk) errors.add(format_config_error({loaded.path, 0, 0}, "", app::to_string(e)));
+  }
+  if (!errors.empty()) return Error{errors.joined()};
+  return profile;
+}
+
+}  // namespace vertebra::sim::learning

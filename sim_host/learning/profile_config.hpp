@@ -1,0 +1,23 @@
+// The learning side of a robot file: the [neurons] table (the output alphabet and input quantization of the
+// seed's neural circuit for this robot) and the [learner] table (the rule engine's parameters and the node's
+// cycle timeout), read with the same TableReader and error style as the robot itself. Every key is optional;
+// the defaults are app::snake_profile / app::multiped_profile and core::LearnerParams, documented in
+// docs/learning.md.
+#pragma once
+
+#include <string>
+
+#include "firmware/app/robot_profile.hpp"
+#include "sim_host/result.hpp"
+#include "sim_host/robot_config.hpp"
+
+namespace vertebra::sim::learning {
+
+// The module profile for `loaded.robot` (its kind and module count, after command-line overrides), with the
+// file's [neurons] and [learner] tables applied. An Error lists every mistake with file, line and key.
+Result<app::RobotProfile> load_profile(const LoadedConfig& loaded);
+
+// Modules (neurons) the robot has: a snake's joints, a multiped's modules.
+int module_count(const RobotConfig& robot);
+
+}  // namespace vertebra::sim::learning
