@@ -125,29 +125,32 @@ if(TARGET vertebra_synthetic_robot)
 endif()
 
 # --- The core on the target (issue 2, part 4): quantizer, window, statistics, law test, learner end to end --------
-vertebra_target_test(vertebra_target_core
-  SOURCES core/quantizer_window.cpp core/statistics.cpp core/learner.cpp
-  LIBRARIES vertebra_core)
+if(TARGET vertebra_core)
+  vertebra_target_test(vertebra_target_core
+    SOURCES core/quantizer_window.cpp core/statistics.cpp core/learner.cpp
+    LIBRARIES vertebra_core)
 
-# The planted-rule scenario once more, built with the host compiler: the target must report exactly what the host
-# does (the core's statistics are exact integers and its floating point is IEEE-reproducible by design).
-find_program(VERTEBRA_HOST_CXX NAMES g++ c++ clang++ DOC "host C++ compiler for the host reference program")
-if(VERTEBRA_HOST_CXX)
-  file(GLOB core_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/core/*.cpp ${PROJECT_SOURCE_DIR}/firmware/core/*.hpp)
-  set(core_sources ${core_files})
-  list(FILTER core_sources INCLUDE REGEX "\\.cpp$")
-  set(host_reference ${CMAKE_CURRENT_BINARY_DIR}/planted_host_reference)
-  add_custom_command(OUTPUT ${host_reference}
-    COMMAND ${VERTEBRA_HOST_CXX} -std=c++20 -O2 -ffp-contract=off -fno-math-errno -Wall -Wextra -Werror
-            -I${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/host_reference/main.cpp ${core_sources}
-            -o ${host_reference}
-    DEPENDS host_reference/main.cpp scenarios/planted_scenario.hpp ${core_files}
-    COMMENT "Building the planted scenario's host reference with ${VERTEBRA_HOST_CXX}"
-    VERBATIM)
-  add_custom_target(vertebra_host_reference ALL DEPENDS ${host_reference})
-  add_test(NAME target.learner.planted_rules_match_host
-    COMMAND ${CMAKE_COMMAND} -DEMULATOR=${target_emulator} -DIMAGE=$<TARGET_FILE:vertebra_target_core>
-            -DHOST=${host_reference} -DFILTER=Planted "-DBLOCKS=welch|fisher"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_host.cmake)
-  set_tests_properties(target.learner.planted_rules_match_host PROPERTIES TIMEOUT 240 LABELS target)
+  # The planted-rule scenario once more, built with the host compiler: the target must report exactly what the host
+  # does (the core's statistics are exact integers and its floating point is IEEE-reproducible by design).
+  find_program(VERTEBRA_HOST_CXX NAMES g++ c++ clang++ DOC "host C++ compiler for the host reference program")
+  if(VERTEBRA_HOST_CXX)
+    file(GLOB core_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/core/*.cpp ${PROJECT_SOURCE_DIR}/firmware/core/*.hpp
+         ${PROJECT_SOURCE_DIR}/protocol/*.hpp)
+    set(core_sources ${core_files})
+    list(FILTER core_sources INCLUDE REGEX "\\.cpp$")
+    set(host_reference ${CMAKE_CURRENT_BINARY_DIR}/planted_host_reference)
+    add_custom_command(OUTPUT ${host_reference}
+      COMMAND ${VERTEBRA_HOST_CXX} -std=c++20 -O2 -ffp-contract=off -fno-math-errno -Wall -Wextra -Werror
+              -I${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/host_reference/main.cpp ${core_sources}
+              -o ${host_reference}
+      DEPENDS host_reference/main.cpp scenarios/planted_scenario.hpp ${core_files}
+      COMMENT "Building the planted scenario's host reference with ${VERTEBRA_HOST_CXX}"
+      VERBATIM)
+    add_custom_target(vertebra_host_reference ALL DEPENDS ${host_reference})
+    add_test(NAME target.learner.planted_rules_match_host
+      COMMAND ${CMAKE_COMMAND} -DEMULATOR=${target_emulator} -DIMAGE=$<TARGET_FILE:vertebra_target_core>
+              -DHOST=${host_reference} -DFILTER=Planted "-DBLOCKS=welch|fisher"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_host.cmake)
+    set_tests_properties(target.learner.planted_rules_match_host PROPERTIES TIMEOUT 240 LABELS target)
+  endif()
 endif()
