@@ -20,8 +20,10 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
 set(VERTEBRA_TARGET_CPU_FLAGS "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16")
 # Sections per function and object so --gc-sections drops whatever the image does not reach.
-set(CMAKE_C_FLAGS_INIT "${VERTEBRA_TARGET_CPU_FLAGS} -ffunction-sections -fdata-sections")
-set(CMAKE_CXX_FLAGS_INIT "${VERTEBRA_TARGET_CPU_FLAGS} -ffunction-sections -fdata-sections")
+# -fno-math-errno: firmware never reads errno, and with it sqrtf is the FPU's vsqrt instead of a newlib call that
+# sets errno through the re-entrancy structure (100 bytes of RAM and a function call per square root).
+set(CMAKE_C_FLAGS_INIT "${VERTEBRA_TARGET_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-math-errno")
+set(CMAKE_CXX_FLAGS_INIT "${VERTEBRA_TARGET_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-math-errno")
 set(CMAKE_ASM_FLAGS_INIT "${VERTEBRA_TARGET_CPU_FLAGS}")
 # The board supplies its own startup (no crt0, no crti/crtbegin), newlib-nano supplies memcpy and friends and the
 # maths library; no syscall stubs are linked, so anything that reaches stdio or the OS fails the link.
