@@ -34,10 +34,13 @@ SECTIONS
     . = ALIGN(4);
   } > FLASH
 
-  /* Unwind index entries still come with some library objects (marked "cannot unwind"); they are tiny. */
+  /* Unwind index entries still come with some library objects (marked "cannot unwind"); they are tiny. The bounds
+   * are what libgcc's unwinder looks for, should code built with exceptions ever reach it. */
   .ARM.exidx :
   {
+    __exidx_start = .;
     *(.ARM.exidx* .gnu.linkonce.armexidx.*)
+    __exidx_end = .;
   } > FLASH
 
   .ARM.extab :
