@@ -24,3 +24,9 @@ add_test(NAME vcan.can_utils_interop
 add_test(NAME vcan.vcan_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vcan_run_test.sh ${vcan_run})
 
 set_tests_properties(vcan.socketcan_port vcan.can_utils_interop vcan.vcan_run PROPERTIES LABELS vcan TIMEOUT 300)
+
+# Benchmark, not a test (docs/vcan.md): frame round trip and one-way rate between two processes.
+add_executable(vcan_socketcan_roundtrip_bench socketcan_roundtrip_bench.cpp)
+target_link_libraries(vcan_socketcan_roundtrip_bench PRIVATE vertebra_hal_host)
+target_include_directories(vcan_socketcan_roundtrip_bench PRIVATE ${PROJECT_SOURCE_DIR})
+vertebra_strict(vcan_socketcan_roundtrip_bench)
