@@ -7,7 +7,7 @@ namespace vertebra::board {
 
 void exit(int status) {
   console::flush();
-  const bool board_status = status == kExitAbort || status == kExitStackOverflow || status == kExitFault;
+  const bool board_status = status == kExitAbort || status == kExitFault;
   if (!board_status) {
     status = status < 0 ? kMaxProgramStatus : (status > kMaxProgramStatus ? kMaxProgramStatus : status);
   }
