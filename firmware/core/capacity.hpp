@@ -43,9 +43,9 @@ struct Capacity {
   static_assert(Batch >= 1 && Batch <= 255, "batch size");
 };
 
-// A module: one neuron's learner on an MCU (a robot of up to 24 neurons, 4 inputs of up to 8 levels, up to 8
+// A module: one neuron's learner on an MCU (a robot of up to 24 neurons, 4 inputs of up to 12 levels, up to 8
 // outputs, 1,024 pooled samples, premises up to length 4, e.g. (i=1)&(x1=a)&(x2=b)&(y=c)).
-using ModuleCapacity = Capacity<24, 4, 8, 8, 160, 1024, 4, 4>;
+using ModuleCapacity = Capacity<24, 4, 12, 8, 160, 1024, 4, 4>;
 
 // The host tool rulemine: large tables, long windows, wide CSVs.
 using MineCapacity = Capacity<64, 8, 32, 32, 8192, 65535, 6, 32>;

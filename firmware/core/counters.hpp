@@ -11,6 +11,7 @@ struct Counters {
   std::uint32_t samples_rejected = 0;   // refused by add_sample (neuron, output or level out of range)
   std::uint32_t slices = 0;
   std::uint32_t units = 0;              // work units spent by all slices
+  std::uint32_t sample_units = 0;       // work units spent by add_sample() (insertions and evictions)
   std::uint32_t generator_steps = 0;    // refinements and parents the candidate generator visited
   std::uint32_t generator_cycles = 0;   // full passes of the generator over the rule table
   std::uint32_t candidates_generated = 0;  // new refinements queued for a backfill scan

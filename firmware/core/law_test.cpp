@@ -55,7 +55,7 @@ float LawTest::critical_t(float df) const {
 }
 
 bool LawTest::beats(const Stats& r, const Stats& rest, std::uint32_t& units) const {
-  ++units;
+  units += kUnitsPerShortCircuit;
   if (r.n < min_support_ || rest.n < min_support_) return false;
   if (kind_ == TestKind::kWelch) {
     if (compare_means(r, rest) <= 0) return false;
@@ -66,7 +66,7 @@ bool LawTest::beats(const Stats& r, const Stats& rest, std::uint32_t& units) con
   if (static_cast<std::uint64_t>(r.high) * rest.n <= static_cast<std::uint64_t>(rest.high) * r.n) return false;
   std::uint32_t terms = 0;
   const bool result = fisher_beats(r, rest, terms);
-  units += kUnitsPerFisherBase + terms;
+  units += kUnitsPerFisherBase + kUnitsPerFisherTerm * terms;
   return result;
 }
 

@@ -17,10 +17,15 @@
 
 namespace vertebra::core {
 
-// The cost of the test in the learner's work units (see docs/learner.md).
-inline constexpr std::uint32_t kUnitsPerWelch = 4;
-inline constexpr std::uint32_t kUnitsPerFisherBase = 16;
+// The cost of the test and of the learner's other steps in work units (see docs/learner.md), calibrated on the
+// Cortex-M4 (-Os) so that a unit is about the same number of instructions whatever the step.
+inline constexpr std::uint32_t kUnitsPerShortCircuit = 2;   // min support or means settle the comparison
+inline constexpr std::uint32_t kUnitsPerWelch = 24;
+inline constexpr std::uint32_t kUnitsPerFisherBase = 60;
+inline constexpr std::uint32_t kUnitsPerFisherTerm = 4;
 inline constexpr std::uint32_t kFisherMaxTerms = 64;
+inline constexpr std::uint32_t kUnitsPerLookup = 2;          // plus size / 2 for the table, plus the batch
+inline constexpr std::uint32_t kUnitsPerGeneratorStep = 2;
 
 class LawTest {
  public:
@@ -38,6 +43,12 @@ class LawTest {
   TestKind kind() const { return kind_; }
   float alpha() const { return alpha_; }
   std::uint16_t min_support() const { return min_support_; }
+
+  // The most one comparison can cost.
+  std::uint32_t max_comparison_units() const {
+    return kind_ == TestKind::kWelch ? kUnitsPerShortCircuit + kUnitsPerWelch
+                                     : kUnitsPerShortCircuit + kUnitsPerFisherBase + kUnitsPerFisherTerm * kFisherMaxTerms;
+  }
 
   // The p-value of one comparison (exact tail, for reports; not used by the learner's decisions).
   double p_value(const Stats& r, const Stats& rest) const;

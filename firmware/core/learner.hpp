@@ -17,10 +17,11 @@
 // shorter than d0 are stored. A full pass of the generator over the table is a cycle; a cycle that changed
 // nothing sets converged().
 //
-// Work units (docs/learner.md): one sample matched against one rule and its sub-rules = 1 unit; a generator
-// step = 1; a table lookup = 1 + size/4; a Welch comparison = kUnitsPerWelch; a Fisher comparison =
-// kUnitsPerFisherBase + its terms; a table-full victim search = size/4. learn_slice() stops as soon as it has
-// spent slice_budget units, so it spends at most slice_budget - 1 + max_step_units().
+// Work units (docs/learner.md) track Cortex-M4 instructions (about 10 to 15 each): matching one sample against
+// one rule costs 1 when Y rejects it, 2 when two premise predicates fail, and 3 + the statistics updated
+// otherwise; a generator step 2; a table lookup kUnitsPerLookup + size / 2; a law comparison kUnitsPerWelch or
+// kUnitsPerFisherBase + kUnitsPerFisherTerm per term; a table-full victim search 2 per rule. learn_slice()
+// stops as soon as it has spent slice_budget units, so it spends at most slice_budget - 1 + max_step_units().
 #pragma once
 
 #include <array>
@@ -112,18 +113,46 @@ class Learner {
   // Changes the parameters of a running learner (a service write) without forgetting the window or the rules:
   // the law test, exploration and search depths apply from the next slice; the window size cannot change
   // (params.window must equal the current one, or 0 for the capacity). Invalid parameters change nothing.
+  // The batch in progress is abandoned (its candidates come round again), rules longer than the new d_max are
+  // removed, and the base flags follow the new d0. Cost: one pass over the table, plus LawTest::configure().
   ConfigStatus set_params(const LearnerParams& params) {
-    if (!configured_) return {ConfigError::kBadWindow};
+    if (!configured_) return {ConfigError::kNotConfigured};
     ConfigStatus status = validate<Cap>(params);
     if (!status.ok()) return status;
     const std::uint32_t window = params.window == 0 ? static_cast<std::uint32_t>(Cap::kWindow) : params.window;
     if (window != window_.capacity()) return {ConfigError::kBadWindow};
+    const LearnerParams previous = params_;
+    params_ = params;
+    if (base_rule_bound() > Cap::kRules) {
+      params_ = previous;
+      return {ConfigError::kTableTooSmall};
+    }
     LawTest law = law_;
     status = law.configure(params.test, params.alpha, params.min_support);
-    if (!status.ok()) return status;
+    if (!status.ok()) {
+      params_ = previous;
+      return status;
+    }
     law_ = law;
-    params_ = params;
     exploration_threshold_ = Rng::probability_threshold(params.exploration);
+    for (std::uint16_t i = 0; i < size_;) {
+      Entry& e = table_[i];
+      const std::uint8_t length = e.length();
+      if (length > params_.d_max && length > 1) {
+        remove(i);
+        continue;
+      }
+      const bool base = length < params_.d0 || length == 1;
+      e.flags = static_cast<std::uint8_t>(base ? (e.flags | Entry::kBase) : (e.flags & ~Entry::kBase));
+      ++i;
+    }
+    batch_size_ = 0;
+    finalize_index_ = 0;
+    phase_ = Phase::kGenerating;
+    cycle_end_pending_ = false;
+    gen_slot_ = 0;
+    gen_visited_ = false;
+    changes_ = 1;  // the table may have changed: no convergence before a full new cycle
     converged_ = false;
     return {};
   }
@@ -143,11 +172,13 @@ class Learner {
     const std::uint32_t seq = window_.end_seq();
     window_.push(slot, is_high);
     global_.add(slot.reward, is_high);
-    for (std::uint16_t i = 0; i < size_; ++i) table_[i].apply(slot, is_high, +1);
+    std::uint32_t units = 0;
+    for (std::uint16_t i = 0; i < size_; ++i) units += table_[i].template apply<+1>(slot, is_high);
     if (batch_live()) {
       (void)seq;  // every sample entering after a scan started is past scan_end_: count it now
-      for (std::uint8_t b = finalize_index_; b < batch_size_; ++b) batch_[b].apply(slot, is_high, +1);
+      for (std::uint8_t b = finalize_index_; b < batch_size_; ++b) units += batch_[b].template apply<+1>(slot, is_high);
     }
+    counters_.sample_units += units;
     ++counters_.samples_added;
     return SampleStatus::kOk;
   }
@@ -298,15 +329,14 @@ class Learner {
 
   // The largest single step learn_slice() can take, in units (its overshoot of the budget is below this).
   std::uint32_t max_step_units() const {
-    const std::uint32_t lookup = 1u + static_cast<std::uint32_t>(Cap::kRules) / 4u;
-    const std::uint32_t comparison =
-        kUnitsPerWelch > kUnitsPerFisherBase + kFisherMaxTerms ? kUnitsPerWelch : kUnitsPerFisherBase + kFisherMaxTerms;
-    const std::uint32_t test = comparison * static_cast<std::uint32_t>(Cap::kSubRules > 0 ? Cap::kSubRules : 1);
-    const std::uint32_t finalize_step = test + lookup;
-    const std::uint32_t generator = 1u + test + (module() ? 0u : neurons_ / 16u + 1u);
-    const std::uint32_t scan_step = static_cast<std::uint32_t>(Cap::kBatch);
+    const auto rules = static_cast<std::uint32_t>(Cap::kRules);
+    const std::uint32_t lookup = kUnitsPerLookup + rules / 2u + static_cast<std::uint32_t>(Cap::kBatch);
+    const std::uint32_t test = law_.max_comparison_units() * static_cast<std::uint32_t>(Cap::kSubRules > 0 ? Cap::kSubRules : 1);
+    const std::uint32_t finalize_step = test + 2u * rules;  // test, then a full table's victim search
+    const std::uint32_t generator = kUnitsPerGeneratorStep + test + (module() ? 0u : neurons_ / 4u);
+    const std::uint32_t scan_step = static_cast<std::uint32_t>(Cap::kBatch) * (3u + static_cast<std::uint32_t>(Cap::kSubRules));
     std::uint32_t worst = finalize_step > generator ? finalize_step : generator;
-    worst = worst > lookup + 1u ? worst : lookup + 1u;
+    worst = worst > lookup + kUnitsPerGeneratorStep ? worst : lookup + kUnitsPerGeneratorStep;
     return worst > scan_step ? worst : scan_step;
   }
 
@@ -345,17 +375,19 @@ class Learner {
     const Slot& slot = window_.at(seq);
     const bool is_high = window_.high(seq);
     global_.remove(slot.reward, is_high);
-    for (std::uint16_t i = 0; i < size_; ++i) table_[i].apply(slot, is_high, -1);
+    std::uint32_t units = 0;
+    for (std::uint16_t i = 0; i < size_; ++i) units += table_[i].template apply<-1>(slot, is_high);
     if (batch_live()) {
       const bool counted = static_cast<std::int32_t>(seq - scan_next_) < 0 ||
                            static_cast<std::int32_t>(seq - scan_end_) >= 0;
       if (counted) {
-        for (std::uint8_t b = finalize_index_; b < batch_size_; ++b) batch_[b].apply(slot, is_high, -1);
+        for (std::uint8_t b = finalize_index_; b < batch_size_; ++b) units += batch_[b].template apply<-1>(slot, is_high);
       } else {
         scan_next_ = seq + 1u;  // the scan had not reached it: it simply never counts
       }
     }
     window_.pop();
+    counters_.sample_units += units;
     ++counters_.samples_evicted;
   }
 
@@ -472,7 +504,7 @@ class Learner {
   }
 
   Step generator_step(Entry& candidate, std::uint32_t& units) {
-    ++units;
+    units += kUnitsPerGeneratorStep;
     ++counters_.generator_steps;
     if (gen_slot_ >= size_) {
       gen_slot_ = 0;
@@ -511,7 +543,7 @@ class Learner {
       candidate.key = p.key;
       candidate.key[gen_attr_] = value;
       candidate.output = p.output;
-      if (!module()) units += neurons_ / 16u;
+      if (!module()) units += neurons_ / 4u;
       if (!applicable_somewhere(candidate)) return Step::kBusy;
       return Step::kCandidate;
     }
@@ -525,7 +557,7 @@ class Learner {
   }
 
   void queue(const Entry& candidate, std::uint32_t& units) {
-    units += 1u + size_ / 4u;
+    units += kUnitsPerLookup + size_ / 2u + batch_size_;
     bool duplicate = find_entry(candidate) != kNoRule;
     for (std::uint8_t b = 0; b < batch_size_ && !duplicate; ++b) duplicate = batch_[b].same_premise(candidate);
     if (duplicate) {
@@ -545,14 +577,13 @@ class Learner {
   }
 
   void scan(std::uint32_t& units, std::uint32_t budget) {
-    const std::uint32_t per_sample = batch_size_ > 0 ? batch_size_ : 1u;
     while (units < budget && scan_next_ != scan_end_) {
       const Slot& slot = window_.at(scan_next_);
       const bool is_high = window_.high(scan_next_);
-      for (std::uint8_t b = 0; b < batch_size_; ++b) batch_[b].apply(slot, is_high, +1);
+      units += 1u;
+      for (std::uint8_t b = 0; b < batch_size_; ++b) units += batch_[b].template apply<+1>(slot, is_high);
       ++scan_next_;
       ++counters_.scanned_samples;
-      units += per_sample;
     }
     if (scan_next_ == scan_end_) phase_ = Phase::kFinalizing;
   }
@@ -576,7 +607,7 @@ class Learner {
       table_[size_++] = c;
       return true;
     }
-    units += size_ / 4u;
+    units += 2u * size_;
     std::uint16_t victim = kNoRule;
     for (std::uint16_t i = 0; i < size_; ++i) {
       const Entry& e = table_[i];

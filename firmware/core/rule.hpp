@@ -53,9 +53,13 @@ struct RuleEntry {
     sub.fill(Stats{});
   }
 
-  // Adds (sign > 0) or removes (sign < 0) one window sample from the statistics it belongs to.
-  constexpr void apply(const typename Window<Cap>::Slot& s, bool is_high, int sign) {
-    if (s.output != output) return;
+  // Adds (sign > 0) or removes (sign < 0) one window sample from the statistics it belongs to. Returns the work
+  // in units (docs/learner.md): 1 when Y rejects the sample, 2 when two or more predicates fail, plus 1 for each
+  // set of statistics updated.
+  template <int Sign>
+  constexpr std::uint32_t apply(const typename Window<Cap>::Slot& s, bool is_high) {
+    static_assert(Sign == 1 || Sign == -1);
+    if (s.output != output) return 1;
     std::uint8_t fails = 0;
     std::uint8_t failed = 0;
     std::uint8_t index = 0;
@@ -63,17 +67,18 @@ struct RuleEntry {
       const std::uint8_t v = key[a];
       if (v == kNone) continue;
       if (s.key[a] != v) {
-        if (++fails > 1) return;
+        if (++fails > 1) return 2;
         failed = index;
       }
       ++index;
     }
     if (fails == 0) {
-      update(own, s.reward, is_high, sign);
-      for (std::uint8_t i = 0; i < index; ++i) update(sub[i], s.reward, is_high, sign);
-    } else {
-      update(sub[failed], s.reward, is_high, sign);
+      update<Sign>(own, s.reward, is_high);
+      for (std::uint8_t i = 0; i < index; ++i) update<Sign>(sub[i], s.reward, is_high);
+      return 3u + index;
     }
+    update<Sign>(sub[failed], s.reward, is_high);
+    return 3;
   }
 
   constexpr Premise<Cap> premise() const {
@@ -93,8 +98,9 @@ struct RuleEntry {
   }
 
  private:
-  static constexpr void update(Stats& s, std::int16_t r, bool is_high, int sign) {
-    if (sign > 0) {
+  template <int Sign>
+  static constexpr void update(Stats& s, std::int16_t r, bool is_high) {
+    if constexpr (Sign > 0) {
       s.add(r, is_high);
     } else {
       s.remove(r, is_high);

@@ -2,6 +2,7 @@
 // evictions and interleaved backfill scans, bounded slices, convergence and determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "firmware/core/learner.hpp"
@@ -249,6 +250,47 @@ TEST(Learner, SameSeedSameRulesAndDecisions) {
   }
   // A different seed gives a different history (the check can fail).
   EXPECT_NE(ta, tc);
+}
+
+TEST(Learner, SetParamsKeepsTheWindowAndRules) {
+  auto learner = std::make_unique<Learner<Cap>>();
+  EXPECT_EQ(learner->set_params({}).error, ConfigError::kNotConfigured);
+  LearnerParams p;
+  p.window = 1024;
+  p.slice_budget = 12000;
+  ASSERT_TRUE(learner->configure(World::network<Cap>(), p, kAllNeurons).ok());
+  World world(8);
+  for (int cycle = 0; cycle < 1000; ++cycle) {
+    for (std::uint8_t j = 0; j < World::kNeurons; ++j) learner->add_sample(world.sample<Cap>(j));
+    learner->learn_slice();
+  }
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < learner->rule_count(); ++i) longest = std::max<std::size_t>(longest, learner->rule(i).length);
+  ASSERT_GE(longest, 3u);
+  const std::size_t window = learner->window_size();
+
+  LearnerParams bad = p;
+  bad.window = 512;
+  EXPECT_EQ(learner->set_params(bad).error, ConfigError::kBadWindow);
+  bad = p;
+  bad.alpha = 0.9f;
+  EXPECT_EQ(learner->set_params(bad).error, ConfigError::kBadAlpha);
+  EXPECT_EQ(learner->params().alpha, p.alpha);  // a refused write changes nothing
+
+  LearnerParams shallow = p;
+  shallow.d_max = 2;
+  shallow.exploration = 0.5f;
+  ASSERT_TRUE(learner->set_params(shallow).ok());
+  EXPECT_EQ(learner->params().d_max, 2);
+  EXPECT_EQ(learner->window_size(), window);
+  for (std::size_t i = 0; i < learner->rule_count(); ++i) EXPECT_LE(learner->rule(i).length, 2);
+  for (int cycle = 0; cycle < 300; ++cycle) {
+    for (std::uint8_t j = 0; j < World::kNeurons; ++j) learner->add_sample(world.sample<Cap>(j));
+    learner->learn_slice();
+  }
+  for (std::size_t i = 0; i < learner->rule_count(); ++i) EXPECT_LE(learner->rule(i).length, 2);
+  EXPECT_TRUE(test::table_is_exact(*learner));
+  EXPECT_TRUE(test::has_law(*learner, World::common_rule<Cap>(2)));
 }
 
 TEST(Learner, ModuleKeepsOnlyRulesThatCanApplyToItsNeuron) {

@@ -68,7 +68,7 @@ TEST(Predicates, OneUpdateFeedsTheRuleAndExactlyTheRightSubRules) {
   p.output = 2;
   RuleEntry<Cap> e = RuleEntry<Cap>::from_premise(p);
   ASSERT_EQ(e.removable(), 2);
-  auto apply = [&e](const Sample<Cap>& s) { e.apply(Window<Cap>::to_slot(s), false, +1); };
+  auto apply = [&e](const Sample<Cap>& s) { e.apply<+1>(Window<Cap>::to_slot(s), false); };
   apply(sample(0, 3, kAbsent, 2, 10));  // all match: R, both subs
   apply(sample(1, 3, kAbsent, 2, 20));  // P fails: only the sub without P
   apply(sample(0, 1, kAbsent, 2, 40));  // x1 fails: only the sub without x1
@@ -80,7 +80,7 @@ TEST(Predicates, OneUpdateFeedsTheRuleAndExactlyTheRightSubRules) {
   EXPECT_EQ(e.sub[0].sum, 30);
   EXPECT_EQ(e.sub[1].n, 2);
   EXPECT_EQ(e.sub[1].sum, 50);
-  e.apply(Window<Cap>::to_slot(sample(1, 3, kAbsent, 2, 20)), false, -1);
+  e.apply<-1>(Window<Cap>::to_slot(sample(1, 3, kAbsent, 2, 20)), false);
   EXPECT_EQ(e.sub[0].n, 1);
   EXPECT_EQ(e.sub[0].sum, 10);
 }
