@@ -263,7 +263,8 @@ class ModuleNode {
       const InputSpec& in = profile_.inputs[k];
       switch (in.source) {
         case InputSource::kNone: break;
-        case InputSource::kFeederOutput: levels[k] = feeder_output(); break;
+        case InputSource::kFeederOutput: levels[k] = delayed_output(feeder_); break;
+        case InputSource::kOwnOutput: levels[k] = delayed_output(neuron_); break;
         case InputSource::kOwnAngleH: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.horizontal); break;
         case InputSource::kOwnAngleV: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.vertical); break;
         case InputSource::kFeederAngleH: if (feeder_ok) levels[k] = in.quantizer.quantize(feeder.horizontal); break;
@@ -273,11 +274,11 @@ class ModuleNode {
     return levels;
   }
 
-  // The feeder's output of cycle k-1: its SAMPLE (for the head, its own last output), or absent if unheard.
-  std::uint8_t feeder_output() const {
+  // Neuron `j`'s output of cycle k-1 (from its SAMPLE, or this node's own), or absent if unheard.
+  std::uint8_t delayed_output(std::uint8_t j) const {
     // Cycle k-1's samples were moved to the window on REWARD, but the staged copy stays readable until SYNC(k+1).
     const bool consecutive = !episode_start_ && previous_.cycle + 1 == current_.cycle;
-    if (consecutive && previous_.present[feeder_]) return previous_.samples[feeder_].output;
+    if (consecutive && previous_.present[j]) return previous_.samples[j].output;
     return core::kAbsent;
   }
 

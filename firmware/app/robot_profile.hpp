@@ -6,14 +6,18 @@
 //
 // Wiring, as in the seed, generalised to N modules. Neuron N_j (module id j, neuron index j-1) has a *feeder*:
 // itself for the head N_1, its predecessor N_{j-1} otherwise. Each input slot names what it carries:
-//   kFeederOutput : the feeder's output one control period ago (the snake: N_1's own delayed output, N_i's the
-//                   previous neuron's; the delay is the bus's: it arrives in the feeder's SAMPLE of cycle k-1);
-//   kOwnAngleH/V  : this module's measured joint angle (the snake head's "bending angle between the head and the
-//                   subsequent segment");
-//   kFeederAngleH/V: the feeder module's measured leg angles (the multiped: N_1 its own leg, N_i the previous
-//                   module's), heard in the feeder's SENSOR frame of cycle k.
-// An input may exist for the head only (`head_only`): for every other neuron it is absent, so its X predicates
-// are false there (the seed's rule for neuron-specific inputs).
+//   kFeederOutput  : the feeder's output one control period ago (the snake's N_i, i > 1: the previous neuron's;
+//                    the delay is the bus's: it arrives in the feeder's SAMPLE of cycle k-1);
+//   kOwnOutput     : the neuron's own output one period ago (the snake head's feedback loop);
+//   kOwnAngleH/V   : this module's measured joint angle (the snake head's "bending angle between the head and
+//                    the subsequent segment"; the multiped head's own leg position);
+//   kFeederAngleH/V: the feeder module's measured leg angles (the multiped's N_i, i > 1: the previous module's),
+//                    heard in the feeder's SENSOR frame of cycle k.
+// Each slot also has a scope: every neuron, the head only, or the followers only. Outside its scope the input is
+// absent, so its X predicates are false there (the seed's rule for neuron-specific inputs). The head's inputs
+// are slots of their own, not the followers' slots: the head's delayed output is not "the output of the neuron
+// before me", and a common rule such as "(x1=a) & (y=a)" (copy the neuron before you, which makes a travelling
+// wave) would, applied to the head's own output, freeze the head and with it the whole body.
 #pragma once
 
 #include <array>
@@ -35,16 +39,19 @@ static_assert(Cap::kNeurons <= protocol::kMaxModuleId, "every neuron needs a mod
 enum class InputSource : std::uint8_t {
   kNone = 0,
   kFeederOutput,
+  kOwnOutput,
   kOwnAngleH,
   kOwnAngleV,
   kFeederAngleH,
   kFeederAngleV,
 };
 
+enum class InputScope : std::uint8_t { kAll = 0, kHead, kFollowers };
+
 struct InputSpec {
   InputSource source = InputSource::kNone;
-  bool head_only = false;
-  // Real value -> level. For kFeederOutput the level is the output index itself and this is unused.
+  InputScope scope = InputScope::kAll;
+  // Real value -> level. For the output sources the level is the output index itself and this is unused.
   core::Quantizer<Cap::kLevels> quantizer{};
 };
 
@@ -92,8 +99,18 @@ struct RobotProfile {
     return neuron == 0 ? std::uint8_t{0} : static_cast<std::uint8_t>(neuron - 1);
   }
 
+  static constexpr bool is_output_source(InputSource s) {
+    return s == InputSource::kFeederOutput || s == InputSource::kOwnOutput;
+  }
+
   constexpr bool input_present(std::uint8_t neuron, std::size_t k) const {
-    return inputs[k].source != InputSource::kNone && (!inputs[k].head_only || neuron == 0);
+    if (inputs[k].source == InputSource::kNone) return false;
+    switch (inputs[k].scope) {
+      case InputScope::kAll: return true;
+      case InputScope::kHead: return neuron == 0;
+      case InputScope::kFollowers: return neuron != 0;
+    }
+    return false;
   }
 
   // Does neuron `neuron` need the feeder's SENSOR frame (another module's angles)?
@@ -117,7 +134,7 @@ struct RobotProfile {
       net.neuron[j].outputs = outputs;
       for (std::size_t k = 0; k < Cap::kInputs; ++k) {
         if (!input_present(j, k)) continue;
-        net.neuron[j].inputs[k] = inputs[k].source == InputSource::kFeederOutput
+        net.neuron[j].inputs[k] = is_output_source(inputs[k].source)
                                       ? core::Quantizer<Cap::kLevels>::uniform(-0.5f, static_cast<float>(outputs) - 0.5f,
                                                                                outputs)
                                       : inputs[k].quantizer;
@@ -136,7 +153,7 @@ struct RobotProfile {
     }
     for (const InputSpec& in : inputs) {
       if (in.source == InputSource::kNone) continue;
-      if (in.source == InputSource::kFeederOutput) {
+      if (is_output_source(in.source)) {
         if (outputs > Cap::kLevels) return ProfileError::kBadInput;
         continue;
       }
@@ -154,12 +171,13 @@ struct RobotProfile {
   static constexpr bool angle_ok(float a) { return a == a && a >= -3.1415f && a <= 3.1415f; }
 };
 
-// The seed's snake (Fig. 3): one neuron per joint. x1 = the feeder's delayed output (5 levels: the output
-// indices); x2 = the head's bending angle, head only. The alphabet is `levels` horizontal targets evenly spread
-// over [-amplitude, amplitude] with the vertical joint held at 0. The bending-angle bins are centred on the
-// targets and on the midpoints between them (2*levels-1 bins): the servo is still moving when the angle is
-// sampled, so whether the joint sits on its last target or between two targets tells the head which way the
-// body is bending; with its own delayed output that is enough to cycle through the targets.
+// The seed's snake (Fig. 3): one neuron per joint. x1 = the previous neuron's delayed output (followers); x2 = the
+// head's own delayed output and x3 = its bending angle (head only). The alphabet is `levels` horizontal targets
+// evenly spread over [-amplitude, amplitude] with the vertical joint held at 0; the output levels are x1's and
+// x2's levels. The bending-angle bins are centred on the targets and on the midpoints between them
+// (2*levels-1 bins): the servo is still moving when the angle is sampled, so whether the joint sits on its last
+// target or between two targets tells the head which way it is bending, which its own last output alone
+// cannot (a sweep 0,1,2,3,4,3,2,1 passes each inner level both ways).
 constexpr RobotProfile snake_profile(std::uint8_t joints, std::uint8_t levels = 5, float amplitude = 0.8f) {
   RobotProfile p{};
   p.modules = joints;
@@ -169,20 +187,23 @@ constexpr RobotProfile snake_profile(std::uint8_t joints, std::uint8_t levels = 
     p.alphabet[y] = {-amplitude + 2.0f * amplitude * t, 0.0f};
   }
   p.inputs[0].source = InputSource::kFeederOutput;
-  p.inputs[1].source = InputSource::kOwnAngleH;
-  p.inputs[1].head_only = true;
+  p.inputs[0].scope = InputScope::kFollowers;
+  p.inputs[1].source = InputSource::kOwnOutput;
+  p.inputs[1].scope = InputScope::kHead;
+  p.inputs[2].source = InputSource::kOwnAngleH;
+  p.inputs[2].scope = InputScope::kHead;
   const auto bins = static_cast<std::uint8_t>(2 * levels - 1);
   const float half_bin = levels > 1 ? amplitude / static_cast<float>(levels - 1) / 2.0f : amplitude;
-  p.inputs[1].quantizer = core::Quantizer<Cap::kLevels>::uniform(-amplitude - half_bin, amplitude + half_bin,
+  p.inputs[2].quantizer = core::Quantizer<Cap::kLevels>::uniform(-amplitude - half_bin, amplitude + half_bin,
                                                                   bins <= Cap::kLevels ? bins : std::uint8_t{Cap::kLevels});
   return p;
 }
 
 // The seed's multiped (Fig. 5): one neuron per module, driving its left leg (the right one follows in
-// counterphase in the body). x1, x2 = the feeder module's leg angles, horizontal (swing) and vertical (lift).
-// The alphabet is a grid of `swings` horizontal by `lifts` vertical targets: with 3 x 2 a leg can be put back,
-// centred or forward, down or up, which is enough for a stance-and-swing cycle that the feeder's position
-// (its own for the head) determines without ambiguity.
+// counterphase in the body). x1, x2 = the previous module's leg angles, horizontal (swing) and vertical (lift)
+// (followers); x3, x4 = the head module's own leg angles (head only). The alphabet is a grid of `swings`
+// horizontal by `lifts` vertical targets: with 3 x 2 a leg can be put back, centred or forward, down or up, which
+// is enough for a stance-and-swing cycle that the leg's position determines without ambiguity.
 constexpr RobotProfile multiped_profile(std::uint8_t modules, std::uint8_t swings = 3, float swing = 0.5f,
                                         std::uint8_t lifts = 2, float lift = 0.4f) {
   RobotProfile p{};
@@ -196,13 +217,19 @@ constexpr RobotProfile multiped_profile(std::uint8_t modules, std::uint8_t swing
       p.alphabet[y] = {-swing + 2.0f * swing * th, lift * tv};
     }
   }
-  const float swing_half_bin = swings > 1 ? swing / static_cast<float>(swings - 1) : swing;
-  const float lift_half_bin = lifts > 1 ? lift / static_cast<float>(lifts - 1) / 2.0f : lift;
-  p.inputs[0].source = InputSource::kFeederAngleH;
-  p.inputs[0].quantizer = core::Quantizer<Cap::kLevels>::uniform(-swing - swing_half_bin / 2.0f,
-                                                                  swing + swing_half_bin / 2.0f, swings);
-  p.inputs[1].source = InputSource::kFeederAngleV;
-  p.inputs[1].quantizer = core::Quantizer<Cap::kLevels>::uniform(-lift_half_bin, lift + lift_half_bin, lifts);
+  // Bins centred on the targets, each as wide as the spacing between them.
+  const float swing_step = swings > 1 ? 2.0f * swing / static_cast<float>(swings - 1) : 2.0f * swing;
+  const float lift_step = lifts > 1 ? lift / static_cast<float>(lifts - 1) : lift;
+  const auto swing_q = core::Quantizer<Cap::kLevels>::uniform(-swing - swing_step / 2.0f, swing + swing_step / 2.0f,
+                                                                swings);
+  const auto lift_q = core::Quantizer<Cap::kLevels>::uniform(-lift_step / 2.0f, lift + lift_step / 2.0f, lifts);
+  const InputSource sources[4] = {InputSource::kFeederAngleH, InputSource::kFeederAngleV, InputSource::kOwnAngleH,
+                                  InputSource::kOwnAngleV};
+  for (std::size_t k = 0; k < 4 && k < Cap::kInputs; ++k) {
+    p.inputs[k].source = sources[k];
+    p.inputs[k].scope = k < 2 ? InputScope::kFollowers : InputScope::kHead;
+    p.inputs[k].quantizer = k % 2 == 0 ? swing_q : lift_q;
+  }
   return p;
 }
 

@@ -23,7 +23,12 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     t.integer("output_levels", levels, 2, max_outputs);
     t.number("output_amplitude", amplitude, 0.0, robot.limits.horizontal, true);
     // The bending-angle quantizer has 2*levels-1 bins: it must fit the firmware's level capacity.
-    if (2 * levels - 1 > static_cast<int>(app::Cap::kLevels)) levels = (static_cast<int>(app::Cap::kLevels) + 1) / 2;
+    if (2 * levels - 1 > static_cast<int>(app::Cap::kLevels)) {
+      errors.add(t.where("output_levels"), t.dotted("output_levels"),
+                 "at most " + std::to_string((app::Cap::kLevels + 1) / 2) +
+                     " levels: the head's bending angle uses 2 x levels - 1 bins");
+      levels = 5;
+    }
     profile = app::snake_profile(n, static_cast<std::uint8_t>(levels), static_cast<float>(amplitude));
   } else {
     int swings = 3;
