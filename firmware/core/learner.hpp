@@ -372,8 +372,9 @@ class Learner {
 
   void evict_oldest() {
     const std::uint32_t seq = window_.oldest_seq();
-    const Slot& slot = window_.at(seq);
-    const bool is_high = window_.high(seq);
+    const std::uint32_t position = window_.position(seq);
+    const Slot& slot = window_.slot_at(position);
+    const bool is_high = window_.high_at(position);
     global_.remove(slot.reward, is_high);
     std::uint32_t units = 0;
     for (std::uint16_t i = 0; i < size_; ++i) units += table_[i].template apply<-1>(slot, is_high);
@@ -578,8 +579,9 @@ class Learner {
 
   void scan(std::uint32_t& units, std::uint32_t budget) {
     while (units < budget && scan_next_ != scan_end_) {
-      const Slot& slot = window_.at(scan_next_);
-      const bool is_high = window_.high(scan_next_);
+      const std::uint32_t position = window_.position(scan_next_);
+      const Slot& slot = window_.slot_at(position);
+      const bool is_high = window_.high_at(position);
       units += 1u;
       for (std::uint8_t b = 0; b < batch_size_; ++b) units += batch_[b].template apply<+1>(slot, is_high);
       ++scan_next_;

@@ -44,9 +44,12 @@ class Window {
 
   // The sample with sequence number seq (which must be held).
   constexpr const Slot& at(std::uint32_t seq) const { return slots_[index_of(seq)]; }
-  constexpr bool high(std::uint32_t seq) const {
-    const std::uint32_t i = index_of(seq);
-    return ((high_[i >> 5] >> (i & 31u)) & 1u) != 0u;
+  constexpr bool high(std::uint32_t seq) const { return high_at(index_of(seq)); }
+  // The same through the ring position, for scans that compute it once per sample.
+  constexpr std::uint32_t position(std::uint32_t seq) const { return index_of(seq); }
+  constexpr const Slot& slot_at(std::uint32_t position) const { return slots_[position]; }
+  constexpr bool high_at(std::uint32_t position) const {
+    return ((high_[position >> 5] >> (position & 31u)) & 1u) != 0u;
   }
 
   // Appends a sample; the caller evicts first when the window is full (returns false and stores nothing then).
