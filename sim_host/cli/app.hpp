@@ -22,5 +22,6 @@ int run_app(CLI::App& app, int argc, const char* const* argv);
 
 void add_gait_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_learn_command(CLI::App& app);
 
 }  // namespace vertebra::sim::cli

@@ -5,5 +5,6 @@ int main(int argc, char** argv) {
   CLI::App app{"Vertebra: a learning locomotion controller for modular robots (simulator and tools)", "vertebra"};
   vertebra::sim::cli::add_gait_command(app);
   vertebra::sim::cli::add_sweep_command(app);
+  vertebra::sim::cli::add_learn_command(app);
   return vertebra::sim::cli::run_app(app, argc, argv);
 }
