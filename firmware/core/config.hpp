@@ -57,7 +57,9 @@ struct LearnerParams {
   std::uint8_t d_max = 4;              // longest premise (Y included) the search builds
   TestKind test = TestKind::kWelch;
   float exploration = 0.05f;           // probability of a random output even when a rule applies
-  std::uint32_t slice_budget = 3072;   // work units one learn_slice() may spend (see docs/learner.md)
+  std::uint32_t slice_budget = 8192;   // work units per control cycle for learning (docs/learner.md)
+  // The slice gets slice_budget less what add_sample() spent since the previous slice (at least a quarter).
+  bool sample_work_in_budget = true;
   std::uint32_t window = 0;            // samples kept, 0 = the capacity
   // Fisher binarisation: a sample is "high" when its raw reward is above the window mean at the moment it
   // enters (the default), or above `threshold` when `fixed_threshold` is set (rulemine uses the data's mean).

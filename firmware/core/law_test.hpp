@@ -14,18 +14,10 @@
 
 #include "firmware/core/config.hpp"
 #include "firmware/core/stats.hpp"
+#include "firmware/core/work_units.hpp"
 
 namespace vertebra::core {
 
-// The cost of the test and of the learner's other steps in work units (see docs/learner.md), calibrated on the
-// Cortex-M4 (-Os) so that a unit is about the same number of instructions whatever the step.
-inline constexpr std::uint32_t kUnitsPerShortCircuit = 2;   // min support or means settle the comparison
-inline constexpr std::uint32_t kUnitsPerWelch = 24;
-inline constexpr std::uint32_t kUnitsPerFisherBase = 60;
-inline constexpr std::uint32_t kUnitsPerFisherTerm = 4;
-inline constexpr std::uint32_t kFisherMaxTerms = 64;
-inline constexpr std::uint32_t kUnitsPerLookup = 2;          // plus size / 2 for the table, plus the batch
-inline constexpr std::uint32_t kUnitsPerGeneratorStep = 2;
 
 class LawTest {
  public:

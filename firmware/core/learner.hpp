@@ -17,11 +17,12 @@
 // shorter than d0 are stored. A full pass of the generator over the table is a cycle; a cycle that changed
 // nothing sets converged().
 //
-// Work units (docs/learner.md) track Cortex-M4 instructions (about 10 to 15 each): matching one sample against
-// one rule costs 1 when Y rejects it, 2 when two premise predicates fail, and 3 + the statistics updated
-// otherwise; a generator step 2; a table lookup kUnitsPerLookup + size / 2; a law comparison kUnitsPerWelch or
-// kUnitsPerFisherBase + kUnitsPerFisherTerm per term; a table-full victim search 2 per rule. learn_slice()
-// stops as soon as it has spent slice_budget units, so it spends at most slice_budget - 1 + max_step_units().
+// Work units (work_units.hpp, docs/learner.md) are about 8 Cortex-M4 instructions each, whatever the step.
+// learn_slice() stops as soon as it has spent its budget, so it spends at most budget - 1 + max_step_units().
+// Its budget is slice_budget minus the units add_sample() spent since the previous slice (with
+// LearnerParams::sample_work_in_budget, the default), but never less than a quarter of slice_budget: so a
+// control cycle (its samples and its slice) costs about slice_budget units however big the table grows, until
+// the samples alone need more than three quarters of it.
 #pragma once
 
 #include <array>
@@ -98,6 +99,7 @@ class Learner {
     cycle_end_pending_ = false;
     changes_ = 0;
     converged_ = false;
+    pending_sample_units_ = 0;
     for (std::uint8_t c = 0; c < max_outputs_; ++c) {
       Entry root;
       root.output = c;
@@ -172,22 +174,24 @@ class Learner {
     const std::uint32_t seq = window_.end_seq();
     window_.push(slot, is_high);
     global_.add(slot.reward, is_high);
-    std::uint32_t units = 0;
-    for (std::uint16_t i = 0; i < size_; ++i) units += table_[i].template apply<+1>(slot, is_high);
+    std::uint32_t units = kUnitsPerSampleBookkeeping;
+    units += apply_all<+1>(table_.data(), size_, slot, is_high);
     if (batch_live()) {
       (void)seq;  // every sample entering after a scan started is past scan_end_: count it now
-      for (std::uint8_t b = finalize_index_; b < batch_size_; ++b) units += batch_[b].template apply<+1>(slot, is_high);
+      units += apply_all<+1>(batch_.data() + finalize_index_, batch_size_ - finalize_index_, slot, is_high);
     }
     counters_.sample_units += units;
+    pending_sample_units_ += units;
     ++counters_.samples_added;
     return SampleStatus::kOk;
   }
 
-  // One bounded piece of the search. Returns the units spent (< slice_budget + max_step_units()).
+  // One bounded piece of the search. Returns the units spent (< slice_budget + max_step_units(); see the top).
   std::uint32_t learn_slice() {
     if (!configured_) return 0;
     std::uint32_t units = 0;
-    const std::uint32_t budget = params_.slice_budget;
+    const std::uint32_t budget = slice_budget_now();
+    pending_sample_units_ = 0;
     while (units < budget) {
       if (phase_ == Phase::kScanning) {
         scan(units, budget);
@@ -201,7 +205,7 @@ class Learner {
           batch_size_ = 0;
           finalize_index_ = 0;
           phase_ = Phase::kGenerating;
-          ++units;
+          units += kUnitsPerPhaseStep;
         }
         continue;
       }
@@ -249,7 +253,7 @@ class Learner {
     std::uint16_t best = kNoRule;
     for (std::uint16_t i = 0; i < size_; ++i) {
       const Entry& e = table_[i];
-      if (!e.law() || e.own.n == 0 || !applies(e, neuron, levels, outputs)) continue;
+      if ((e.flags & Entry::kLaw) == 0 || e.own.n == 0 || !applies(e, neuron, levels, outputs)) continue;
       if (best == kNoRule || better(e, table_[best])) best = i;
     }
     if (best == kNoRule) {
@@ -330,11 +334,13 @@ class Learner {
   // The largest single step learn_slice() can take, in units (its overshoot of the budget is below this).
   std::uint32_t max_step_units() const {
     const auto rules = static_cast<std::uint32_t>(Cap::kRules);
-    const std::uint32_t lookup = kUnitsPerLookup + rules / 2u + static_cast<std::uint32_t>(Cap::kBatch);
+    const auto batch = static_cast<std::uint32_t>(Cap::kBatch);
+    const std::uint32_t lookup = kUnitsPerLookup + 3u * rules / 2u + 2u * batch;
     const std::uint32_t test = law_.max_comparison_units() * static_cast<std::uint32_t>(Cap::kSubRules > 0 ? Cap::kSubRules : 1);
-    const std::uint32_t finalize_step = test + 2u * rules;  // test, then a full table's victim search
-    const std::uint32_t generator = kUnitsPerGeneratorStep + test + (module() ? 0u : neurons_ / 4u);
-    const std::uint32_t scan_step = static_cast<std::uint32_t>(Cap::kBatch) * (3u + static_cast<std::uint32_t>(Cap::kSubRules));
+    const std::uint32_t finalize_step = test + kUnitsPerVictimCheck * rules;  // test, then a full table's victim search
+    const std::uint32_t generator = kUnitsPerGeneratorStep + test + (module() ? 0u : neurons_);
+    const std::uint32_t scan_step =
+        kUnitsPerScannedSample + batch * (kUnitsPredicateCheck + kUnitsPerStatsUpdate * static_cast<std::uint32_t>(Cap::kPremise));
     std::uint32_t worst = finalize_step > generator ? finalize_step : generator;
     worst = worst > lookup + kUnitsPerGeneratorStep ? worst : lookup + kUnitsPerGeneratorStep;
     return worst > scan_step ? worst : scan_step;
@@ -370,6 +376,25 @@ class Learner {
 
   bool batch_live() const { return phase_ != Phase::kGenerating; }
 
+  // This slice's budget: slice_budget less the sample work since the last slice, at least a quarter of it.
+  std::uint32_t slice_budget_now() const {
+    const std::uint32_t full = params_.slice_budget;
+    if (!params_.sample_work_in_budget) return full;
+    const std::uint32_t floor = full / 4u > 0u ? full / 4u : 1u;
+    return pending_sample_units_ + floor >= full ? floor : full - pending_sample_units_;
+  }
+
+  // Applies a sample to `count` entries. Y is tested here, before the call, because it rejects most rules.
+  template <int Sign>
+  static std::uint32_t apply_all(Entry* entries, std::size_t count, const Slot& slot, bool is_high) {
+    std::uint32_t units = 0;
+    const std::uint8_t output = slot.output;
+    for (Entry* e = entries; e != entries + count; ++e) {
+      units += e->output != output ? kUnitsRejectedByY : e->template apply<Sign>(slot, is_high);
+    }
+    return units;
+  }
+
   void evict_oldest() {
     const std::uint32_t seq = window_.oldest_seq();
     const std::uint32_t position = window_.position(seq);
@@ -377,18 +402,19 @@ class Learner {
     const bool is_high = window_.high_at(position);
     global_.remove(slot.reward, is_high);
     std::uint32_t units = 0;
-    for (std::uint16_t i = 0; i < size_; ++i) units += table_[i].template apply<-1>(slot, is_high);
+    units += apply_all<-1>(table_.data(), size_, slot, is_high);
     if (batch_live()) {
       const bool counted = static_cast<std::int32_t>(seq - scan_next_) < 0 ||
                            static_cast<std::int32_t>(seq - scan_end_) >= 0;
       if (counted) {
-        for (std::uint8_t b = finalize_index_; b < batch_size_; ++b) units += batch_[b].template apply<-1>(slot, is_high);
+        units += apply_all<-1>(batch_.data() + finalize_index_, batch_size_ - finalize_index_, slot, is_high);
       } else {
         scan_next_ = seq + 1u;  // the scan had not reached it: it simply never counts
       }
     }
     window_.pop();
     counters_.sample_units += units;
+    pending_sample_units_ += units;
     ++counters_.samples_evicted;
   }
 
@@ -544,7 +570,7 @@ class Learner {
       candidate.key = p.key;
       candidate.key[gen_attr_] = value;
       candidate.output = p.output;
-      if (!module()) units += neurons_ / 4u;
+      if (!module()) units += neurons_;
       if (!applicable_somewhere(candidate)) return Step::kBusy;
       return Step::kCandidate;
     }
@@ -558,7 +584,7 @@ class Learner {
   }
 
   void queue(const Entry& candidate, std::uint32_t& units) {
-    units += kUnitsPerLookup + size_ / 2u + batch_size_;
+    units += kUnitsPerLookup + 3u * size_ / 2u + 2u * batch_size_;
     bool duplicate = find_entry(candidate) != kNoRule;
     for (std::uint8_t b = 0; b < batch_size_ && !duplicate; ++b) duplicate = batch_[b].same_premise(candidate);
     if (duplicate) {
@@ -582,8 +608,7 @@ class Learner {
       const std::uint32_t position = window_.position(scan_next_);
       const Slot& slot = window_.slot_at(position);
       const bool is_high = window_.high_at(position);
-      units += 1u;
-      for (std::uint8_t b = 0; b < batch_size_; ++b) units += batch_[b].template apply<+1>(slot, is_high);
+      units += kUnitsPerScannedSample + apply_all<+1>(batch_.data(), batch_size_, slot, is_high);
       ++scan_next_;
       ++counters_.scanned_samples;
     }
@@ -609,7 +634,7 @@ class Learner {
       table_[size_++] = c;
       return true;
     }
-    units += 2u * size_;
+    units += kUnitsPerVictimCheck * size_;
     std::uint16_t victim = kNoRule;
     for (std::uint16_t i = 0; i < size_; ++i) {
       const Entry& e = table_[i];
@@ -635,7 +660,7 @@ class Learner {
   static bool weaker_or_equal(const Entry& a, const Entry& b) { return compare_estimates(a, b) <= 0; }
 
   void close_cycle(std::uint32_t& units) {
-    ++units;
+    units += kUnitsPerPhaseStep;
     ++counters_.generator_cycles;
     converged_ = changes_ == 0;
     changes_ = 0;
@@ -680,6 +705,7 @@ class Learner {
   bool cycle_end_pending_ = false;
   std::uint32_t changes_ = 0;
   bool converged_ = false;
+  std::uint32_t pending_sample_units_ = 0;  // add_sample() work since the last slice
 
   Counters counters_{};
 };

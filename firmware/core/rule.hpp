@@ -13,6 +13,7 @@
 #include "firmware/core/sample.hpp"
 #include "firmware/core/stats.hpp"
 #include "firmware/core/window.hpp"
+#include "firmware/core/work_units.hpp"
 
 namespace vertebra::core {
 
@@ -53,13 +54,12 @@ struct RuleEntry {
     sub.fill(Stats{});
   }
 
-  // Adds (sign > 0) or removes (sign < 0) one window sample from the statistics it belongs to. Returns the work
-  // in units (docs/learner.md): 1 when Y rejects the sample, 2 when two or more predicates fail, plus 1 for each
-  // set of statistics updated.
+  // Adds (Sign = +1) or removes (Sign = -1) one window sample from the statistics it belongs to. Returns the
+  // work in units (work_units.hpp): Y rejecting the sample, or the predicate check plus each update.
   template <int Sign>
   constexpr std::uint32_t apply(const typename Window<Cap>::Slot& s, bool is_high) {
     static_assert(Sign == 1 || Sign == -1);
-    if (s.output != output) return 1;
+    if (s.output != output) return kUnitsRejectedByY;
     std::uint8_t fails = 0;
     std::uint8_t failed = 0;
     std::uint8_t index = 0;
@@ -67,7 +67,7 @@ struct RuleEntry {
       const std::uint8_t v = key[a];
       if (v == kNone) continue;
       if (s.key[a] != v) {
-        if (++fails > 1) return 2;
+        if (++fails > 1) return kUnitsPredicateCheck;
         failed = index;
       }
       ++index;
@@ -75,10 +75,10 @@ struct RuleEntry {
     if (fails == 0) {
       update<Sign>(own, s.reward, is_high);
       for (std::uint8_t i = 0; i < index; ++i) update<Sign>(sub[i], s.reward, is_high);
-      return 3u + index;
+      return kUnitsPredicateCheck + kUnitsPerStatsUpdate * (1u + index);
     }
     update<Sign>(sub[failed], s.reward, is_high);
-    return 3;
+    return kUnitsPredicateCheck + kUnitsPerStatsUpdate;
   }
 
   constexpr Premise<Cap> premise() const {

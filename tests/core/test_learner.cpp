@@ -178,6 +178,7 @@ TEST(Learner, SlicesAreBounded) {
   auto learner = std::make_unique<Learner<Cap>>();
   LearnerParams p;
   p.slice_budget = 500;
+  p.sample_work_in_budget = false;
   p.d0 = 2;
   ASSERT_TRUE(learner->configure(World::network<Cap>(), p, kAllNeurons).ok());
   World world(3);
@@ -190,6 +191,29 @@ TEST(Learner, SlicesAreBounded) {
   }
   EXPECT_GE(worst, p.slice_budget);
   EXPECT_EQ(learner->counters().slices, 3000u);
+}
+
+TEST(Learner, SampleWorkComesOutOfTheSliceBudget) {
+  auto learner = std::make_unique<Learner<Cap>>();
+  LearnerParams p;
+  p.slice_budget = 4000;
+  p.d0 = 3;  // many base rules: the samples' share is large
+  ASSERT_TRUE(learner->configure(World::network<Cap>(), p, kAllNeurons).ok());
+  World world(4);
+  std::uint32_t floors = 0;
+  for (int cycle = 0; cycle < 2000; ++cycle) {
+    const std::uint32_t before = learner->counters().sample_units;
+    for (std::uint8_t j = 0; j < World::kNeurons; ++j) learner->add_sample(world.sample<Cap>(j));
+    const std::uint32_t samples = learner->counters().sample_units - before;
+    const std::uint32_t slice = learner->learn_slice();
+    const std::uint32_t allowed = samples + p.slice_budget / 4 >= p.slice_budget ? p.slice_budget / 4
+                                                                                : p.slice_budget - samples;
+    ASSERT_GE(slice, allowed) << cycle;
+    ASSERT_LT(slice, allowed + learner->max_step_units()) << cycle;
+    floors += allowed == p.slice_budget / 4 ? 1u : 0u;
+  }
+  EXPECT_GT(learner->rule_count(), 60u);
+  EXPECT_EQ(floors, 0u);  // 4 samples on ~100 rules stay below three quarters of the budget
 }
 
 TEST(Learner, ConvergesOnAStaticWindow) {

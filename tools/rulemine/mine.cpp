@@ -143,15 +143,15 @@ void write_text(std::ostream& out, const MineResult& result) {
 }
 
 void write_json(std::ostream& out, const MineResult& result, const MineOptions& options) {
-  nlohmann::json laws = nlohmann::json::array();
+  nlohmann::ordered_json laws = nlohmann::ordered_json::array();
   for (const MinedLaw& law : result.laws) {
-    nlohmann::json inputs = nlohmann::json::object();
+    nlohmann::ordered_json inputs = nlohmann::ordered_json::object();
     for (std::size_t k = 0; k < kMaxInputs; ++k) {
       if (law.premise.levels[k] != kNone) inputs["x" + std::to_string(k + 1)] = law.premise.levels[k];
     }
     laws.push_back({
         {"text", law.text},
-        {"neuron", law.premise.neuron == kNone ? nlohmann::json(nullptr) : nlohmann::json(law.premise.neuron + 1)},
+        {"neuron", law.premise.neuron == kNone ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(law.premise.neuron + 1)},
         {"inputs", inputs},
         {"y", law.premise.output},
         {"length", law.length},
@@ -161,7 +161,7 @@ void write_json(std::ostream& out, const MineResult& result, const MineOptions& 
         {"p_value", law.p_value},
     });
   }
-  const nlohmann::json doc = {
+  const nlohmann::ordered_json doc = {
       {"samples", result.samples},
       {"window", result.window},
       {"neurons", result.neurons},
