@@ -16,6 +16,8 @@ int run_app(CLI::App& app, int argc, const char* const* argv) {
     std::cerr << app.get_name() << ": error: " << e.what() << "\n"
               << "Run with --help for more information.\n";
     return kExitUsage;
+  } catch (const ExitStatus& e) {
+    return e.status;
   } catch (const CommandError& e) {
     std::cerr << app.get_name() << ": error: " << e.what() << "\n";
     return kExitUsage;

@@ -17,11 +17,20 @@ struct CommandError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Thrown by a subcommand that has reported its outcome itself and must end with `status` (run_app returns it
+// without printing anything).
+struct ExitStatus {
+  int status = 1;
+};
+
 // Parses argv and runs the chosen subcommand; returns the process exit status.
 int run_app(CLI::App& app, int argc, const char* const* argv);
 
 void add_gait_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_learn_command(CLI::App& app);
+void add_node_command(CLI::App& app);
+void add_sim_command(CLI::App& app);
+void add_hil_command(CLI::App& app);
 
 }  // namespace vertebra::sim::cli

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/learn_report.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/learning/learn_runner.hpp"
 #include "sim_host/learning/profile_config.hpp"
@@ -39,23 +40,6 @@ learning::ModuleKill parse_kill(const std::string& text) {
   return k;
 }
 
-void print_summary(const nlohmann::json& s, double wall) {
-  const double seconds = s.value("seconds", 0.0);
-  std::printf("%s learned for %.0f s simulated (%.1f s wall, %.0fx real time)\n",
-              s.value("robot", std::string("robot")).c_str(), seconds, wall, wall > 0 ? seconds / wall : 0.0);
-  std::printf("  final speed (last %.0f s): %.4f m/s = %.3f body lengths/s\n", s.value("final_speed_window_s", 0.0),
-              s.value("final_speed_mps", 0.0), s.value("final_speed_body_lengths_per_s", 0.0));
-  if (s.contains("reference_speed_mps") && s["reference_speed_mps"].is_number()) {
-    std::printf("  best scripted gait (sweep): %.4f m/s -> learned gait at %.0f%% of it\n",
-                s["reference_speed_mps"].get<double>(), 100.0 * s.value("fraction_of_reference", 0.0));
-  }
-  if (s["time_to_80pct_s"].is_number()) {
-    std::printf("  time to 80%% of final speed: %.1f s\n", s["time_to_80pct_s"].get<double>());
-  }
-  std::printf("  laws: %.1f common per module, %d specific in all; random outputs in the last 60 s: %.1f%%\n",
-              s.value("common_rules", 0.0), s.value("specific_rules", 0), 100.0 * s.value("random_share_last_60s", 0.0));
-}
-
 void run_learn_command(const LearnCommand& cmd) {
   const LoadedConfig loaded = load_robot(cmd.robot);
   auto profile = learning::load_profile(loaded);
@@ -71,7 +55,7 @@ void run_learn_command(const LearnCommand& cmd) {
   auto summary = learning::run_learn(loaded, *profile, options);
   if (!summary) throw CommandError(summary.error().message);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  print_summary(*summary, wall);
+  print_learning_summary(*summary, wall);
   std::printf("wrote %s/{log.csv,learning.csv,summary.json%s,rules/}\n", cmd.run.out.c_str(),
               cmd.no_trajectory ? "" : ",trajectory.bin");
 }

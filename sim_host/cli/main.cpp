@@ -6,5 +6,8 @@ int main(int argc, char** argv) {
   vertebra::sim::cli::add_gait_command(app);
   vertebra::sim::cli::add_sweep_command(app);
   vertebra::sim::cli::add_learn_command(app);
+  vertebra::sim::cli::add_node_command(app);
+  vertebra::sim::cli::add_sim_command(app);
+  vertebra::sim::cli::add_hil_command(app);
   return vertebra::sim::cli::run_app(app, argc, argv);
 }

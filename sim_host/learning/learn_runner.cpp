@@ -10,10 +10,10 @@
 #include "hal/host/simulated_joint_io.hpp"
 #include "sim_host/learning/learning_log.hpp"
 #include "sim_host/learning/plant_node.hpp"
-#include "sim_host/learning/rule_text.hpp"
+#include "sim_host/learning/rule_readout.hpp"
+#include "sim_host/learning/run_report.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/recorder.hpp"
-#include "sim_host/reference_speeds.hpp"
 
 namespace vertebra::sim::learning {
 
@@ -105,45 +105,51 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
     }
   }
 
-  nlohmann::json& summary = recorder.value()->summary();
-  summary["mode"] = "in-process";
-  summary["robot"] = config.robot.name();
-  summary["modules"] = profile.modules;
-  summary["control_period_s"] = period;
-  std::optional<double> reference;
-  auto ref = load_reference_speed(default_reference_speeds_path(config.robot), config.robot);
-  if (ref && ref.value()) reference = ref.value()->speed_mps;
-  Result<void> finished = log->finish(summary, period, plant.body_length(), reference);
-  if (!finished) return finished.error();
+  // The cycles' traffic only: the rule transfer below adds its own frames.
+  const hal::BusStats cycle_stats = bus.stats();
 
-  nlohmann::json failures = nlohmann::json::array();
-  for (const FailureEvent& f : plant_node.failures()) {
-    failures.push_back({{"module", f.module}, {"cycle", f.cycle}, {"time_s", f.time}, {"recovered", f.recovered}});
-  }
-  summary["module_failures"] = failures;
-  const hal::BusStats& stats = bus.stats();
-  const double seconds = static_cast<double>(cycles) * period;
-  summary["bus"] = {{"frames", stats.frames},
-                    {"frames_per_s", seconds > 0 ? static_cast<double>(stats.frames) / seconds : 0.0},
-                    {"load_500kbit", stats.load(seconds, 500000)},
-                    {"load_1mbit", stats.load(seconds, 1000000)}};
-  nlohmann::json per_module = nlohmann::json::array();
+  // Each module's rules come over the bus, through the service transfer, as in the SocketCAN run.
+  Port& client = bus.attach(kNodeQueue);
+  const hal::CanFilter responses{protocol::type_filter_id(protocol::MessageType::kServiceResponse),
+                                 protocol::kFunctionMask};
+  client.set_filters(&responses, 1);
+  std::vector<ModuleReport> reports;
   for (std::size_t j = 0; j < modules.size(); ++j) {
-    const Node& n = *modules[j].node;
-    auto written = write_rule_file(options.out, static_cast<int>(j + 1), format_laws(n.learner()));
-    if (!written) return written.error();
+    Module& m = modules[j];
+    const bool alive = m.dies_at < 0.0 || plant.time() < m.dies_at;
+    auto wait = [&](protocol::CanFrame& frame) {
+      if (alive) m.node->poll();
+      return client.receive(frame);
+    };
+    ModuleReport report;
+    report.module = static_cast<int>(j + 1);
+    auto rules = read_rule_table(client, static_cast<std::uint8_t>(j + 1), wait);
+    if (rules) {
+      report.rules = std::move(rules.value());
+    } else {
+      report.rules_error = rules.error().message;
+    }
+    const Node& n = *m.node;
     const app::NodeCounters& nc = n.counters();
-    per_module.push_back({{"module", j + 1},
-                          {"common_rules", n.common_rules()},
-                          {"specific_rules", n.specific_rules()},
-                          {"decisions", nc.decisions},
-                          {"random_decisions", nc.random_decisions},
-                          {"missing_rewards", nc.missing_rewards},
-                          {"missing_samples", nc.missing_samples},
-                          {"malformed_frames", nc.malformed_frames},
-                          {"unknown_frames", nc.unknown_frames}});
+    report.stats = {{"common_rules", n.common_rules()},
+                    {"specific_rules", n.specific_rules()},
+                    {"decisions", nc.decisions},
+                    {"random_decisions", nc.random_decisions},
+                    {"missing_rewards", nc.missing_rewards},
+                    {"missing_samples", nc.missing_samples},
+                    {"malformed_frames", nc.malformed_frames},
+                    {"unknown_frames", nc.unknown_frames}};
+    reports.push_back(std::move(report));
   }
-  summary["module_stats"] = per_module;
+
+  RunFacts facts;
+  facts.mode = "in-process";
+  facts.seconds = static_cast<double>(cycles) * period;
+  facts.period = period;
+  facts.body_length = plant.body_length();
+  Result<void> reported = report_run(recorder.value()->summary(), *log, config, profile, facts, plant_node.failures(),
+                                     cycle_stats, reports, options.out);
+  if (!reported) return reported.error();
   Result<void> closed = recorder.value()->finish();
   if (!closed) return closed.error();
   return recorder.value()->summary_now();

@@ -2,6 +2,9 @@
 //   begin_cycle(k): send SYNC(k), then every module's SENSOR(k) (its joint's measured angles), then REWARD(k-1);
 //   absorb():       drain the port: MOTOR(k) of each module (its targets), SAMPLE(k) (whether its output was
 //                   random) and STATUS (its rule counts); true once every live module's MOTOR(k) is in;
+//                   all_reported() says whether its SAMPLE(k) and STATUS(k) summary are in too (a runner whose
+//                   nodes run concurrently waits for that, so that the next SYNC finds every peer's SAMPLE(k)
+//                   already queued at every node and the log's rule counts are those of cycle k);
 //   end_cycle():    a live module still silent is treated as failed (logged, its joint left limp, not waited for
 //                   again until it speaks); the targets are applied and the physics steps one period.
 // The caller decides how long to wait between begin_cycle and end_cycle: the in-process runner polls the nodes
@@ -29,6 +32,7 @@ struct ModuleView {
   bool failed = false;
   bool motor_in = false;       // MOTOR of the current cycle received
   bool sample_in = false;      // SAMPLE of the current cycle received
+  bool status_in = false;      // STATUS summary of the current cycle received
   bool random_output = false;  // the SAMPLE said the output was random (no law, or exploration)
   bool specific_rule = false;  // the SAMPLE said a specific rule decided
   std::uint16_t common_rules = 0;    // from the latest STATUS summary
@@ -80,6 +84,7 @@ class PlantNode {
     for (ModuleView& v : views_) {
       v.motor_in = false;
       v.sample_in = false;
+      v.status_in = false;
       v.random_output = false;
       v.specific_rule = false;
     }
@@ -107,6 +112,14 @@ class PlantNode {
   bool all_in() const {
     for (const ModuleView& v : views_) {
       if (!v.failed && !v.motor_in) return false;
+    }
+    return true;
+  }
+
+  // Every live module's MOTOR, SAMPLE and STATUS summary of this cycle are in.
+  bool all_reported() const {
+    for (const ModuleView& v : views_) {
+      if (!v.failed && !(v.motor_in && v.sample_in && v.status_in)) return false;
     }
     return true;
   }
@@ -223,6 +236,7 @@ class PlantNode {
         v->common_rules = s.common_rules;
         v->specific_rules = s.specific_rules;
         v->state = s.state;
+        if (protocol::is_cycle(s.cycle, cycle_)) v->status_in = true;
         break;
       }
       default: break;  // SYNC/REWARD/SENSOR are the plant's own; service traffic is a client's business

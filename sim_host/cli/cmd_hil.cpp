@@ -1,0 +1,131 @@
+// vertebra hil: the whole robot over SocketCAN: starts the simulator (`vertebra sim`) and one `vertebra node` per
+// module as child processes of this executable on the interface, waits for the simulator, stops the nodes and
+// fails, naming the process, if any of them failed.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hal/host/socketcan_port.hpp"
+#include "sim_host/cli/app.hpp"
+#include "sim_host/cli/run_flags.hpp"
+#include "sim_host/hil/supervisor.hpp"
+#include "sim_host/learning/profile_config.hpp"
+
+namespace vertebra::sim::cli {
+namespace {
+
+inline constexpr const char* kSelf = "/proc/self/exe";
+
+struct HilCommand {
+  RobotFlags robot;
+  RunFlags run;
+  std::string iface;
+  bool realtime = false;
+  double timeout_ms = 1000.0;
+  double node_cycle_timeout_ms = 1000.0;
+  double grace_s = 2.0;
+  bool no_trajectory = false;
+  bool progress = false;
+};
+
+std::string number(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// --robot and exactly the overrides given here, so every child loads the same robot.
+std::vector<std::string> robot_args(const RobotFlags& f) {
+  std::vector<std::string> args = {"--robot", f.robot};
+  if (f.segments_option->count() > 0) args.insert(args.end(), {"--segments", std::to_string(f.segments)});
+  if (f.friction_option->count() > 0) args.insert(args.end(), {"--friction", f.friction});
+  if (f.step_option->count() > 0) args.insert(args.end(), {"--step", number(f.step)});
+  if (f.iterations_option->count() > 0) {
+    args.insert(args.end(), {"--solver-iterations", std::to_string(f.solver_iterations)});
+  }
+  if (f.period_option->count() > 0) args.insert(args.end(), {"--period", number(f.period)});
+  return args;
+}
+
+void run_hil_command(const HilCommand& cmd) {
+  hil::StopSignals stop;
+  // Everything the children would refuse is refused here first, before any process starts.
+  const LoadedConfig loaded = load_robot(cmd.robot);
+  auto profile = learning::load_profile(loaded);
+  if (!profile) throw CommandError(profile.error().message);
+  {
+    auto probe = hal::SocketCanPort::open(cmd.iface);
+    if (!probe) throw CommandError(probe.error());
+  }
+  const std::vector<std::string> robot = robot_args(cmd.robot);
+  const std::string seed = std::to_string(cmd.run.seed);
+
+  std::vector<hil::ChildSpec> nodes;
+  for (int j = 1; j <= profile->modules; ++j) {
+    hil::ChildSpec node{"node " + std::to_string(j),
+                        {kSelf, "node", "--iface", cmd.iface, "--id", std::to_string(j), "--seed", seed,
+                         "--cycle-timeout-ms", number(cmd.node_cycle_timeout_ms), "--quiet"}};
+    node.argv.insert(node.argv.end(), robot.begin(), robot.end());
+    nodes.push_back(std::move(node));
+  }
+  hil::ChildSpec sim{"sim",
+                     {kSelf, "sim", "--iface", cmd.iface, "--seconds", number(cmd.run.seconds), "--seed", seed, "--out",
+                      cmd.run.out, "--timeout-ms", number(cmd.timeout_ms)}};
+  sim.argv.insert(sim.argv.end(), robot.begin(), robot.end());
+  if (cmd.realtime) sim.argv.emplace_back("--realtime");
+  if (cmd.no_trajectory) sim.argv.emplace_back("--no-trajectory");
+  if (cmd.progress) sim.argv.emplace_back("--progress");
+
+  hil::SupervisorOptions options;
+  options.grace_s = cmd.grace_s;
+  const hil::SupervisorOutcome outcome = hil::supervise(nodes, sim, options, stop);
+  if (outcome.ok) {
+    std::printf("hil: the simulator and %d nodes finished cleanly\n", profile->modules);
+    return;
+  }
+  std::fflush(stdout);
+  std::string failed;
+  for (const hil::ChildOutcome& c : outcome.children) {
+    if (c.ok) continue;
+    std::fprintf(stderr, "vertebra hil: %s (pid %d) failed: %s\n", c.name.c_str(), static_cast<int>(c.pid),
+                 c.what.c_str());
+    failed += failed.empty() ? c.name : ", " + c.name;
+  }
+  if (outcome.stop_signal != 0) {
+    std::fprintf(stderr, "vertebra hil: interrupted by signal %d; every process was stopped\n", outcome.stop_signal);
+    throw ExitStatus{128 + outcome.stop_signal};
+  }
+  std::fprintf(stderr, "vertebra hil: failed: %s\n", failed.c_str());
+  throw ExitStatus{1};
+}
+
+}  // namespace
+
+void add_hil_command(CLI::App& app) {
+  auto state = std::make_shared<HilCommand>();
+  CLI::App* cmd = app.add_subcommand("hil", "Host-in-the-loop: the simulator and one node process per module on a "
+                                            "SocketCAN interface");
+  cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
+  add_robot_flags(*cmd, state->robot);
+  add_run_flags(*cmd, state->run, 20.0, "Simulated seconds of learning");
+  cmd->add_flag("--realtime", state->realtime, "Pace the simulator at wall-clock speed");
+  cmd->add_option("--timeout-ms", state->timeout_ms, "Simulator: wall time a cycle waits for the modules")
+      ->check(CLI::Range(1.0, 600000.0))
+      ->capture_default_str()
+      ->type_name("MS");
+  cmd->add_option("--node-cycle-timeout-ms", state->node_cycle_timeout_ms,
+                  "Nodes: wait this long after SYNC for REWARD and SENSOR")
+      ->check(CLI::Range(1.0, 60000.0))
+      ->capture_default_str()
+      ->type_name("MS");
+  cmd->add_option("--grace", state->grace_s, "Seconds between SIGTERM and SIGKILL when stopping the nodes")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str()
+      ->type_name("S");
+  cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
+  cmd->add_flag("--progress", state->progress, "Simulator: a progress line every 10 simulated seconds");
+  cmd->callback([state] { run_hil_command(*state); });
+}
+
+}  // namespace vertebra::sim::cli

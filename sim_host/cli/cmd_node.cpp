@@ -1,0 +1,60 @@
+// vertebra node: one module of the robot as a Linux process on a SocketCAN interface (host-in-the-loop).
+// Runs until SIGINT or SIGTERM, then exits with status 0.
+#include <memory>
+#include <string>
+
+#include "sim_host/cli/app.hpp"
+#include "sim_host/cli/run_flags.hpp"
+#include "sim_host/hil/node_runner.hpp"
+#include "sim_host/learning/profile_config.hpp"
+
+namespace vertebra::sim::cli {
+namespace {
+
+struct NodeCommand {
+  RobotFlags robot;
+  std::string iface;
+  int id = 0;
+  std::uint64_t seed = 1;
+  double cycle_timeout_ms = 1000.0;
+  bool quiet = false;
+};
+
+void run_node_command(const NodeCommand& cmd) {
+  // Signals are blocked first, so a SIGTERM that comes while the robot file loads still ends the node cleanly.
+  hil::StopSignals stop;
+  const LoadedConfig loaded = load_robot(cmd.robot);
+  auto profile = learning::load_profile(loaded);
+  if (!profile) throw CommandError(profile.error().message);
+  hil::NodeOptions options;
+  options.iface = cmd.iface;
+  options.module = cmd.id;
+  options.run_seed = cmd.seed;
+  options.cycle_timeout_us = static_cast<std::uint32_t>(cmd.cycle_timeout_ms * 1000.0 + 0.5);
+  options.quiet = cmd.quiet;
+  auto report = hil::run_node(*profile, options, stop);
+  if (!report) throw CommandError(report.error().message);
+}
+
+}  // namespace
+
+void add_node_command(CLI::App& app) {
+  auto state = std::make_shared<NodeCommand>();
+  CLI::App* cmd = app.add_subcommand("node", "One module node on a SocketCAN interface (runs until SIGINT/SIGTERM)");
+  cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
+  cmd->add_option("--id", state->id, "Module id (1 = the head)")->required()->check(CLI::Range(1, 60))->type_name("N");
+  add_robot_flags(*cmd, state->robot);
+  cmd->add_option("--seed", state->seed, "Seed of the run (the node's own seed is derived from it and --id, as in "
+                                         "`vertebra learn`)")
+      ->capture_default_str()
+      ->type_name("S");
+  cmd->add_option("--cycle-timeout-ms", state->cycle_timeout_ms,
+                  "Wait this long after SYNC for REWARD and SENSOR before deciding without them")
+      ->check(CLI::Range(1.0, 60000.0))
+      ->capture_default_str()
+      ->type_name("MS");
+  cmd->add_flag("--quiet", state->quiet, "No start and stop lines on stderr");
+  cmd->callback([state] { run_node_command(*state); });
+}
+
+}  // namespace vertebra::sim::cli

@@ -1,0 +1,93 @@
+#include "sim_host/hil/node_runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <optional>
+
+#include "firmware/app/module_node.hpp"
+#include "hal/host/clocks.hpp"
+#include "hal/host/simulated_joint_io.hpp"
+#include "hal/host/socketcan_port.hpp"
+#include "sim_host/learning/learn_runner.hpp"
+
+namespace vertebra::sim::hil {
+namespace {
+
+using Port = hal::SocketCanPort;
+using Joint = hal::SimulatedJointIo<Port>;
+using Node = app::ModuleNode<Port, Joint, hal::SteadyClock>;
+
+// While a cycle is open and undecided the node must notice its own timeout; otherwise it only waits for frames.
+constexpr std::chrono::milliseconds kDecidingPoll{2};
+constexpr std::chrono::milliseconds kIdlePoll{1000};
+
+const char* init_error_text(app::NodeInitError e) {
+  switch (e) {
+    case app::NodeInitError::kOk: return "ok";
+    case app::NodeInitError::kBadModuleId: return "module id outside the robot";
+    case app::NodeInitError::kBadProfile: return "invalid robot profile";
+    case app::NodeInitError::kBadLearner: return "the learner refused the profile";
+    case app::NodeInitError::kFilters: return "the CAN port refused the filters";
+  }
+  return "unknown error";
+}
+
+}  // namespace
+
+Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& options, StopSignals& stop) {
+  if (!stop.ok()) return Error{"node: " + stop.error()};
+  if (options.module < 1 || options.module > robot.modules) {
+    return Error{"--id " + std::to_string(options.module) + ": the robot has modules 1.." +
+                 std::to_string(robot.modules)};
+  }
+  auto node_port = Port::open(options.iface);
+  if (!node_port) return Error{node_port.error()};
+  auto joint_port = Port::open(options.iface);
+  if (!joint_port) return Error{joint_port.error()};
+
+  app::RobotProfile profile = robot;
+  profile.cycle_timeout_us = options.cycle_timeout_us;
+  const auto id = static_cast<std::uint8_t>(options.module);
+  std::optional<Joint> joint;
+  try {
+    joint.emplace(joint_port.value(), id);
+  } catch (const std::exception& e) {
+    return Error{std::string("module ") + std::to_string(options.module) + ": " + e.what()};
+  }
+  hal::SteadyClock clock;
+  Node node(node_port.value(), *joint, clock);
+  const std::uint64_t seed = learning::module_seed(options.run_seed, options.module);
+  const app::NodeInitError e = node.init(profile, id, seed);
+  if (e != app::NodeInitError::kOk) {
+    return Error{"module " + std::to_string(options.module) + ": " + init_error_text(e)};
+  }
+  if (!options.quiet) {
+    std::fprintf(stderr, "node %d: module %d of %d on %s, seed %llu\n", options.module, options.module,
+                 profile.modules, options.iface.c_str(), static_cast<unsigned long long>(options.run_seed));
+  }
+
+  const int node_fd = node_port.value().fd();
+  const int joint_fd = joint_port.value().fd();
+  for (;;) {
+    node.poll();
+    if (stop.requested()) break;
+    const bool deciding = node.has_cycle() && !node.decided();
+    wait_readable({node_fd, joint_fd, stop.fd()}, deciding ? kDecidingPoll : kIdlePoll);
+  }
+
+  NodeReport report;
+  report.counters = node.counters();
+  report.stop_signal = stop.signal();
+  if (!options.quiet) {
+    const app::NodeCounters& c = report.counters;
+    std::fprintf(stderr,
+                 "node %d: stopped (signal %d) after %u cycles, %u decisions; malformed %u, unknown %u, late %u, "
+                 "missing rewards %u, missing samples %u\n",
+                 options.module, report.stop_signal, c.cycles, c.decisions, c.malformed_frames, c.unknown_frames,
+                 c.late_frames, c.missing_rewards, c.missing_samples);
+  }
+  return report;
+}
+
+}  // namespace vertebra::sim::hil

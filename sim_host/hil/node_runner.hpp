@@ -1,0 +1,39 @@
+// `vertebra node`: one module of the robot as a Linux process on a SocketCAN interface. The firmware's
+// app::ModuleNode runs unchanged over two raw CAN sockets: one is the node's own port, the other its
+// SimulatedJointIo (SENSOR frames about this module in, MOTOR frames out), as a servo board on the bus would
+// be. Its clock is the steady clock; it sleeps in poll() on both sockets and the stop signals, so it uses no
+// CPU between frames, and it keeps running across simulator restarts (a new episode-start SYNC, or a jump in
+// the cycle count, resets its cycle state; its learner keeps what it has learned).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "firmware/app/node_counters.hpp"
+#include "firmware/app/robot_profile.hpp"
+#include "sim_host/hil/io_wait.hpp"
+#include "sim_host/result.hpp"
+
+namespace vertebra::sim::hil {
+
+struct NodeOptions {
+  std::string iface;
+  int module = 1;                 // module id, 1..profile.modules
+  std::uint64_t run_seed = 1;     // the run's seed: the node's own is learning::module_seed(run_seed, module)
+  // How long the node waits after SYNC for its REWARD and SENSOR before it decides without them. The robot
+  // file's [learner] cycle_timeout is sized for a bus where the plant answers at once; between processes on a
+  // shared machine a scheduling delay must never make a node act early (that would change what it learns).
+  std::uint32_t cycle_timeout_us = 1000000;
+  bool quiet = false;             // no start/stop lines on stderr
+};
+
+struct NodeReport {
+  app::NodeCounters counters;
+  int stop_signal = 0;  // the signal that stopped it
+};
+
+// Runs until `stop` fires. An Error (interface missing or down, bad module id, profile refused) before the
+// first frame; never fails once running.
+Result<NodeReport> run_node(const app::RobotProfile& profile, const NodeOptions& options, StopSignals& stop);
+
+}  // namespace vertebra::sim::hil

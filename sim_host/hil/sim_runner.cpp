@@ -1,0 +1,236 @@
+#include "sim_host/hil/sim_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "hal/host/socketcan_port.hpp"
+#include "sim_host/hil/bus_monitor.hpp"
+#include "sim_host/learning/learning_log.hpp"
+#include "sim_host/learning/plant_node.hpp"
+#include "sim_host/learning/rule_readout.hpp"
+#include "sim_host/learning/run_report.hpp"
+#include "sim_host/plant.hpp"
+#include "sim_host/recorder.hpp"
+
+namespace vertebra::sim::hil {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Port = hal::SocketCanPort;
+using Monitored = MonitoredPort<Port>;
+
+constexpr std::chrono::milliseconds kPingInterval{200};
+constexpr std::chrono::milliseconds kQuiet{50};         // no frame for this long: the nodes have said everything
+constexpr std::chrono::milliseconds kMaxDrain{1000};
+constexpr std::chrono::milliseconds kServiceWait{300};  // per rule-transfer request
+constexpr int kPlantReceiveBuffer = 1 << 20;            // bytes: a 24-module cycle is ~100 frames
+
+std::chrono::nanoseconds seconds_to_ns(double s) {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(s * 1e9)));
+}
+
+std::string module_list(const std::vector<bool>& answered) {
+  std::string out;
+  for (std::size_t j = 0; j < answered.size(); ++j) {
+    if (answered[j]) continue;
+    if (!out.empty()) out += ", ";
+    out += std::to_string(j + 1);
+  }
+  return out;
+}
+
+// Asks every module for its node id until each has answered (the nodes may still be starting).
+Result<void> wait_for_nodes(Port& port, int modules, const SimOptions& options, StopSignals& stop) {
+  std::vector<bool> answered(static_cast<std::size_t>(modules), false);
+  int missing = modules;
+  const auto deadline = Clock::now() + seconds_to_ns(options.startup_timeout_s);
+  auto next_ping = Clock::now();
+  while (missing > 0) {
+    const auto now = Clock::now();
+    if (now >= deadline) {
+      return Error{"module(s) " + module_list(answered) + " did not answer on " + options.iface + " within " +
+                   std::to_string(options.startup_timeout_s) + " s: start them with `vertebra node --iface " +
+                   options.iface + " --id N --robot ...` or run everything with `vertebra hil`"};
+    }
+    if (now >= next_ping) {
+      for (int j = 1; j <= modules; ++j) {
+        if (answered[static_cast<std::size_t>(j - 1)]) continue;
+        protocol::CanFrame f;
+        const auto request = protocol::ServiceRequest::read_param(static_cast<std::uint8_t>(j),
+                                                                   protocol::ParamId::kNodeId);
+        if (protocol::encode(request, f).ok()) port.send(f);
+      }
+      next_ping = now + kPingInterval;
+    }
+    const unsigned ready = wait_readable({port.fd(), stop.fd()}, std::min(next_ping, deadline) - Clock::now());
+    if ((ready & 2u) != 0 && stop.requested()) return Error{"interrupted while waiting for the module nodes"};
+    protocol::CanFrame f;
+    while (port.receive(f)) {
+      const protocol::Classified c = protocol::classify(f.id);
+      if (c.type != protocol::MessageType::kServiceResponse || c.node < 1 || c.node > modules) continue;
+      protocol::ServiceResponse r;
+      if (!protocol::decode(f, r).ok() || r.op != protocol::ServiceOp::kReadParam ||
+          r.param != static_cast<std::uint8_t>(protocol::ParamId::kNodeId) ||
+          r.status != protocol::ServiceError::kOk || r.value != c.node) {
+        continue;
+      }
+      if (!answered[c.node - 1u]) {
+        answered[c.node - 1u] = true;
+        --missing;
+      }
+    }
+  }
+  return {};
+}
+
+// Lets the frames still in flight arrive: returns after kQuiet without a frame (at most kMaxDrain).
+template <class Absorb>
+void drain(int fd, Absorb&& absorb) {
+  const auto limit = Clock::now() + kMaxDrain;
+  while (Clock::now() < limit) {
+    absorb();
+    if (wait_readable({fd}, kQuiet) == 0) break;
+  }
+  absorb();
+}
+
+}  // namespace
+
+Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfile& profile, const SimOptions& options,
+                               StopSignals& stop) {
+  if (!stop.ok()) return Error{"sim: " + stop.error()};
+  Result<Plant> created = Plant::create(config.robot, options.seed);
+  if (!created) return created.error();
+  Plant plant = std::move(created.value());
+  if (plant.joint_count() != profile.modules) {
+    return Error{"the profile has " + std::to_string(profile.modules) + " modules but the robot " +
+                 std::to_string(plant.joint_count()) + " joints"};
+  }
+  hal::SocketCanOptions port_options;
+  port_options.receive_buffer_bytes = kPlantReceiveBuffer;
+  auto opened = Port::open(options.iface, port_options);
+  if (!opened) return Error{opened.error()};
+  Port& port = opened.value();
+
+  RecorderOptions rec_options;
+  rec_options.trajectory = options.trajectory;
+  auto recorder = RunRecorder::open(options.out, plant, rec_options);
+  if (!recorder) return recorder.error();
+  auto log = learning::LearningLog::open(options.out, profile.modules);
+  if (!log) return log.error();
+
+  Result<void> ready = wait_for_nodes(port, profile.modules, options, stop);
+  if (!ready) return ready.error();
+  drain(port.fd(), [&] {
+    protocol::CanFrame f;
+    while (port.receive(f)) {
+    }
+  });
+
+  BusTally tally;
+  StatusBoard board(profile.modules);
+  Monitored monitored(port, tally, board);
+  learning::PlantNode<Monitored> plant_node(plant, monitored);
+
+  const double period = config.robot.control.period;
+  const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
+  const auto timeout = seconds_to_ns(options.timeout_s);
+  const auto wall_start = Clock::now();
+  std::uint32_t cycles_run = 0;
+  std::uint32_t timed_out = 0;
+  std::chrono::nanoseconds longest_wait{0};
+  bool interrupted = false;
+  double next_progress = 10.0;
+  for (std::uint32_t k = 0; k < cycles && !interrupted; ++k) {
+    if (options.realtime) {
+      const auto due = wall_start + seconds_to_ns(static_cast<double>(k) * period);
+      while (!interrupted && Clock::now() < due) {
+        if ((wait_readable({stop.fd()}, due - Clock::now()) & 1u) != 0) interrupted = stop.requested();
+      }
+      if (interrupted) break;
+    }
+    plant_node.begin_cycle(k, k == 0, true);
+    const auto started = Clock::now();
+    const auto deadline = started + timeout;
+    for (;;) {
+      plant_node.absorb();
+      if (plant_node.all_reported()) break;
+      const auto now = Clock::now();
+      if (now >= deadline) {
+        ++timed_out;
+        break;
+      }
+      const unsigned woke = wait_readable({port.fd(), stop.fd()}, deadline - now);
+      if ((woke & 2u) != 0 && stop.requested()) {
+        interrupted = true;
+        break;
+      }
+    }
+    if (interrupted) break;
+    longest_wait = std::max<std::chrono::nanoseconds>(longest_wait, Clock::now() - started);
+    const learning::CycleResult c = plant_node.end_cycle();
+    recorder.value()->record(c.step);
+    log->row(c.step.time, c, plant_node.views());
+    cycles_run = k + 1;
+    if (options.progress && c.step.time >= next_progress) {
+      std::fprintf(stderr, "t=%6.1f s  speed %.3f m/s  rules: common %u specific %u\n", c.step.time,
+                   c.step.reward_mps, plant_node.views()[0].common_rules, plant_node.views()[0].specific_rules);
+      next_progress += 10.0;
+    }
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  // STATUS error pages follow the summary a node sends last in a cycle: count the final cycle's too.
+  drain(port.fd(), [&] { plant_node.absorb(); });
+  const hal::BusStats cycle_stats = tally.stats();
+
+  std::vector<learning::ModuleReport> reports;
+  for (int j = 1; j <= profile.modules; ++j) {
+    const learning::ModuleView& view = plant_node.views()[static_cast<std::size_t>(j - 1)];
+    learning::ReadoutOptions readout;
+    if (view.failed) readout.attempts = 1;  // most likely gone: do not wait long for it
+    auto wait = [&](protocol::CanFrame& f) { return port.receive_for(f, kServiceWait); };
+    learning::ModuleReport report;
+    report.module = j;
+    auto rules = learning::read_rule_table(port, static_cast<std::uint8_t>(j), wait, readout);
+    if (rules) {
+      report.rules = std::move(rules.value());
+    } else {
+      report.rules_error = rules.error().message;
+    }
+    report.stats = {{"common_rules", view.common_rules}, {"specific_rules", view.specific_rules},
+                    {"failed", view.failed}};
+    report.stats.update(board.counters(j));
+    reports.push_back(std::move(report));
+  }
+
+  learning::RunFacts facts;
+  facts.mode = "socketcan";
+  facts.seconds = static_cast<double>(cycles_run) * period;
+  facts.period = period;
+  facts.body_length = plant.body_length();
+  nlohmann::json& summary = recorder.value()->summary();
+  Result<void> reported = learning::report_run(summary, *log, config, profile, facts, plant_node.failures(),
+                                               cycle_stats, reports, options.out);
+  if (!reported) return reported.error();
+  const hal::CanPortCounters pc = port.counters();
+  summary["socketcan"] = {{"iface", options.iface},
+                          {"realtime", options.realtime},
+                          {"timeout_s", options.timeout_s},
+                          {"cycles", cycles_run},
+                          {"cycles_timed_out", timed_out},
+                          {"longest_cycle_wait_ms", std::chrono::duration<double, std::milli>(longest_wait).count()},
+                          {"lockstep_wall_s", wall},
+                          {"simulated_s_per_wall_s", wall > 0 ? facts.seconds / wall : 0.0},
+                          {"plant_receive_overruns", pc.receive_overruns},
+                          {"plant_send_dropped", pc.send_dropped},
+                          {"plant_bus_errors", pc.bus_errors}};
+  summary["interrupted"] = interrupted;
+  Result<void> closed = recorder.value()->finish();
+  if (!closed) return closed.error();
+  return recorder.value()->summary_now();
+}
+
+}  // namespace vertebra::sim::hil

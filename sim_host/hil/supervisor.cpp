@@ -1,0 +1,194 @@
+#include "sim_host/hil/supervisor.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+namespace vertebra::sim::hil {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::chrono::milliseconds kReapPoll{20};
+
+struct Running {
+  ChildOutcome outcome;
+  bool ended = false;
+  bool terminated_by_us = false;  // we sent SIGTERM (the run is over)
+  bool killed_by_us = false;      // we had to send SIGKILL
+  int status = 0;
+};
+
+// fork + exec, with exec's failure reported back through a close-on-exec pipe.
+pid_t start(const ChildSpec& spec, std::string& error) {
+  int report[2];
+  if (::pipe2(report, O_CLOEXEC) != 0) {
+    error = std::string("pipe: ") + std::strerror(errno);
+    return -1;
+  }
+  std::vector<char*> argv;
+  for (const std::string& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    error = std::string("fork: ") + std::strerror(errno);
+    ::close(report[0]);
+    ::close(report[1]);
+    return -1;
+  }
+  if (pid == 0) {
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);  // the supervisor died before prctl took effect
+    ::execv(argv[0], argv.data());
+    const int e = errno;
+    [[maybe_unused]] const ssize_t w = ::write(report[1], &e, sizeof e);
+    ::_exit(127);
+  }
+  ::close(report[1]);
+  int child_errno = 0;
+  const ssize_t n = ::read(report[0], &child_errno, sizeof child_errno);
+  ::close(report[0]);
+  if (n == static_cast<ssize_t>(sizeof child_errno)) {
+    ::waitpid(pid, nullptr, 0);
+    error = "cannot execute " + spec.argv[0] + ": " + std::strerror(child_errno);
+    return -1;
+  }
+  return pid;
+}
+
+std::string describe_status(int status) {
+  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) {
+    const int s = WTERMSIG(status);
+    const char* name = ::strsignal(s);
+    return "killed by signal " + std::to_string(s) + " (" + (name != nullptr ? name : "?") + ")";
+  }
+  return "ended with wait status " + std::to_string(status);
+}
+
+void reap(std::vector<Running>& children) {
+  for (Running& c : children) {
+    if (c.ended || c.outcome.pid <= 0) continue;
+    int status = 0;
+    const pid_t r = ::waitpid(c.outcome.pid, &status, WNOHANG);
+    if (r == c.outcome.pid) {
+      c.ended = true;
+      c.status = status;
+    }
+  }
+}
+
+bool all_ended(const std::vector<Running>& children) {
+  for (const Running& c : children) {
+    if (!c.ended) return false;
+  }
+  return true;
+}
+
+void signal_all(std::vector<Running>& children, int signal) {
+  for (Running& c : children) {
+    if (c.ended || c.outcome.pid <= 0) continue;
+    ::kill(c.outcome.pid, signal);
+    if (signal == SIGTERM) c.terminated_by_us = true;
+    if (signal == SIGKILL) c.killed_by_us = true;
+  }
+}
+
+}  // namespace
+
+SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec& sim, const SupervisorOptions& options,
+                            StopSignals& stop) {
+  SupervisorOutcome result;
+  std::vector<Running> children;  // nodes, then the simulator last
+  std::vector<ChildSpec> specs = nodes;
+  specs.push_back(sim);
+  bool start_failed = false;
+  for (const ChildSpec& spec : specs) {
+    Running r;
+    r.outcome.name = spec.name;
+    std::string error;
+    r.outcome.pid = start(spec, error);
+    if (r.outcome.pid < 0) {
+      r.ended = true;
+      r.outcome.what = error;
+      children.push_back(r);
+      start_failed = true;
+      break;
+    }
+    if (options.announce) {
+      std::printf("hil: started %s (pid %d)\n", spec.name.c_str(), static_cast<int>(r.outcome.pid));
+      std::fflush(stdout);
+    }
+    children.push_back(r);
+  }
+  Running* simulator = start_failed ? nullptr : &children.back();
+
+  // Phase 1: until the simulator ends. Nodes that end meanwhile are noted (they have failed).
+  bool sim_done = simulator == nullptr;
+  bool interrupted = false;
+  while (!sim_done) {
+    reap(children);
+    sim_done = simulator->ended;
+    if (sim_done) break;
+    if ((wait_readable({stop.fd()}, kReapPoll) & 1u) != 0 && stop.requested() && !interrupted) {
+      interrupted = true;
+      result.stop_signal = stop.signal();
+      signal_all(children, SIGTERM);  // the simulator writes what it has and exits; the nodes stop
+    }
+  }
+  std::vector<bool> ended_early(children.size(), false);
+  for (std::size_t i = 0; i < children.size(); ++i) ended_early[i] = children[i].ended && &children[i] != simulator;
+
+  // Phase 2: stop the nodes.
+  signal_all(children, SIGTERM);
+  const auto grace_end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.grace_s));
+  while (!all_ended(children) && Clock::now() < grace_end) {
+    reap(children);
+    if (!all_ended(children)) wait_readable({stop.fd()}, kReapPoll);
+  }
+  if (!all_ended(children)) {
+    signal_all(children, SIGKILL);
+    for (Running& c : children) {
+      if (c.ended || c.outcome.pid <= 0) continue;
+      int status = 0;
+      if (::waitpid(c.outcome.pid, &status, 0) == c.outcome.pid) c.status = status;
+      c.ended = true;
+    }
+  }
+
+  result.ok = !start_failed && !interrupted;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    Running& c = children[i];
+    ChildOutcome& o = c.outcome;
+    if (o.pid < 0) {
+      o.ok = false;  // did not start; `what` says why
+    } else if (&c == simulator) {
+      o.ok = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+      o.what = describe_status(c.status);
+    } else if (c.killed_by_us) {
+      o.ok = false;
+      o.what = "did not stop within " + std::to_string(options.grace_s) + " s of SIGTERM: killed";
+    } else if (ended_early[i]) {
+      o.ok = false;
+      o.what = describe_status(c.status) + " before the simulator finished";
+    } else {
+      o.ok = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+      o.what = describe_status(c.status) + " when stopped";
+    }
+    result.ok = result.ok && o.ok;
+    result.children.push_back(o);
+  }
+  return result;
+}
+
+}  // namespace vertebra::sim::hil
