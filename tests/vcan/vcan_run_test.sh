@@ -64,6 +64,23 @@ check "timeout is reported" "err started
 vcan-run: 'bash' ran past the 1s timeout and was killed" "$(cat "$work/err")"
 no_leftovers "timeout"
 
+# ---- vcan-run interrupted (SIGTERM, as from a test driver): the guest is stopped, nothing left behind --------
+"$vcan_run" -- sleep 120 >/dev/null 2>&1 &
+runner=$!
+guest_pid=""
+for ((i = 0; i < 300; ++i)); do
+  # UML writes its pid file under the exchange directory once it runs; the command starts soon after.
+  guest_pid=$(cat "$TMPDIR"/vcan-run.*/uml/pid 2>/dev/null | head -n 1)
+  [ -n "$guest_pid" ] && break
+  sleep 0.1
+done
+sleep 1
+kill -TERM "$runner"
+wait "$runner"
+check "SIGTERM gives 143" 143 "$?"
+check "SIGTERM stops the guest" gone "$([ -n "$guest_pid" ] && ! kill -0 "$guest_pid" 2>/dev/null && echo gone)"
+no_leftovers "SIGTERM"
+
 # ---- usage errors: 125 and a message, nothing started -------------------------------------------------------
 "$vcan_run" >/dev/null 2>"$work/err"
 check "no command gives 125" 125 "$?"
@@ -77,6 +94,8 @@ check "zero interfaces is refused" 125 "$?"
 check "a bad interface name is refused" 125 "$?"
 "$vcan_run" --timeout soon -- true >/dev/null 2>"$work/err"
 check "a bad timeout is refused" 125 "$?"
+"$vcan_run" --mem 512 -- true >/dev/null 2>"$work/err"
+check "a memory size without unit is refused" 125 "$?"
 
 # ---- a guest that hangs (a stand-in for linux.uml that never powers off) -----------------------------------
 fake_modules=$work/modules/6.1.0
@@ -113,18 +132,19 @@ no_leftovers "dying guest"
 
 # ---- the native paths: a private network namespace, and the shared one ------------------------------------
 # Where this kernel has no vcan, user-mode Linux provides one that has: run the native checks there.
+# Each vcan-run start costs many processes, slow under user-mode Linux: two runs cover both paths.
 native_checks='set -u
 v=$1
-"$v" --mode native --ifaces 2 -- sh -c "ip link show dev vcan1 >/dev/null && exit 5"; echo "netns status $?"
-"$v" --mode native --ifaces 2 -- sh -c "ip -o link show type vcan | wc -l"
-"$v" --mode native --timeout 1 -- sleep 30 2>/dev/null; echo "netns timeout $?"
-"$v" --mode native --shared --iface vcanshared -- sh -c "ip link show dev vcanshared >/dev/null && exit 6"
+"$v" --mode native --ifaces 2 -- sh -c "ip -o link show type vcan | wc -l; exit 5"
+echo "netns status $?"
+"$v" --mode native --shared --iface vcanshared --timeout 3 -- \
+  sh -c "ip link show dev vcanshared >/dev/null && echo present; sleep 60" 2>/dev/null
 echo "shared status $?"
 ip link show dev vcanshared >/dev/null 2>&1 && echo "shared interface left behind" || echo "shared interface removed"'
-expected='netns status 5
-2
-netns timeout 124
-shared status 6
+expected='2
+netns status 5
+present
+shared status 124
 shared interface removed'
 if "$vcan_run" --mode native -- true 2>/dev/null; then
   actual=$(bash -c "$native_checks" native-checks "$vcan_run" 2>&1)
