@@ -113,9 +113,14 @@ int main(int argc, char** argv) {
   for (; sent < stream_frames; ++sent) {
     if (!send_frame(port, kStream, static_cast<std::uint32_t>(sent))) break;
   }
-  send_frame(port, kDone, 0);
+  // The child's queue may be overrunning: the end marker can be lost like any streamed frame, so repeat it.
   std::uint32_t counted = 0;
-  if (port.receive_for(frame, 30s)) {
+  bool answered = false;
+  for (int attempt = 0; attempt < 100 && !answered; ++attempt) {
+    send_frame(port, kDone, 0);
+    answered = port.receive_for(frame, 100ms);
+  }
+  if (answered) {
     for (int i = 0; i < 4; ++i) counted |= static_cast<std::uint32_t>(frame.data[i]) << (8 * i);
   }
   const double stream_s = std::chrono::duration<double>(Clock::now() - stream_start).count();
