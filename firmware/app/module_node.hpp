@@ -95,6 +95,15 @@ class ModuleNode {
   std::uint16_t specific_rules() const { return count_rules(true); }
 
  private:
+  // Cycles waiting for the rest of their reward horizon.
+  struct Pending {
+    std::uint32_t cycle = 0;
+    std::int32_t reward_sum = 0;
+    std::uint8_t rewards = 0;
+    std::array<bool, Cap::kNeurons> present{};
+    std::array<core::Sample<Cap>, Cap::kNeurons> samples{};
+  };
+
   struct Staged {
     bool open = false;
     std::uint32_t cycle = 0;
@@ -108,6 +117,7 @@ class ModuleNode {
     decided_ = false;
     reward_in_ = false;
     feeder_reading_valid_ = false;
+    pending_count_ = 0;
   }
 
   // --- Frames -------------------------------------------------------------------------------------------------
@@ -220,20 +230,67 @@ class ModuleNode {
     feeder_reading_valid_ = true;
   }
 
-  // Cycle k-1 got its reward: its samples join the window (in neuron order, the same on every module).
+  // Cycle k-1 got its reward. With a reward horizon H of 1 (the seed's reward: the speed over the period after
+  // the decision) its samples join the window at once. With H > 1 they wait for the rewards of the next H-1
+  // cycles and join with the mean of the H rewards: a decision's effect on the speed outlasts its own period
+  // (the followers pass the head's output down the body one period per module), and the mean credits it.
+  // A gap in the rewards (a missing REWARD, a new episode) drops the cycles whose horizon it breaks.
   void close_previous(std::int16_t reward) {
-    if (learning()) {
-      for (std::uint8_t j = 0; j < profile_.modules; ++j) {
-        if (!previous_.present[j]) {
-          ++counters_.missing_samples;
-          continue;
-        }
-        core::Sample<Cap> s = previous_.samples[j];
-        s.reward = reward;
-        if (learner_.add_sample(s) != core::SampleStatus::kOk) ++counters_.rejected_samples;
-      }
-    }
     previous_.open = false;
+    if (!learning()) {
+      pending_count_ = 0;
+      return;
+    }
+    // Feed the waiting cycles; keep those whose rewards are contiguous up to this one.
+    std::uint8_t kept = 0;
+    for (std::uint8_t i = 0; i < pending_count_; ++i) {
+      Pending& p = pending_[i];
+      if (p.cycle + p.rewards != previous_.cycle) {
+        ++counters_.broken_horizons;
+        continue;
+      }
+      p.reward_sum += reward;
+      ++p.rewards;
+      if (kept != i) pending_[kept] = p;
+      ++kept;
+    }
+    pending_count_ = kept;
+    // At most H-1 cycles wait after a flush, so there is always room (H <= kMaxRewardHorizon).
+    if (pending_count_ < kMaxRewardHorizon) {
+      Pending& p = pending_[pending_count_++];
+      p.cycle = previous_.cycle;
+      p.present = previous_.present;
+      p.samples = previous_.samples;
+      p.reward_sum = reward;
+      p.rewards = 1;
+    }
+    // Oldest first: a cycle whose horizon is complete enters the window.
+    kept = 0;
+    for (std::uint8_t i = 0; i < pending_count_; ++i) {
+      Pending& p = pending_[i];
+      if (p.rewards >= profile_.reward_horizon) {
+        add_to_window(p);
+        continue;
+      }
+      if (kept != i) pending_[kept] = p;
+      ++kept;
+    }
+    pending_count_ = kept;
+  }
+
+  void add_to_window(const Pending& p) {
+    const std::int32_t n = p.rewards;
+    // Round half away from zero, so the mean of H equal rewards is that reward.
+    const std::int32_t mean = p.reward_sum >= 0 ? (p.reward_sum + n / 2) / n : -((-p.reward_sum + n / 2) / n);
+    for (std::uint8_t j = 0; j < profile_.modules; ++j) {
+      if (!p.present[j]) {
+        ++counters_.missing_samples;
+        continue;
+      }
+      core::Sample<Cap> s = p.samples[j];
+      s.reward = static_cast<std::int16_t>(mean);
+      if (learner_.add_sample(s) != core::SampleStatus::kOk) ++counters_.rejected_samples;
+    }
   }
 
   // --- Acting -------------------------------------------------------------------------------------------------
@@ -420,28 +477,10 @@ class ModuleNode {
   }
 
   void reply_decode_error(const protocol::CanFrame& frame, protocol::CodecResult r) {
-    protocol::ServiceResponse resp;
-    resp.node = id_;
-    const std::uint8_t op = frame.length > 0 ? frame.data[0] : std::uint8_t{0};
-    if (!protocol::is_known_op(op)) {
-      resp.op = static_cast<protocol::ServiceOp>(op);
-      resp.status = protocol::ServiceError::kUnknownOp;
-    } else {
-      resp.op = static_cast<protocol::ServiceOp>(op);
-      if (r.status == protocol::CodecStatus::kWrongLength) {
-        resp.status = protocol::ServiceError::kMalformedRequest;
-      } else if (resp.op == protocol::ServiceOp::kReadRuleSegment) {
-        resp.status = protocol::ServiceError::kNoSuchSegment;
-      } else if (r.offset == 1) {
-        resp.status = protocol::ServiceError::kUnknownParam;
-        resp.param = frame.length > 1 ? frame.data[1] : std::uint8_t{0};
-      } else {
-        resp.status = protocol::ServiceError::kValueOutOfRange;
-        resp.param = frame.length > 1 ? frame.data[1] : std::uint8_t{0};
-      }
-    }
+    // protocol::error_response echoes the request's parameter, rule and segment, so a client can tell this
+    // refusal from a stale response.
     ++counters_.service_errors;
-    send(resp);
+    send(protocol::error_response(id_, frame, protocol::request_error(frame, r)));
   }
 
   static std::int32_t ratio_to_raw(float x) {
@@ -546,6 +585,8 @@ class ModuleNode {
 
   Staged current_{};
   Staged previous_{};
+  std::array<Pending, kMaxRewardHorizon> pending_{};
+  std::uint8_t pending_count_ = 0;
   bool decided_ = false;
   bool reward_in_ = false;
   bool episode_start_ = false;

@@ -18,6 +18,7 @@ struct NodeCounters {
   std::uint32_t foreign_samples = 0;   // SAMPLE from a module id beyond this robot's modules
   std::uint32_t missing_rewards = 0;   // cycles whose REWARD never came (their samples are dropped)
   std::uint32_t missing_samples = 0;   // peers' SAMPLEs absent when their cycle was rewarded
+  std::uint32_t broken_horizons = 0;   // cycles dropped because a reward of their horizon never came
   std::uint32_t missing_sensors = 0;   // decisions taken at the timeout without this cycle's SENSOR
   std::uint32_t rejected_samples = 0;  // samples the learner refused (out of the robot's ranges)
   std::uint32_t send_failures = 0;     // frames the port refused

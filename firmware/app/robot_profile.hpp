@@ -65,7 +65,11 @@ enum class ProfileError : std::uint8_t {
   kBadInput,          // a present input without a valid quantizer, or kFeederOutput with too many outputs
   kBadLearnerParams,
   kBadTimeout,
+  kBadRewardHorizon,
 };
+
+// Longest reward horizon a module supports (it keeps H-1 rewarded cycles waiting).
+inline constexpr std::uint8_t kMaxRewardHorizon = 6;
 
 constexpr const char* to_string(ProfileError e) {
   switch (e) {
@@ -78,6 +82,7 @@ constexpr const char* to_string(ProfileError e) {
     case ProfileError::kBadInput: return "an input has no valid quantizer (or more levels than the capacity)";
     case ProfileError::kBadLearnerParams: return "the learner parameters are invalid";
     case ProfileError::kBadTimeout: return "the cycle timeout must be positive";
+    case ProfileError::kBadRewardHorizon: return "the reward horizon must be 1..kMaxRewardHorizon periods";
   }
   return "invalid profile error";
 }
@@ -91,6 +96,9 @@ struct RobotProfile {
   // How long after SYNC(k) a module waits for REWARD(k-1) and its SENSOR(k) before it acts anyway (counting
   // what was missing). The plant waits longer than this for MOTOR(k).
   std::uint32_t cycle_timeout_us = 20000;
+  // Rewards a decision is credited with: the mean forward speed over the H periods from its own on (1 = the
+  // seed's reward, the speed over the period that follows the decision). See ModuleNode::close_previous.
+  std::uint8_t reward_horizon = 3;
   // A STATUS summary goes out every cycle; one of the error pages every `error_page_every` cycles.
   std::uint8_t error_page_every = 10;
 
@@ -164,12 +172,27 @@ struct RobotProfile {
     if (!core::validate<Cap>(learner).ok()) return ProfileError::kBadLearnerParams;
     if (!network().validate().ok()) return ProfileError::kBadInput;
     if (cycle_timeout_us == 0) return ProfileError::kBadTimeout;
+    if (reward_horizon < 1 || reward_horizon > kMaxRewardHorizon) return ProfileError::kBadRewardHorizon;
     return ProfileError::kOk;
   }
 
  private:
   static constexpr bool angle_ok(float a) { return a == a && a >= -3.1415f && a <= 3.1415f; }
 };
+
+// The learner settings both robots start from (docs/learning.md has the measurements behind them): few samples
+// per rule suffice (min_support 3) because the window is small; exploration is kept low (2%) so that the
+// others' random outputs do not drown the effect of one module's output in the shared reward; root laws
+// "(y=c)" do not decide (min_decision_length 2), since one output briefly better on average would otherwise
+// drive every module to it and freeze the body; and a decision is credited with the mean speed over 3 periods
+// (RobotProfile::reward_horizon) because its effect travels down the body.
+constexpr core::LearnerParams tuned_learner() {
+  core::LearnerParams l{};
+  l.exploration = 0.02f;
+  l.min_support = 3;
+  l.min_decision_length = 2;
+  return l;
+}
 
 // The seed's snake (Fig. 3): one neuron per joint. x1 = the previous neuron's delayed output (followers); x2 = the
 // head's own delayed output and x3 = its bending angle (head only). The alphabet is `levels` horizontal targets
@@ -178,8 +201,9 @@ struct RobotProfile {
 // (2*levels-1 bins): the servo is still moving when the angle is sampled, so whether the joint sits on its last
 // target or between two targets tells the head which way it is bending, which its own last output alone
 // cannot (a sweep 0,1,2,3,4,3,2,1 passes each inner level both ways).
-constexpr RobotProfile snake_profile(std::uint8_t joints, std::uint8_t levels = 5, float amplitude = 0.8f) {
+constexpr RobotProfile snake_profile(std::uint8_t joints, std::uint8_t levels = 3, float amplitude = 0.8f) {
   RobotProfile p{};
+  p.learner = tuned_learner();
   p.modules = joints;
   p.outputs = levels;
   for (std::uint8_t y = 0; y < levels && y < Cap::kOutputs; ++y) {
@@ -207,6 +231,7 @@ constexpr RobotProfile snake_profile(std::uint8_t joints, std::uint8_t levels = 
 constexpr RobotProfile multiped_profile(std::uint8_t modules, std::uint8_t swings = 3, float swing = 0.5f,
                                         std::uint8_t lifts = 2, float lift = 0.4f) {
   RobotProfile p{};
+  p.learner = tuned_learner();
   p.modules = modules;
   p.outputs = static_cast<std::uint8_t>(swings * lifts);
   std::uint8_t y = 0;

@@ -57,6 +57,10 @@ struct LearnerParams {
   std::uint8_t d_max = 4;              // longest premise (Y included) the search builds
   TestKind test = TestKind::kWelch;
   float exploration = 0.05f;           // probability of a random output even when a rule applies
+  // Shortest premise (Y included) a rule needs to decide. 1 (the seed) lets a root law "(y=c)" decide wherever
+  // nothing more specific applies; 2 makes every decision depend on the neuron's inputs or identity, so a
+  // momentary preference for one output cannot freeze every module in the same pose (docs/learner.md).
+  std::uint8_t min_decision_length = 1;
   std::uint32_t slice_budget = 8192;   // work units per control cycle for learning (docs/learner.md)
   // The slice gets slice_budget less what add_sample() spent since the previous slice (at least a quarter).
   bool sample_work_in_budget = true;
@@ -76,6 +80,7 @@ constexpr ConfigStatus validate(const LearnerParams& p) {
   if (p.min_support < 2 || p.min_support > window) return {ConfigError::kBadMinSupport};
   if (p.d0 < 1 || p.d0 > p.d_max || p.d_max > Cap::kPremise) return {ConfigError::kBadDepth};
   if (!(p.exploration >= 0.0f && p.exploration <= 1.0f)) return {ConfigError::kBadExploration};
+  if (p.min_decision_length < 1 || p.min_decision_length > p.d_max) return {ConfigError::kBadDepth};
   if (p.slice_budget == 0 || p.slice_budget > LearnerParams::kMaxSliceBudget) {
     return {ConfigError::kBadSliceBudget};
   }

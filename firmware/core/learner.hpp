@@ -253,7 +253,10 @@ class Learner {
     std::uint16_t best = kNoRule;
     for (std::uint16_t i = 0; i < size_; ++i) {
       const Entry& e = table_[i];
-      if ((e.flags & Entry::kLaw) == 0 || e.own.n == 0 || !applies(e, neuron, levels, outputs)) continue;
+      if ((e.flags & Entry::kLaw) == 0 || e.own.n == 0 || e.length() < params_.min_decision_length ||
+          !applies(e, neuron, levels, outputs)) {
+        continue;
+      }
       if (best == kNoRule || better(e, table_[best])) best = i;
     }
     if (best == kNoRule) {

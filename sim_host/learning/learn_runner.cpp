@@ -44,6 +44,13 @@ std::uint64_t to_us(double s) { return static_cast<std::uint64_t>(std::llround(s
 
 Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotProfile& profile,
                                  const LearnOptions& options) {
+  // A kill that names no module of this robot would silently inject nothing.
+  for (const ModuleKill& k : options.kills) {
+    if (k.module < 1 || k.module > profile.modules || !std::isfinite(k.time_s) || k.time_s < 0.0) {
+      return Error{"kill " + std::to_string(k.module) + "@" + std::to_string(k.time_s) + ": the robot has modules 1.." +
+                   std::to_string(profile.modules) + " and the time must be a non-negative number of seconds"};
+    }
+  }
   Result<Plant> created = Plant::create(config.robot, options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());

@@ -18,7 +18,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
   const auto n = static_cast<std::uint8_t>(modules);
   const int max_outputs = static_cast<int>(app::Cap::kOutputs);
   if (robot.kind == RobotKind::kSnake) {
-    int levels = 5;
+    int levels = 3;
     double amplitude = 0.8;
     t.integer("output_levels", levels, 2, max_outputs);
     t.number("output_amplitude", amplitude, 0.0, robot.limits.horizontal, true);
@@ -27,7 +27,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
       errors.add(t.where("output_levels"), t.dotted("output_levels"),
                  "at most " + std::to_string((app::Cap::kLevels + 1) / 2) +
                      " levels: the head's bending angle uses 2 x levels - 1 bins");
-      levels = 5;
+      levels = 3;
     }
     profile = app::snake_profile(n, static_cast<std::uint8_t>(levels), static_cast<float>(amplitude));
   } else {
@@ -69,6 +69,12 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   t.integer("window", window, 2, static_cast<int>(app::Cap::kWindow));
   t.number("cycle_timeout", timeout, 0.0, 10.0, true);
   t.choice("test", test, {"welch", "fisher"});
+  int decision_length = p.min_decision_length;
+  t.integer("min_decision_length", decision_length, 1, static_cast<int>(app::Cap::kPremise));
+  p.min_decision_length = static_cast<std::uint8_t>(decision_length);
+  int horizon = profile.reward_horizon;
+  t.integer("reward_horizon", horizon, 1, app::kMaxRewardHorizon);
+  profile.reward_horizon = static_cast<std::uint8_t>(horizon);
   if (d0 > d_max) errors.add(t.where("d0"), t.dotted("d0"), "d0 must not exceed d_max");
   p.alpha = static_cast<float>(alpha);
   p.exploration = static_cast<float>(exploration);
