@@ -69,11 +69,13 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
 
   const int node_fd = node_port.value().fd();
   const int joint_fd = joint_port.value().fd();
+  // Every system call counts inside user-mode Linux (docs/vcan.md: ~0.2 ms each): the stop descriptor is read
+  // only when poll says a signal is waiting.
   for (;;) {
     node.poll();
-    if (stop.requested()) break;
     const bool deciding = node.has_cycle() && !node.decided();
-    wait_readable({node_fd, joint_fd, stop.fd()}, deciding ? kDecidingPoll : kIdlePoll);
+    const unsigned ready = wait_readable({node_fd, joint_fd, stop.fd()}, deciding ? kDecidingPoll : kIdlePoll);
+    if ((ready & 4u) != 0 && stop.requested()) break;
   }
 
   NodeReport report;

@@ -3,9 +3,11 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/signalfd.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -15,7 +17,39 @@ namespace vertebra::sim::hil {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr std::chrono::milliseconds kReapPoll{20};
+// Children are reaped when SIGCHLD says so; this bounds the wait if a notification is ever missed.
+constexpr std::chrono::milliseconds kReapPoll{500};
+
+// SIGCHLD as a readable descriptor for the supervisor's lifetime (the children get the default mask back).
+class ChildSignals {
+ public:
+  ChildSignals() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGCHLD);
+    if (::sigprocmask(SIG_BLOCK, &set, &old_) == 0) {
+      blocked_ = true;
+      fd_ = ::signalfd(-1, &set, SFD_NONBLOCK | SFD_CLOEXEC);
+    }
+  }
+  ~ChildSignals() {
+    if (fd_ >= 0) ::close(fd_);
+    if (blocked_) ::sigprocmask(SIG_SETMASK, &old_, nullptr);  // SIGCHLD's default action is to ignore it
+  }
+  ChildSignals(const ChildSignals&) = delete;
+  ChildSignals& operator=(const ChildSignals&) = delete;
+  int fd() const { return fd_; }
+  void drain() const {
+    signalfd_siginfo info;
+    while (fd_ >= 0 && ::read(fd_, &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
+    }
+  }
+
+ private:
+  sigset_t old_{};
+  bool blocked_ = false;
+  int fd_ = -1;
+};
 
 struct Running {
   ChildOutcome outcome;
@@ -109,6 +143,7 @@ void signal_all(std::vector<Running>& children, int signal) {
 SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec& sim, const SupervisorOptions& options,
                             StopSignals& stop) {
   SupervisorOutcome result;
+  const ChildSignals child_signals;
   std::vector<Running> children;  // nodes, then the simulator last
   std::vector<ChildSpec> specs = nodes;
   specs.push_back(sim);
@@ -140,7 +175,9 @@ SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec
     reap(children);
     sim_done = simulator->ended;
     if (sim_done) break;
-    if ((wait_readable({stop.fd()}, kReapPoll) & 1u) != 0 && stop.requested() && !interrupted) {
+    const unsigned ready = wait_readable({stop.fd(), child_signals.fd()}, kReapPoll);
+    if ((ready & 2u) != 0) child_signals.drain();
+    if ((ready & 1u) != 0 && stop.requested() && !interrupted) {
       interrupted = true;
       result.stop_signal = stop.signal();
       signal_all(children, SIGTERM);  // the simulator writes what it has and exits; the nodes stop
@@ -151,10 +188,16 @@ SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec
 
   // Phase 2: stop the nodes.
   signal_all(children, SIGTERM);
-  const auto grace_end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.grace_s));
+  const auto grace = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.grace_s));
+  const auto grace_end = Clock::now() + grace;
   while (!all_ended(children) && Clock::now() < grace_end) {
     reap(children);
-    if (!all_ended(children)) wait_readable({stop.fd()}, kReapPoll);
+    if (all_ended(children)) break;
+    const auto left = grace_end - Clock::now();
+    if (left <= Clock::duration::zero()) break;
+    if ((wait_readable({child_signals.fd()}, std::min<Clock::duration>(left, kReapPoll)) & 1u) != 0) {
+      child_signals.drain();
+    }
   }
   if (!all_ended(children)) {
     signal_all(children, SIGKILL);

@@ -42,7 +42,10 @@ inline std::string describe(const protocol::ServiceRequest& q) {
   if (q.op == protocol::ServiceOp::kReadRuleSegment) {
     return "read rule segment (rule " + std::to_string(q.rule) + ", segment " + std::to_string(q.segment) + ")";
   }
-  if (q.op == protocol::ServiceOp::kReadParam) return "read param " + std::to_string(q.param);
+  if (q.op == protocol::ServiceOp::kReadParam) {
+    const protocol::ParamInfo* info = protocol::find_param(q.param);
+    return std::string("read param ") + (info != nullptr ? info->name : std::to_string(q.param).c_str());
+  }
   return "service op " + std::to_string(static_cast<int>(q.op));
 }
 

@@ -1,0 +1,25 @@
+# hil suite: host-in-the-loop over SocketCAN (docs/hil.md). The end-to-end tests run the `vertebra` executable
+# (node, sim, hil, learn) and can-utils through tools/vcan-run, in one binary so that user-mode Linux boots once;
+# they carry the label `vcan`. The decoder test needs no CAN interface.
+find_package(nlohmann_json REQUIRED)
+set(hil_work_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+function(vertebra_hil_gtest name)
+  add_executable(hil_${name} ${ARGN})
+  target_link_libraries(hil_${name} PRIVATE vertebra_hal_host vertebra_protocol nlohmann_json::nlohmann_json
+                                            GTest::gtest_main)
+  target_include_directories(hil_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(hil_${name} PRIVATE VERTEBRA_EXE="$<TARGET_FILE:vertebra>"
+                                                 VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 VERTEBRA_TEST_WORK_DIR="${hil_work_dir}")
+  add_dependencies(hil_${name} vertebra)
+  vertebra_strict(hil_${name})
+endfunction()
+
+vertebra_hil_gtest(vcan_test hil_vcan_test.cpp)
+add_test(NAME hil.vcan
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/vcan-run --timeout 600 -- $<TARGET_FILE:hil_vcan_test>)
+set_tests_properties(hil.vcan PROPERTIES LABELS "vcan;hil" TIMEOUT 700)
+
+vertebra_hil_gtest(candump_decode_test candump_decode_test.cpp)
+gtest_discover_tests(hil_candump_decode_test TEST_PREFIX "hil." PROPERTIES LABELS hil)

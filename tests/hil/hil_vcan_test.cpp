@@ -1,0 +1,382 @@
+// Host-in-the-loop over SocketCAN, end to end with the `vertebra` executable. Runs under tools/vcan-run (vcan0).
+//   - a snake6 `vertebra hil` run moves forward and writes the same learning.csv, log.csv and rule files as the
+//     in-process `vertebra learn` with the same seed, with the same frame counts; a candump -L log of it decodes
+//     with tools/candump-decode and the project's DBC, and agrees with those counts;
+//   - a `vertebra node` driven by this test as the plant survives malformed frames sent with cansend, counts
+//     them in its STATUS page, keeps working across a simulator restart, and exits 0 on SIGTERM;
+//   - a node killed with SIGKILL in the middle of a `vertebra hil --realtime` run: the simulator fails it after
+//     its timeout, logs it, finishes the run, and `hil` exits non-zero naming the node;
+//   - a missing interface is a clear error for node, sim and hil.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "hal/host/socketcan_port.hpp"
+#include "protocol/codec.hpp"
+#include "protocol/ids.hpp"
+#include "protocol/messages.hpp"
+#include "protocol/service.hpp"
+#include "protocol/units.hpp"
+#include "tests/hil/hil_support.hpp"
+
+namespace vertebra::hil_test {
+namespace {
+
+using protocol::CanFrame;
+
+int shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  if (status == -1 || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream s(text);
+  std::string line;
+  while (std::getline(s, line)) lines.push_back(line);
+  return lines;
+}
+
+// Starts candump -L on vcan0 writing to `log`, and returns once it is capturing (a marker frame shows up in the
+// log). The marker's identifier is outside the message set; the test accounts for it.
+constexpr std::uint32_t kMarkerId = 0x7AA;
+// A large receive buffer, so that candump loses nothing while a write of its log stalls.
+bool start_candump(std::optional<Process>& candump, const std::string& dir, const std::string& log) {
+  candump.emplace(std::vector<std::string>{"candump", "-L", "-r", "8388608", kBus}, log, dir + "/candump.err");
+  auto port = hal::SocketCanPort::open(kBus);
+  if (!port) return false;
+  CanFrame marker;
+  marker.id = kMarkerId;
+  marker.length = 1;
+  marker.data[0] = 0x55;
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    port.value().send(marker);
+    std::this_thread::sleep_for(20ms);
+    if (read_file(log).find("7AA#55") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
+  const std::string dir = work_dir("snake6");
+  const std::string hil_out = dir + "/hil";
+  const std::string learn_out = dir + "/learn";
+  // The log is written to tmpfs while the run lasts (inside user-mode Linux the build tree is a host
+  // filesystem, slow to write to) and copied next to the other files afterwards.
+  const std::string live_log = "/dev/shm/vertebra_hil_bus.log";
+  const std::string log = dir + "/bus.log";
+  const std::string seconds = "20";
+  const std::string seed = "8";
+
+  std::optional<Process> candump;
+  ASSERT_TRUE(start_candump(candump, dir, live_log)) << "candump did not start capturing";
+  const int hil = run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", seconds, "--seed", seed, "--out",
+                       hil_out},
+                      dir, "hil");
+  std::this_thread::sleep_for(200ms);  // candump's last lines
+  candump->signal(SIGINT);
+  ASSERT_TRUE(candump->wait(5s));
+  fs::copy_file(live_log, log, fs::copy_options::overwrite_existing);
+  fs::remove(live_log);
+  ASSERT_EQ(hil, 0) << read_file(dir + "/hil.out") << read_file(dir + "/hil.err");
+
+  ASSERT_EQ(run({kExe, "learn", "--robot", kSnake6, "--seconds", seconds, "--seed", seed, "--out", learn_out}, dir,
+                "learn"),
+            0)
+      << read_file(dir + "/learn.err");
+
+  // Same seed, same frames in the same order at every node: the same learning, byte for byte.
+  const std::string hil_learning = read_file(hil_out + "/learning.csv");
+  ASSERT_FALSE(hil_learning.empty());
+  EXPECT_EQ(lines_of(hil_learning).size(), 201u);  // header + 200 cycles
+  EXPECT_EQ(hil_learning, read_file(learn_out + "/learning.csv"));
+  EXPECT_EQ(read_file(hil_out + "/log.csv"), read_file(learn_out + "/log.csv"));
+  for (int j = 1; j <= 5; ++j) {
+    const std::string name = "/rules/module_" + std::to_string(j) + ".txt";
+    EXPECT_TRUE(fs::exists(hil_out + name)) << name;
+    EXPECT_EQ(read_file(hil_out + name), read_file(learn_out + name)) << name;
+  }
+
+  const nlohmann::json h = read_json(hil_out + "/summary.json");
+  const nlohmann::json l = read_json(learn_out + "/summary.json");
+  ASSERT_TRUE(h.is_object());
+  ASSERT_TRUE(l.is_object());
+  EXPECT_EQ(h["mode"], "socketcan");
+  // Forward: seed 8 goes 0.40 m in 20 s in either run; 5 cm leaves room for learner tuning.
+  EXPECT_GT(h["distance_m"].get<double>(), 0.05);
+  EXPECT_DOUBLE_EQ(h["distance_m"].get<double>(), l["distance_m"].get<double>());
+  EXPECT_EQ(h["bus"]["frames_by_type"], l["bus"]["frames_by_type"]);
+  EXPECT_EQ(h["bus"]["frames"], l["bus"]["frames"]);
+  EXPECT_EQ(h["socketcan"]["cycles_timed_out"], 0);
+  EXPECT_EQ(h["socketcan"]["plant_receive_overruns"], 0);
+  EXPECT_TRUE(h["module_failures"].empty());
+
+  // The candump log decodes with the project's DBC; every frame is in the message set except the marker.
+  const int decoded = run({kDecoder, "--summary", "--json", "--quiet", log}, dir, "decode");
+  ASSERT_EQ(decoded, 0) << read_file(dir + "/decode.err");
+  const std::vector<std::string> out = lines_of(read_file(dir + "/decode.out"));
+  ASSERT_FALSE(out.empty());
+  const nlohmann::json d = nlohmann::json::parse(out.back(), nullptr, false);
+  ASSERT_TRUE(d.is_object()) << out.back();
+  const nlohmann::json& by_family = d["by_family"];
+  const int markers = by_family.value("UNDECODED", 0);
+  EXPECT_GE(markers, 1);
+  EXPECT_EQ(d["undecoded"].get<int>(), markers) << "only the marker frames should fail to decode";
+  const nlohmann::json& counted = h["bus"]["frames_by_type"];
+  for (const char* family : {"SYNC", "REWARD", "SENSOR", "MOTOR", "SAMPLE", "STATUS"}) {
+    EXPECT_EQ(by_family.value(family, 0), counted[family].get<int>()) << family;
+  }
+  EXPECT_EQ(by_family.value("SYNC", 0), 200);
+  // The start-up ping and the rule transfer are service traffic the cycle counts leave out.
+  // (A node that is not up yet leaves a start-up ping unanswered, so there may be more requests than responses.)
+  EXPECT_GT(by_family.value("SVC_RESP", 0), 0);
+  EXPECT_GE(by_family.value("SVC_REQ", 0), by_family.value("SVC_RESP", 0));
+
+  // Decoded values: the SYNC cycle numbers run 0..199 in order, with the episode start on cycle 0 only.
+  ASSERT_EQ(run({kDecoder, "--json", log}, dir, "decode_frames"), 0);
+  std::vector<long> syncs;
+  bool episode_start_only_first = true;
+  for (const std::string& line : lines_of(read_file(dir + "/decode_frames.out"))) {
+    const nlohmann::json f = nlohmann::json::parse(line, nullptr, false);
+    if (!f.is_object() || f["message"] != "SYNC") continue;
+    const long cycle = f["signals"]["cycle"].get<long>();
+    if ((f["signals"]["episode_start"].get<int>() == 1) != (cycle == 0)) episode_start_only_first = false;
+    syncs.push_back(cycle);
+  }
+  ASSERT_EQ(syncs.size(), 200u);
+  for (std::size_t k = 0; k < syncs.size(); ++k) EXPECT_EQ(syncs[k], static_cast<long>(k));
+  EXPECT_TRUE(episode_start_only_first);
+}
+
+// --- A node driven by the test ------------------------------------------------------------------------------
+
+constexpr std::uint8_t kNode = 2;  // a follower of snake6
+
+template <class M>
+void send(hal::SocketCanPort& port, const M& m) {
+  CanFrame f;
+  ASSERT_TRUE(protocol::encode(m, f).ok());
+  ASSERT_EQ(port.send(f), hal::SendStatus::kOk);
+}
+
+struct CycleSeen {
+  bool motor = false;
+  bool summary = false;
+  std::optional<protocol::StatusFrameErrors> frame_errors;
+};
+
+// One cycle as the plant runs it for module kNode alone; returns what the node answered within 5 s.
+CycleSeen drive_cycle(hal::SocketCanPort& plant, std::uint32_t k, bool episode_start, bool reward) {
+  CycleSeen seen;
+  send(plant, protocol::Sync{k, episode_start, true});
+  protocol::Sensor s;
+  s.node = kNode;
+  s.cycle = protocol::cycle_low(k);
+  s.horizontal = protocol::angle_to_raw(0.2 * std::sin(0.5 * k)).raw;
+  send(plant, s);
+  if (reward) send(plant, protocol::Reward{k - 1, 120});
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (!(seen.motor && seen.summary) && std::chrono::steady_clock::now() < deadline) {
+    CanFrame f;
+    if (!plant.receive_for(f, 100ms)) continue;
+    const protocol::Classified c = protocol::classify(f.id);
+    if (c.node != kNode) continue;
+    if (c.type == protocol::MessageType::kMotor) {
+      protocol::Motor m;
+      if (protocol::decode(f, m).ok() && protocol::is_cycle(m.cycle, k)) seen.motor = true;
+    } else if (c.type == protocol::MessageType::kStatus) {
+      protocol::StatusPage page;
+      if (!protocol::status_page(f, page).ok()) continue;
+      if (page == protocol::StatusPage::kSummary) {
+        protocol::StatusSummary sum;
+        if (protocol::decode(f, sum).ok() && protocol::is_cycle(sum.cycle, k)) seen.summary = true;
+      } else if (page == protocol::StatusPage::kFrameErrors) {
+        protocol::StatusFrameErrors e;
+        if (protocol::decode(f, e).ok()) seen.frame_errors = e;
+      }
+    }
+  }
+  // An error page follows the summary: give it a moment.
+  CanFrame f;
+  while (plant.receive_for(f, 20ms)) {
+    protocol::StatusPage page;
+    protocol::StatusFrameErrors e;
+    if (protocol::classify(f.id).node == kNode && protocol::status_page(f, page).ok() &&
+        page == protocol::StatusPage::kFrameErrors && protocol::decode(f, e).ok()) {
+      seen.frame_errors = e;
+    }
+  }
+  return seen;
+}
+
+bool ping(hal::SocketCanPort& plant) {
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    send(plant, protocol::ServiceRequest::read_param(kNode, protocol::ParamId::kNodeId));
+    CanFrame f;
+    while (plant.receive_for(f, 100ms)) {
+      protocol::ServiceResponse r;
+      if (protocol::classify(f.id).type == protocol::MessageType::kServiceResponse && protocol::decode(f, r).ok() &&
+          r.value == kNode) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+TEST(Hil, NodeSurvivesMalformedFramesAndCountsThemInItsStatus) {
+  const std::string dir = work_dir("malformed");
+  Process node({kExe, "node", "--iface", kBus, "--id", std::to_string(kNode), "--robot", kSnake6, "--seed", "3"},
+               dir + "/node.out", dir + "/node.err");
+  auto opened = hal::SocketCanPort::open(kBus);
+  ASSERT_TRUE(opened.ok()) << opened.error();
+  hal::SocketCanPort& plant = opened.value();
+  ASSERT_TRUE(ping(plant)) << "the node never answered: " << node.err();
+
+  for (std::uint32_t k = 0; k < 5; ++k) ASSERT_TRUE(drive_cycle(plant, k, k == 0, k > 0).motor) << "cycle " << k;
+
+  // Malformed: known identifiers whose frames do not decode (wrong length, values out of range).
+  const std::vector<std::string> malformed = {
+      "07E#010203",          // SYNC, 3 bytes instead of 5
+      "0BE#04",              // REWARD, 1 byte instead of 6
+      "0BE#040000000080",    // REWARD with reward -32768 (the one raw value outside the range)
+      "07E#0500000080",      // SYNC with a reserved flag bit
+      "143#050040FFFFFFFF00",// SAMPLE from module 3 with output 64 (> 63)
+      "302#0201204E0000",    // service request to module 2: exploration 20000 (> 10000)
+  };
+  // Unknown: identifiers outside the message set.
+  const std::vector<std::string> unknown = {
+      "1C1#00",    // function 7 is reserved
+      "7E0#0102",  // function 31 is never used
+      "045#00",    // SYNC's function with a module's node id (SYNC comes only from the plant)
+  };
+  // Frames the kernel keeps out of the node's sockets, and a bad SENSOR for its joint (counted by the joint).
+  const std::vector<std::string> ignored = {"12345678#11", "123#R", "0C2#0500FF7F0000"};
+  for (const std::string& f : malformed) ASSERT_EQ(shell("cansend " + std::string(kBus) + " " + f), 0) << f;
+  for (const std::string& f : unknown) ASSERT_EQ(shell("cansend " + std::string(kBus) + " " + f), 0) << f;
+  for (const std::string& f : ignored) ASSERT_EQ(shell("cansend " + std::string(kBus) + " " + f), 0) << f;
+
+  // The refused service request got an answer saying why.
+  bool refused = false;
+  CanFrame f;
+  while (plant.receive_for(f, 200ms)) {
+    protocol::ServiceResponse r;
+    if (protocol::classify(f.id).type == protocol::MessageType::kServiceResponse && protocol::decode(f, r).ok()) {
+      refused = r.status == protocol::ServiceError::kValueOutOfRange && r.param == 1;
+    }
+  }
+  EXPECT_TRUE(refused);
+
+  // The node keeps deciding; its frame-errors STATUS page (every 30th cycle, from cycle 30 on) shows the counts.
+  std::optional<protocol::StatusFrameErrors> errors;
+  for (std::uint32_t k = 5; k <= 30; ++k) {
+    const CycleSeen seen = drive_cycle(plant, k, false, true);
+    ASSERT_TRUE(seen.motor) << "no MOTOR for cycle " << k << " after the malformed frames";
+    if (seen.frame_errors) errors = seen.frame_errors;
+  }
+  ASSERT_TRUE(errors.has_value()) << "no frame-errors STATUS page by cycle 30";
+  EXPECT_EQ(errors->node, kNode);
+  EXPECT_EQ(errors->malformed_frames, malformed.size());
+  EXPECT_EQ(errors->unknown_frames, unknown.size());
+  EXPECT_EQ(errors->receive_overruns, 0);
+
+  // The simulator restarts (a new episode from cycle 0), then jumps ahead: the node follows both.
+  EXPECT_TRUE(drive_cycle(plant, 0, true, false).motor) << "no MOTOR after a restart";
+  EXPECT_TRUE(drive_cycle(plant, 1, false, true).motor);
+  EXPECT_TRUE(drive_cycle(plant, 500, false, true).motor) << "no MOTOR after a jump in the cycle count";
+  EXPECT_TRUE(drive_cycle(plant, 501, false, true).motor);
+
+  node.signal(SIGTERM);
+  ASSERT_TRUE(node.wait(10s)) << "the node did not stop on SIGTERM";
+  EXPECT_EQ(node.exit_code(), 0) << node.err();
+  EXPECT_NE(node.err().find("stopped (signal 15)"), std::string::npos) << node.err();
+}
+
+// --- Failure and errors -------------------------------------------------------------------------------------
+
+TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
+  const std::string dir = work_dir("kill");
+  const std::string out = dir + "/run";
+  constexpr std::uint32_t kKillAtCycle = 20;  // 2 s into a 6 s run
+  auto watch = hal::SocketCanPort::open(kBus);  // hears the simulator's SYNCs
+  ASSERT_TRUE(watch.ok()) << watch.error();
+  Process hil({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "6", "--seed", "5", "--out", out,
+               "--realtime", "--timeout-ms", "500"},
+              dir + "/hil.out", dir + "/hil.err");
+  ASSERT_TRUE(hil.wait_for_output("started sim", 30s)) << hil.out() << hil.err();
+  const std::string text = hil.out();
+  const std::string started = "started node 3 (pid ";
+  const auto at = text.find(started);
+  ASSERT_NE(at, std::string::npos) << text;
+  const pid_t victim = static_cast<pid_t>(std::stol(text.substr(at + started.size())));
+
+  // Kill node 3 once cycle kKillAtCycle has begun.
+  bool reached = false;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (!reached && std::chrono::steady_clock::now() < deadline) {
+    CanFrame f;
+    protocol::Sync sync;
+    if (watch.value().receive_for(f, 100ms) && protocol::decode(f, sync).ok()) reached = sync.cycle >= kKillAtCycle;
+  }
+  ASSERT_TRUE(reached) << "the run never reached cycle " << kKillAtCycle;
+  ASSERT_EQ(::kill(victim, SIGKILL), 0);
+
+  ASSERT_TRUE(hil.wait(120s)) << "hil did not finish";
+  EXPECT_EQ(hil.exit_code(), 1) << hil.out() << hil.err();
+  const std::string err = hil.err();
+  EXPECT_NE(err.find("node 3 (pid " + std::to_string(victim) + ") failed: killed by signal 9"), std::string::npos)
+      << err;
+  EXPECT_EQ(err.find("sim (pid"), std::string::npos) << "the simulator itself should have succeeded: " << err;
+  EXPECT_NE(err.find("plant: module 3 sent no MOTOR"), std::string::npos) << err;
+
+  const nlohmann::json s = read_json(out + "/summary.json");
+  ASSERT_TRUE(s.is_object()) << "no summary.json";
+  EXPECT_FALSE(s["interrupted"].get<bool>());
+  EXPECT_EQ(s["socketcan"]["cycles"], 60) << "the run did not finish all cycles";
+  // Module 3 went silent once and for good. (A module that merely answered late on a loaded machine would show
+  // as failed and then recovered; only module 3 may end the run failed.)
+  std::vector<nlohmann::json> lost;
+  for (const nlohmann::json& f : s["module_failures"]) {
+    if (f["module"] == 3) lost.push_back(f);
+    if (f["module"] != 3) {
+      EXPECT_TRUE(f["recovered"].get<bool>()) << f;
+    }
+  }
+  ASSERT_EQ(lost.size(), 1u) << s["module_failures"];
+  EXPECT_FALSE(lost[0]["recovered"].get<bool>());
+  // The node may still have answered the cycle it was killed in; the next one finds it silent.
+  const auto cycle = lost[0]["cycle"].get<std::uint32_t>();
+  EXPECT_GE(cycle, kKillAtCycle);
+  EXPECT_LE(cycle, kKillAtCycle + 2);
+  EXPECT_TRUE(s["module_stats"][2]["failed"].get<bool>());
+  // That cycle waited out the timeout; later ones do not wait for the failed module.
+  EXPECT_GE(s["socketcan"]["cycles_timed_out"].get<int>(), 1);
+  EXPECT_LE(s["socketcan"]["cycles_timed_out"].get<int>(), static_cast<int>(s["module_failures"].size()));
+  EXPECT_GE(s["socketcan"]["longest_cycle_wait_ms"].get<double>(), 500.0);
+  // The others' rules were read; the dead module's could not be.
+  EXPECT_TRUE(s["module_stats"][2].contains("rules_error"));
+  EXPECT_TRUE(fs::exists(out + "/rules/module_1.txt"));
+  EXPECT_FALSE(fs::exists(out + "/rules/module_3.txt"));
+}
+
+TEST(Hil, MissingInterfaceIsAClearError) {
+  const std::string dir = work_dir("missing");
+  const std::vector<std::vector<std::string>> commands = {
+      {kExe, "node", "--iface", "vcan9", "--id", "1", "--robot", kSnake6},
+      {kExe, "sim", "--iface", "vcan9", "--robot", kSnake6, "--out", dir + "/sim"},
+      {kExe, "hil", "--iface", "vcan9", "--robot", kSnake6, "--out", dir + "/hil"},
+  };
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const std::string name = "cmd" + std::to_string(i);
+    EXPECT_EQ(run(commands[i], dir, name, 60s), 2) << commands[i][1];
+    const std::string err = read_file(dir + "/" + name + ".err");
+    EXPECT_NE(err.find("'vcan9' does not exist"), std::string::npos) << commands[i][1] << ": " << err;
+  }
+}
+
+}  // namespace
+}  // namespace vertebra::hil_test
