@@ -1,26 +1,34 @@
 #include "sim_host/gait_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 namespace vertebra::sim {
 namespace {
 
-void set_gait_targets(Plant& plant, const Gait& gait, double t) {
+// The amplitudes of the horizontal and vertical components, for quantization.
+JointAngles amplitudes(const Gait& gait) {
+  if (gait.kind == GaitKind::kSerpenoid) return {gait.values[0], gait.values[3]};
+  return {gait.values[0], gait.values[1]};
+}
+
+void set_gait_targets(Plant& plant, const Gait& gait, double t, int levels) {
+  const JointAngles amplitude = amplitudes(gait);
   for (int j = 0; j < plant.joint_count(); ++j) {
     const JointAngles target = gait.target(j, t);
-    plant.set_targets(j, target.h, target.v);
+    plant.set_targets(j, quantize(target.h, amplitude.h, levels), quantize(target.v, amplitude.v, levels));
   }
 }
 
 // One control period with the targets updated every physics step; the reward is computed as Plant::advance does.
-StepResult continuous_period(Plant& plant, const Gait& gait, double period) {
+StepResult continuous_period(Plant& plant, const Gait& gait, double period, int levels) {
   StepResult result;
   result.heading = plant.heading();
   const Vec3 start = plant.com();
   const int steps = std::max(1, static_cast<int>(std::lround(period / plant.step_size())));
   for (int k = 0; k < steps; ++k) {
-    set_gait_targets(plant, gait, plant.time());
+    set_gait_targets(plant, gait, plant.time(), levels);
     plant.advance(plant.step_size());
   }
   result.period = steps * plant.step_size();
@@ -31,6 +39,13 @@ StepResult continuous_period(Plant& plant, const Gait& gait, double period) {
 }
 
 }  // namespace
+
+double quantize(double value, double amplitude, int levels) {
+  if (levels < 2 || !(amplitude > 0.0)) return value;
+  const double spacing = 2.0 * amplitude / (levels - 1);
+  const double index = std::clamp(std::round((value + amplitude) / spacing), 0.0, static_cast<double>(levels - 1));
+  return index * spacing - amplitude;
+}
 
 GaitRunResult run_gait(Plant& plant, const Gait& gait, const GaitRunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -43,9 +58,9 @@ GaitRunResult run_gait(Plant& plant, const Gait& gait, const GaitRunOptions& opt
   for (long k = 0; k < periods; ++k) {
     StepResult step;
     if (options.continuous) {
-      step = continuous_period(plant, gait, period);
+      step = continuous_period(plant, gait, period, options.levels);
     } else {
-      set_gait_targets(plant, gait, plant.time());
+      set_gait_targets(plant, gait, plant.time(), options.levels);
       step = plant.advance(period);
     }
     if (options.recorder != nullptr) options.recorder->record(step);

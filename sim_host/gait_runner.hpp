@@ -1,5 +1,8 @@
 // Runs a scripted gait on a plant. By default the targets are sampled once per control period and held, as a
 // controller that decides every period (the learner) would do; `continuous` updates them every physics step.
+// `levels` >= 2 also rounds every target to that many evenly spaced levels in [-amplitude, +amplitude], as a
+// controller with a quantized output alphabet would emit (with phase_lag = 2 pi f x period each joint then
+// repeats its head-side neighbour one period late: the learner's wiring).
 #pragma once
 
 #include "sim_host/gaits.hpp"
@@ -12,6 +15,7 @@ struct GaitRunOptions {
   double seconds = 20.0;       // simulated time of the run (whole control periods, rounded up)
   double warmup = 0.0;         // s at the start left out of measured_speed_mps (the gait's start transient)
   bool continuous = false;     // update targets every physics step instead of every control period
+  int levels = 0;              // quantize targets to this many levels (0: no quantization)
   RunRecorder* recorder = nullptr;  // when set, gets every period
 };
 
@@ -24,5 +28,8 @@ struct GaitRunResult {
 };
 
 GaitRunResult run_gait(Plant& plant, const Gait& gait, const GaitRunOptions& options);
+
+// `value` rounded to the nearest of `levels` evenly spaced levels in [-amplitude, amplitude].
+double quantize(double value, double amplitude, int levels);
 
 }  // namespace vertebra::sim

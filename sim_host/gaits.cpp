@@ -10,9 +10,12 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Serpenoid parameter order: amplitude, frequency, phase_lag, vertical_amplitude, vertical_phase.
+// The default grids (documented in docs/simulator.md) keep a sweep to a few minutes on one core.
 constexpr std::array<GaitParameterInfo, 5> kSerpenoid = {{
-    {"amplitude", "rad", "horizontal amplitude A", 0.8, 0.0, 1.4, {0.0, 0.3, 0.6, 0.9, 1.2}, 5},
-    {"frequency", "Hz", "wave frequency f", 1.0, 0.01, 10.0, {0.5, 0.75, 1.0, 1.25, 1.5}, 5},
+    {"amplitude", "rad", "horizontal amplitude A", 0.8, 0.0, 1.4, {0.0, 0.4, 0.8, 1.0, 1.2}, 5},
+    // Up to 2.5 Hz: four control periods of 0.1 s per cycle, the fastest wave a controller deciding every period
+    // still samples at quarter cycles.
+    {"frequency", "Hz", "wave frequency f", 1.0, 0.01, 10.0, {0.5, 1.0, 1.5, 2.0, 2.5}, 5},
     {"phase_lag", "rad", "phase lag beta between neighbouring joints", 0.8, -kPi, kPi,
      {0.4, 0.6, 0.8, 1.0, 1.2, 1.6}, 6},
     {"vertical_amplitude", "rad", "vertical amplitude Av", 0.0, 0.0, 1.4, {0.0, 0.2, 0.4}, 3},
@@ -21,14 +24,15 @@ constexpr std::array<GaitParameterInfo, 5> kSerpenoid = {{
 }};
 
 // Metachronal parameter order: swing_amplitude, lift_amplitude, frequency, phase_lag, lift_phase.
+// A lift phase near -pi/2 lifts the foot on the backward swing and walks backwards, so the grid stays near +pi/2.
 constexpr std::array<GaitParameterInfo, 5> kMetachronal = {{
-    {"swing_amplitude", "rad", "leg swing amplitude As", 0.5, 0.0, 1.4, {0.2, 0.4, 0.6, 0.8}, 4},
+    {"swing_amplitude", "rad", "leg swing amplitude As", 0.5, 0.0, 1.4, {0.4, 0.8, 1.2}, 3},
     {"lift_amplitude", "rad", "leg lift amplitude Al", 0.3, 0.0, 1.4, {0.1, 0.2, 0.3, 0.5}, 4},
-    {"frequency", "Hz", "step frequency f", 1.0, 0.01, 10.0, {0.5, 1.0, 1.5, 2.0}, 4},
+    {"frequency", "Hz", "step frequency f", 1.0, 0.01, 10.0, {0.5, 1.0, 1.5, 2.0, 2.5}, 5},
     {"phase_lag", "rad", "phase lag beta between neighbouring modules", 1.0, -kPi, kPi,
-     {0.0, 0.5, 1.0, 1.5}, 4},
+     {0.5, 1.0, 1.5, 2.0, 3.0}, 5},
     {"lift_phase", "rad", "phase phi_l of the lift relative to the swing", kPi / 2.0, -kPi, kPi,
-     {kPi / 2.0, -kPi / 2.0}, 2},
+     {kPi / 3.0, kPi / 2.0, 2.0 * kPi / 3.0}, 3},
 }};
 
 }  // namespace

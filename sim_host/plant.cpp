@@ -17,11 +17,15 @@ struct Plant::Impl {
   RobotModel model;
   std::vector<JointAngles> targets;
   std::vector<char> limp;
-  double time = 0.0;
+  // Time is counted in whole steps so it stays exact over long runs (t = steps x step).
+  long long steps = 0;
   Vec3 last_heading{1.0, 0.0, 0.0};
 
   JointAngles actuator_angles(const Actuator& a) const {
-    return {dJointGetUniversalAngle1(a.joint), dJointGetUniversalAngle2(a.joint)};
+    // Both angles from one relative rotation: cheaper than two dJointGetUniversalAngle1/2 calls.
+    JointAngles angles;
+    dJointGetUniversalAngles(a.joint, &angles.h, &angles.v);
+    return angles;
   }
 
   void apply_servos() {
@@ -81,7 +85,7 @@ Result<Plant> Plant::create(const RobotConfig& config, std::uint64_t seed) {
   Plant plant(std::move(impl));
   const int settle_steps = static_cast<int>(std::lround(config.world.settle_time / config.world.step));
   for (int k = 0; k < settle_steps; ++k) plant.physics_step();
-  plant.impl_->time = 0.0;
+  plant.impl_->steps = 0;
   return plant;
 }
 
@@ -130,7 +134,7 @@ bool Plant::limp(int joint) const {
 void Plant::physics_step() {
   impl_->apply_servos();
   impl_->world->step();
-  impl_->time += impl_->config.world.step;
+  ++impl_->steps;
 }
 
 StepResult Plant::advance(double control_period) {
@@ -144,7 +148,7 @@ StepResult Plant::advance(double control_period) {
     if (hook_) hook_(*this);
   }
   result.period = steps * step;
-  result.time = impl_->time;
+  result.time = time();
   result.com = impl_->com();
   result.reward_mps = dot(result.com - start, result.heading) / result.period;
   return result;
@@ -152,7 +156,7 @@ StepResult Plant::advance(double control_period) {
 
 StepResult Plant::advance() { return advance(impl_->config.control.period); }
 
-double Plant::time() const { return impl_->time; }
+double Plant::time() const { return static_cast<double>(impl_->steps) * impl_->config.world.step; }
 double Plant::step_size() const { return impl_->config.world.step; }
 Vec3 Plant::com() const { return impl_->com(); }
 Vec3 Plant::heading() const { return impl_->heading(); }

@@ -64,7 +64,7 @@ RunRecorder::~RunRecorder() {
 
 void RunRecorder::record(const StepResult& period) {
   distance_ += period.reward_mps * period.period;
-  seconds_ += period.period;
+  seconds_ = period.time - start_time_;
   if (log_ == nullptr) return;
   std::string line;
   line.reserve(64 + 48 * static_cast<std::size_t>(plant_.joint_count()));

@@ -18,6 +18,7 @@ struct GaitCommand {
   GaitFlags gait;
   double warmup = 0.0;
   bool continuous = false;
+  int levels = 0;
   double frame_rate = 30.0;
   bool no_trajectory = false;
 };
@@ -39,6 +40,7 @@ void run_gait_command(const GaitCommand& cmd) {
   run.seconds = cmd.run.seconds;
   run.warmup = cmd.warmup;
   run.continuous = cmd.continuous;
+  run.levels = cmd.levels;
   run.recorder = recorder->get();
   const GaitRunResult result = run_gait(*plant, gait, run);
 
@@ -47,6 +49,7 @@ void run_gait_command(const GaitCommand& cmd) {
   const auto params = gait_parameters(gait.kind);
   for (std::size_t i = 0; i < params.size(); ++i) extra["gait_parameters"][std::string(params[i].name)] = gait.values[i];
   extra["continuous_targets"] = cmd.continuous;
+  extra["levels"] = cmd.levels;
   extra["warmup_s"] = cmd.warmup;
   extra["speed_after_warmup_mps"] = result.measured_speed_mps;
   if (auto done = (*recorder)->finish(); !done) throw CommandError(done.error().message);
@@ -73,6 +76,11 @@ void add_gait_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--continuous", state->continuous,
                 "Update the targets every physics step (default: once per control period, as a controller does)");
+  cmd->add_option("--levels", state->levels,
+                  "Round every target to this many levels in [-amplitude, amplitude], as a quantized controller "
+                  "output would be (0: off)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   cmd->add_option("--frame-rate", state->frame_rate, "Trajectory frames per simulated second")
       ->check(CLI::Range(0.1, 1000.0))
       ->capture_default_str();

@@ -33,7 +33,16 @@ void add_run_flags(CLI::App& command, RunFlags& flags, double default_seconds, c
       ->check(CLI::Range(1e-3, 1e6))
       ->capture_default_str()
       ->type_name("T");
-  command.add_option("--seed", flags.seed, "Seed of the run (ODE's solver ordering)")->capture_default_str()->type_name("S");
+  // A leading '-' would wrap around to a huge unsigned seed: rejected instead.
+  command.add_option("--seed", flags.seed, "Seed of the run (ODE's solver ordering), 0 .. 2^64-1")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            return text.find_first_not_of("0123456789") == std::string::npos ? std::string()
+                                                                               : "not a non-negative integer: " + text;
+          },
+          "UINT64"))
+      ->capture_default_str()
+      ->type_name("S");
   command.add_option("--out", flags.out, "Output directory (created if missing)")->required()->type_name("DIR");
 }
 

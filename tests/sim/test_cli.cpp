@@ -61,6 +61,8 @@ TEST(Cli, FlagErrorsNameTheFlagAndExitWithTwo) {
       {"gait --robot configs/snake6.toml", "--out"},
       {base + "--seconds -1", "--seconds"},
       {base + "--seconds soon", "--seconds"},
+      {base + "--seed -1", "--seed"},
+      {base + "--seed 1.5", "--seed"},
       {base + "--friction sticky", "--friction"},
       {base + "--segments 0", "--segments"},
       {base + "--segments 1", "--segments 1: a snake needs at least 2 segments"},

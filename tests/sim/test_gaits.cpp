@@ -109,5 +109,35 @@ TEST(GaitRunner, ContinuousTargetsAlsoMoveTheSnake) {
   EXPECT_NEAR(r.seconds, 10.0, 1e-6);
 }
 
+TEST(GaitRunner, QuantizeRoundsToEvenlySpacedLevels) {
+  EXPECT_DOUBLE_EQ(quantize(0.3, 0.8, 5), 0.4);
+  EXPECT_DOUBLE_EQ(quantize(0.1, 0.8, 5), 0.0);
+  EXPECT_DOUBLE_EQ(quantize(-0.79, 0.8, 5), -0.8);
+  EXPECT_DOUBLE_EQ(quantize(2.0, 0.8, 5), 0.8);
+  EXPECT_DOUBLE_EQ(quantize(0.3, 0.8, 0), 0.3);  // off
+  EXPECT_DOUBLE_EQ(quantize(0.3, 0.0, 5), 0.3);  // no amplitude to quantize in
+}
+
+// The learner's wiring: a head cycling through 5 levels in +/-0.8 rad over 6 control periods, each joint copying
+// its predecessor one period late, is the quantized serpenoid with f = 1/(6 x 0.1 s), beta = 2 pi / 6.
+TEST(GaitRunner, QuantizedDelayedWaveMovesTheSnakeWell) {
+  auto plant = Plant::create(test::shipped("snake6"), 1);
+  ASSERT_TRUE(plant.ok());
+  Gait gait = Gait::defaults(GaitKind::kSerpenoid);
+  gait.values[1] = 1.0 / 0.6;
+  gait.values[2] = 2.0 * std::numbers::pi / 6.0;
+  GaitRunOptions options;
+  options.seconds = 10.0;
+  options.warmup = 2.0;
+  options.levels = 5;
+  const GaitRunResult r = run_gait(*plant, gait, options);
+  EXPECT_GE(r.measured_speed_mps, 0.4);
+  // Joint i's target is joint i-1's one period earlier, on the levels.
+  const double t = 3.0;
+  for (int j = 1; j < 5; ++j) {
+    EXPECT_NEAR(quantize(gait.target(j, t).h, 0.8, 5), quantize(gait.target(j - 1, t - 0.1).h, 0.8, 5), 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace vertebra::sim
