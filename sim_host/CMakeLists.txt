@@ -49,3 +49,30 @@ if(benchmark_FOUND)
   target_compile_definitions(bench_sim_physics PRIVATE VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   vertebra_strict(bench_sim_physics)
 endif()
+
+# The learning runner: the plant as a bus node and the module firmware (firmware/app) over the host HAL.
+add_library(vertebra_learning STATIC
+  learning/profile_config.cpp
+  learning/learning_log.cpp
+  learning/rule_text.cpp
+  learning/learn_runner.cpp
+  learning/run_report.cpp
+)
+target_include_directories(vertebra_learning PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vertebra_learning PUBLIC vertebra_sim vertebra_app vertebra_hal_host)
+vertebra_strict(vertebra_learning)
+target_sources(vertebra_cli PRIVATE cli/cmd_learn.cpp)
+target_link_libraries(vertebra_cli PUBLIC vertebra_learning)
+
+# Host-in-the-loop over SocketCAN (sim_host/hil, docs/hil.md): `vertebra node`, `vertebra sim`, `vertebra hil`.
+add_library(vertebra_hil STATIC
+  hil/io_wait.cpp
+  hil/node_runner.cpp
+  hil/sim_runner.cpp
+  hil/supervisor.cpp
+)
+target_include_directories(vertebra_hil PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vertebra_hil PUBLIC vertebra_learning)
+vertebra_strict(vertebra_hil)
+target_sources(vertebra_cli PRIVATE cli/learn_report.cpp cli/cmd_node.cpp cli/cmd_sim.cpp cli/cmd_hil.cpp)
+target_link_libraries(vertebra_cli PUBLIC vertebra_hil)

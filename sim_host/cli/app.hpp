@@ -28,6 +28,7 @@ int run_app(CLI::App& app, int argc, const char* const* argv);
 
 void add_gait_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_learn_command(CLI::App& app);
 void add_node_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_hil_command(CLI::App& app);

@@ -5,6 +5,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Vertebra: a learning locomotion controller for modular robots (simulator and tools)", "vertebra"};
   vertebra::sim::cli::add_gait_command(app);
   vertebra::sim::cli::add_sweep_command(app);
+  vertebra::sim::cli::add_learn_command(app);
   vertebra::sim::cli::add_node_command(app);
   vertebra::sim::cli::add_sim_command(app);
   vertebra::sim::cli::add_hil_command(app);
