@@ -2,6 +2,7 @@
 #
 # One tree, two kinds of build:
 #   host  (presets host-debug, host-release): firmware libraries, host HAL, simulator, tools, tests;
+#         (hal/ itself skips its host implementations in a cross build)
 #   cross (preset cortex-m4): the firmware libraries, the QEMU mps2-an386 board and the target tests.
 # Include paths are relative to the repository root ("firmware/core/rule.hpp"), so every #include names the
 # folder that owns the header. Dependencies point one way:
@@ -23,7 +24,7 @@ if(VERTEBRA_BUILD_TESTS)
 endif()
 
 # Parts that build for every target.
-foreach(part protocol firmware/core firmware/app)
+foreach(part protocol hal firmware/core firmware/app)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
@@ -36,7 +37,7 @@ if(CMAKE_CROSSCOMPILING)
     endif()
   endforeach()
 else()
-  foreach(part hal sim_host tools)
+  foreach(part sim_host tools)
     if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt)
       add_subdirectory(${part})
     endif()
