@@ -1,0 +1,249 @@
+// Pooled experience: REWARD(k-1) puts every module's SAMPLE(k-1) (this module's own included) into the learner's
+// window with that reward, in neuron order, whatever order the SAMPLEs came in; a peer's missing SAMPLE is
+// counted; with learning off (SYNC flag or service) nothing enters the window.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "node_harness.hpp"
+
+namespace vertebra::app::test {
+namespace {
+
+struct PeerSample {
+  std::uint8_t module;
+  std::uint8_t output;
+  Levels inputs;
+};
+
+// Cycle 0 (episode start) for module `own` of a 5-joint snake, then the peers' SAMPLE(0) in the given order.
+Sent play_cycle0(Harness& h, std::uint8_t own, const std::vector<PeerSample>& peers) {
+  const Sent s = h.cycle(own, 0, 0.0f, 0, true);
+  for (const PeerSample& p : peers) h.sample(p.module, 0, p.output, p.inputs);
+  h.poll();
+  return s;
+}
+
+core::Levels<Cap> core_levels(const Levels& l) {
+  core::Levels<Cap> out = core::absent_levels<Cap>();
+  for (std::size_t k = 0; k < Cap::kInputs && k < l.size(); ++k) out[k] = l[k] == kAbsent ? core::kAbsent : l[k];
+  return out;
+}
+
+TEST(NodeExperience, RewardPoolsEverySampleInNeuronOrder) {
+  Harness h(3);
+  h.start(test_snake(), 3);
+  // Out of order, as a bus with other priorities might deliver them.
+  const std::vector<PeerSample> peers = {{5, 1, snake_follower_levels(2)},
+                                         {1, 4, snake_head_levels(kAbsent, 7)},
+                                         {4, 0, snake_follower_levels(3)},
+                                         {2, 2, snake_follower_levels(kAbsent)}};
+  const Sent s0 = play_cycle0(h, 3, peers);
+  ASSERT_EQ(s0.samples.size(), 1u);
+  const protocol::Sample own = s0.samples[0];
+  EXPECT_EQ(h.node().learner().window_size(), 0u) << "samples entered before their reward";
+
+  const std::int16_t reward = -1234;
+  h.sync(1);
+  h.sensor(3, 1, 0.0f);
+  h.reward(0, reward);
+  h.poll();
+  ASSERT_EQ(h.node().learner().window_size(), 5u);
+  for (std::uint8_t j = 0; j < 5; ++j) {
+    const core::Sample<Cap> w = h.node().learner().window_sample(j);
+    EXPECT_EQ(w.neuron, j);
+    EXPECT_EQ(w.reward, reward) << "neuron " << int{j};
+    if (j == 2) {
+      EXPECT_EQ(w.output, own.output);
+      EXPECT_EQ(w.levels, core_levels(own.inputs));
+      continue;
+    }
+    const auto it = std::find_if(peers.begin(), peers.end(), [j](const PeerSample& p) { return p.module == j + 1; });
+    ASSERT_NE(it, peers.end());
+    EXPECT_EQ(w.output, it->output) << "neuron " << int{j};
+    EXPECT_EQ(w.levels, core_levels(it->inputs)) << "neuron " << int{j};
+  }
+  EXPECT_EQ(h.node().counters().missing_samples, 0u);
+  EXPECT_EQ(h.node().counters().rejected_samples, 0u);
+  // The same reward again is late: cycle 0 is closed.
+  h.reward(0, reward);
+  h.poll();
+  EXPECT_EQ(h.node().learner().window_size(), 5u);
+  EXPECT_EQ(h.node().counters().late_frames, 1u);
+}
+
+TEST(NodeExperience, EveryModulesWindowIsTheSame) {
+  // Two nodes of the same robot hearing the same cycle hold the same window (the peers' experience plus each
+  // other's).
+  Harness a(1);
+  Harness b(4);
+  a.start(test_snake(), 1, 11);
+  b.start(test_snake(), 4, 22);
+  const Sent sa = a.cycle(1, 0, 0.45f, 0, true);
+  const Sent sb = b.cycle(4, 0, 0.0f, 0, true);
+  ASSERT_EQ(sa.samples.size(), 1u);
+  ASSERT_EQ(sb.samples.size(), 1u);
+  const std::vector<PeerSample> others = {
+      {2, 3, snake_follower_levels(kAbsent)}, {3, 1, snake_follower_levels(kAbsent)}, {5, 0, snake_follower_levels(kAbsent)}};
+  for (const PeerSample& p : others) {
+    a.sample(p.module, 0, p.output, p.inputs);
+    b.sample(p.module, 0, p.output, p.inputs);
+  }
+  a.send(sb.samples[0]);
+  b.send(sa.samples[0]);
+  a.cycle(1, 1, 0.0f, 300);
+  b.cycle(4, 1, 0.0f, 300);
+  ASSERT_EQ(a.node().learner().window_size(), 5u);
+  ASSERT_EQ(b.node().learner().window_size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(a.node().learner().window_sample(i), b.node().learner().window_sample(i)) << i;
+  }
+}
+
+TEST(NodeExperience, AMissingPeerSampleIsCounted) {
+  Harness h(2);
+  h.start(test_snake(), 2);
+  play_cycle0(h, 2, {{1, 4, snake_head_levels(kAbsent, 4)}, {3, 1, snake_follower_levels(kAbsent)}});
+  h.cycle(2, 1, 0.0f, 77);
+  EXPECT_EQ(h.node().counters().missing_samples, 2u);  // modules 4 and 5
+  ASSERT_EQ(h.node().learner().window_size(), 3u);
+  EXPECT_EQ(h.node().learner().window_sample(0).neuron, 0);
+  EXPECT_EQ(h.node().learner().window_sample(1).neuron, 1);
+  EXPECT_EQ(h.node().learner().window_sample(2).neuron, 2);
+}
+
+TEST(NodeExperience, ASampleTheLearnerCannotUseIsCountedNotStored) {
+  Harness h(2);
+  h.start(test_snake(), 2);
+  // Module 3 claims x1 = 7 (the alphabet has 5 outputs) and module 4 an x3, which followers do not have: both
+  // decode (the wire allows levels up to 63) but are not samples of this robot.
+  play_cycle0(h, 2,
+              {{1, 0, snake_head_levels(kAbsent, 4)},
+               {3, 1, snake_follower_levels(7)},
+               {4, 1, Levels{2, kAbsent, 3, kAbsent}},
+               {5, 6, snake_follower_levels(1)}});
+  h.cycle(2, 1, 0.0f, 5);
+  EXPECT_EQ(h.node().counters().rejected_samples, 3u);
+  EXPECT_EQ(h.node().counters().malformed_frames, 0u);
+  EXPECT_EQ(h.node().learner().window_size(), 2u);
+}
+
+TEST(NodeExperience, SamplesOfAForeignModuleAreCounted) {
+  Harness h(2);
+  h.start(test_snake(), 2);
+  h.cycle(2, 0, 0.0f, 0, true);
+  h.sample(6, 0, 1, snake_follower_levels(1));  // a sixth joint this robot does not have
+  h.sample(40, 0, 1, snake_follower_levels(1));
+  h.poll();
+  h.cycle(2, 1, 0.0f, 5);
+  EXPECT_EQ(h.node().counters().foreign_samples, 2u);
+  EXPECT_EQ(h.node().learner().window_size(), 1u);
+}
+
+TEST(NodeExperience, ASampleWithThisModulesIdIsNotTakenForItsOwn) {
+  // Something else on the bus claiming to be this module does not overwrite what it decided.
+  Harness h(2);
+  h.start(test_snake(), 2);
+  const Sent s = h.cycle(2, 0, 0.0f, 0, true);
+  ASSERT_EQ(s.samples.size(), 1u);
+  const std::uint8_t other = static_cast<std::uint8_t>((s.samples[0].output + 1) % 5);
+  h.sample(2, 0, other, snake_follower_levels(kAbsent));
+  h.poll();
+  h.cycle(2, 1, 0.0f, 5);
+  ASSERT_EQ(h.node().learner().window_size(), 1u);
+  EXPECT_EQ(h.node().learner().window_sample(0).output, s.samples[0].output);
+}
+
+// Learning switched off by the plant: cycles still run (decisions, MOTOR), the window stays empty, no learning
+// slice runs and STATUS says kLearningOff.
+TEST(NodeExperience, LearningOffBySyncFlagStoresNothing) {
+  Harness h(3);
+  h.start(test_snake(), 3);
+  for (std::uint32_t k = 0; k < 20; ++k) {
+    const Sent s = h.cycle(3, k, 0.0f, 500, k == 0, false);
+    ASSERT_EQ(s.motors.size(), 1u);
+    ASSERT_EQ(s.summaries.size(), 1u);
+    EXPECT_EQ(s.summaries[0].state, protocol::NodeState::kLearningOff);
+    for (const std::uint8_t m : std::array<std::uint8_t, 4>{1, 2, 4, 5}) h.sample(m, k, 1, m == 1 ? snake_head_levels(1, 4) : snake_follower_levels(1));
+  }
+  EXPECT_FALSE(h.node().learning());
+  EXPECT_EQ(h.node().learner().window_size(), 0u);
+  EXPECT_EQ(h.node().counters().learn_units, 0u);
+  EXPECT_EQ(h.node().counters().decisions, 20u);
+  // Switched back on, the next reward's samples enter.
+  const Sent on = h.cycle(3, 20, 0.0f, 500, false, true);
+  ASSERT_EQ(on.summaries.size(), 1u);
+  EXPECT_EQ(on.summaries[0].state, protocol::NodeState::kRunning);
+  EXPECT_EQ(h.node().learner().window_size(), 5u);
+  EXPECT_GT(h.node().counters().learn_units, 0u);
+}
+
+TEST(NodeExperience, LearningOffByServiceStoresNothing) {
+  Harness h(3);
+  h.start(test_snake(), 3);
+  h.request(protocol::ServiceRequest::write_param(3, protocol::ParamId::kLearningEnabled, 0));
+  h.poll();
+  const Sent r = h.take();
+  ASSERT_EQ(r.responses.size(), 1u);
+  EXPECT_EQ(r.responses[0].status, protocol::ServiceError::kOk);
+  for (std::uint32_t k = 0; k < 10; ++k) {
+    const Sent s = h.cycle(3, k, 0.0f, 500, k == 0, true);
+    ASSERT_EQ(s.summaries.size(), 1u);
+    EXPECT_EQ(s.summaries[0].state, protocol::NodeState::kLearningOff);
+    for (const std::uint8_t m : std::array<std::uint8_t, 4>{1, 2, 4, 5}) h.sample(m, k, 1, m == 1 ? snake_head_levels(1, 4) : snake_follower_levels(1));
+  }
+  EXPECT_EQ(h.node().learner().window_size(), 0u);
+  EXPECT_EQ(h.node().counters().learn_units, 0u);
+  h.request(protocol::ServiceRequest::write_param(3, protocol::ParamId::kLearningEnabled, 1));
+  h.poll();
+  h.cycle(3, 10, 0.0f, 500);
+  EXPECT_EQ(h.node().learner().window_size(), 5u);
+}
+
+// A reward horizon H > 1 credits each cycle with the mean of its own reward and the next H-1 ones: cycle k's
+// samples enter the window once REWARD(k+H-1) is in; a reward that never comes drops the cycles waiting for it.
+TEST(NodeExperience, ARewardHorizonCreditsTheMeanOfTheNextRewards) {
+  RobotProfile profile = test_snake();
+  profile.reward_horizon = 3;
+  Harness h(3);
+  h.start(profile, 3);
+  const std::int16_t rewards[] = {100, 200, 601, -50, 7};
+  std::vector<std::uint8_t> own_outputs;
+  auto play = [&](std::uint32_t k) {
+    const Sent s = h.cycle(3, k, 0.0f, k == 0 ? 0 : rewards[k - 1], k == 0);
+    own_outputs.push_back(s.samples.empty() ? 0xEE : s.samples[0].output);
+    for (const std::uint8_t m : std::array<std::uint8_t, 4>{1, 2, 4, 5}) {
+      h.sample(m, k, static_cast<std::uint8_t>(k % 5), m == 1 ? snake_head_levels(kAbsent, 4) : snake_follower_levels(kAbsent));
+    }
+  };
+  play(0);
+  play(1);  // REWARD(0)
+  play(2);  // REWARD(1)
+  EXPECT_EQ(h.node().learner().window_size(), 0u);
+  play(3);  // REWARD(2): cycle 0 has its three rewards
+  ASSERT_EQ(h.node().learner().window_size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const core::Sample<Cap> w = h.node().learner().window_sample(i);
+    EXPECT_EQ(w.reward, 300) << "(100 + 200 + 601) / 3, rounded";
+    EXPECT_EQ(w.output, i == 2 ? own_outputs[0] : 0) << i;
+  }
+  play(4);  // REWARD(3): cycle 1, (200 + 601 - 50) / 3 = 250.33
+  ASSERT_EQ(h.node().learner().window_size(), 10u);
+  EXPECT_EQ(h.node().learner().window_sample(5).reward, 250);
+  EXPECT_EQ(h.node().learner().window_sample(6).output, 1);
+  // Cycle 5 gets no REWARD(4): the node acts at the timeout. REWARD(5) cannot complete cycles 2 and 3.
+  h.sync(5);
+  h.sensor(3, 5, 0.0f);
+  h.poll();
+  h.advance_us(profile.cycle_timeout_us);
+  h.poll();
+  EXPECT_EQ(h.node().counters().missing_rewards, 1u);
+  h.take();
+  h.cycle(3, 6, 0.0f, 7);
+  EXPECT_EQ(h.node().counters().broken_horizons, 2u);  // cycles 2 and 3 waited for REWARD(4)
+  EXPECT_EQ(h.node().learner().window_size(), 10u);
+}
+
+}  // namespace
+}  // namespace vertebra::app::test

@@ -1,0 +1,225 @@
+// The learning side of a robot file ([neurons], [learner]): every key parsed into the module profile; unknown
+// keys, wrong types and out-of-range values reported with FILE:LINE and the dotted key, all of them at once.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "support.hpp"
+
+namespace vertebra::sim::learning::test {
+namespace {
+
+const std::string kSnake = "[robot]\nkind = \"snake\"\nsegments = 6\n";       // lines 1-3
+const std::string kMultiped = "[robot]\nkind = \"multiped\"\nmodules = 6\n";  // lines 1-3
+
+// Loads TEXT as a robot file; the profile, or the error text.
+struct Loaded {
+  std::string path;
+  bool ok = false;
+  app::RobotProfile profile;
+  std::string error;
+};
+
+Loaded load(const std::string& text, const std::string& name = "robot.toml") {
+  Loaded out;
+  out.path = write_file(scratch_dir(), name, text);
+  auto config = load_robot_config(out.path);
+  if (!config) {
+    ADD_FAILURE() << "the robot part did not load: " << config.error().message;
+    return out;
+  }
+  auto profile = load_profile(config.value());
+  out.ok = profile.ok();
+  if (profile.ok()) {
+    out.profile = profile.value();
+  } else {
+    out.error = profile.error().message;
+  }
+  return out;
+}
+
+bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// The error names the file and line, and the key.
+void expect_error_at(const Loaded& l, int line, const std::string& key, const std::string& what = "") {
+  ASSERT_FALSE(l.ok) << "accepted a bad " << key;
+  const std::string where = l.path + ":" + std::to_string(line) + ":";
+  bool found = false;
+  for (const std::string& message : split(l.error, '\n')) {
+    if (mentions(message, where) && mentions(message, "'" + key + "'") && (what.empty() || mentions(message, what))) {
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found) << "no message naming " << where << " and '" << key << "' (" << what << ") in:\n" << l.error;
+}
+
+void expect_same(const app::RobotProfile& got, const app::RobotProfile& expected) {
+  EXPECT_EQ(got.modules, expected.modules);
+  ASSERT_EQ(got.outputs, expected.outputs);
+  for (std::size_t y = 0; y < expected.outputs; ++y) {
+    EXPECT_FLOAT_EQ(got.alphabet[y].horizontal, expected.alphabet[y].horizontal) << y;
+    EXPECT_FLOAT_EQ(got.alphabet[y].vertical, expected.alphabet[y].vertical) << y;
+  }
+  for (std::size_t k = 0; k < app::Cap::kInputs; ++k) {
+    EXPECT_EQ(got.inputs[k].source, expected.inputs[k].source) << k;
+    EXPECT_EQ(got.inputs[k].scope, expected.inputs[k].scope) << k;
+    EXPECT_EQ(got.inputs[k].quantizer.levels(), expected.inputs[k].quantizer.levels()) << k;
+  }
+  EXPECT_FLOAT_EQ(got.learner.alpha, expected.learner.alpha);
+  EXPECT_FLOAT_EQ(got.learner.exploration, expected.learner.exploration);
+  EXPECT_EQ(got.learner.min_support, expected.learner.min_support);
+  EXPECT_EQ(got.learner.d0, expected.learner.d0);
+  EXPECT_EQ(got.learner.d_max, expected.learner.d_max);
+  EXPECT_EQ(got.learner.min_decision_length, expected.learner.min_decision_length);
+  EXPECT_EQ(got.learner.slice_budget, expected.learner.slice_budget);
+  EXPECT_EQ(got.learner.test, expected.learner.test);
+  EXPECT_EQ(got.cycle_timeout_us, expected.cycle_timeout_us);
+  EXPECT_EQ(got.reward_horizon, expected.reward_horizon);
+}
+
+TEST(ProfileConfig, DefaultsAreTheFirmwaresProfiles) {
+  const Loaded snake = load(kSnake);
+  ASSERT_TRUE(snake.ok) << snake.error;
+  expect_same(snake.profile, app::snake_profile(5));
+  const Loaded multiped = load(kMultiped);
+  ASSERT_TRUE(multiped.ok) << multiped.error;
+  expect_same(multiped.profile, app::multiped_profile(6));
+}
+
+TEST(ProfileConfig, ModuleCountFollowsTheRobot) {
+  const Loaded snake = load("[robot]\nkind = \"snake\"\nsegments = 9\n");
+  ASSERT_TRUE(snake.ok) << snake.error;
+  EXPECT_EQ(snake.profile.modules, 8);
+  const Loaded multiped = load("[robot]\nkind = \"multiped\"\nmodules = 4\n");
+  ASSERT_TRUE(multiped.ok) << multiped.error;
+  EXPECT_EQ(multiped.profile.modules, 4);
+}
+
+TEST(ProfileConfig, EveryLearnerKeyIsRead) {
+  const Loaded l = load(kSnake +
+                        "[learner]\n"
+                        "alpha = 0.01\n"
+                        "exploration = 0.2\n"
+                        "min_support = 9\n"
+                        "d0 = 1\n"
+                        "d_max = 3\n"
+                        "slice_budget = 1500\n"
+                        "window = 400\n"
+                        "cycle_timeout = 0.03\n"
+                        "test = \"fisher\"\n"
+                        "min_decision_length = 3\n"
+                        "reward_horizon = 5\n");
+  ASSERT_TRUE(l.ok) << l.error;
+  const core::LearnerParams& p = l.profile.learner;
+  EXPECT_FLOAT_EQ(p.alpha, 0.01f);
+  EXPECT_FLOAT_EQ(p.exploration, 0.2f);
+  EXPECT_EQ(p.min_support, 9);
+  EXPECT_EQ(p.d0, 1);
+  EXPECT_EQ(p.d_max, 3);
+  EXPECT_EQ(p.slice_budget, 1500u);
+  EXPECT_EQ(p.window, 400u);
+  EXPECT_EQ(p.test, core::TestKind::kFisher);
+  EXPECT_EQ(l.profile.cycle_timeout_us, 30000u);
+  EXPECT_EQ(p.min_decision_length, 3);
+  EXPECT_EQ(l.profile.reward_horizon, 5);
+}
+
+TEST(ProfileConfig, SnakeNeuronKeysShapeTheAlphabet) {
+  const Loaded l = load(kSnake + "[neurons]\noutput_levels = 4\noutput_amplitude = 0.6\n");
+  ASSERT_TRUE(l.ok) << l.error;
+  EXPECT_EQ(l.profile.outputs, 4);
+  EXPECT_FLOAT_EQ(l.profile.alphabet[0].horizontal, -0.6f);
+  EXPECT_FLOAT_EQ(l.profile.alphabet[1].horizontal, -0.2f);
+  EXPECT_FLOAT_EQ(l.profile.alphabet[2].horizontal, 0.2f);
+  EXPECT_FLOAT_EQ(l.profile.alphabet[3].horizontal, 0.6f);
+  // The head's bending angle: 2 x 4 - 1 = 7 bins.
+  EXPECT_EQ(l.profile.inputs[2].quantizer.levels(), 7);
+}
+
+TEST(ProfileConfig, MultipedNeuronKeysShapeTheAlphabet) {
+  const Loaded l =
+      load(kMultiped + "[neurons]\nswing_levels = 2\nswing_amplitude = 0.4\nlift_levels = 3\nlift_amplitude = 0.3\n");
+  ASSERT_TRUE(l.ok) << l.error;
+  EXPECT_EQ(l.profile.outputs, 6);
+  EXPECT_FLOAT_EQ(l.profile.alphabet[0].horizontal, -0.4f);
+  EXPECT_FLOAT_EQ(l.profile.alphabet[1].horizontal, 0.4f);
+  EXPECT_FLOAT_EQ(l.profile.alphabet[0].vertical, 0.0f);
+  EXPECT_FLOAT_EQ(l.profile.alphabet[5].vertical, 0.3f);
+}
+
+TEST(ProfileConfig, UnknownKeysAreReportedWithLineAndKey) {
+  const Loaded l = load(kSnake +
+                        "[learner]\n"        // 4
+                        "alpha = 0.01\n"     // 5
+                        "alfa = 0.02\n"      // 6
+                        "[neurons]\n"        // 7
+                        "swing_levels = 3\n"  // 8: a multiped key in a snake file
+                        "levels = 5\n");     // 9
+  expect_error_at(l, 6, "learner.alfa", "unknown key");
+  expect_error_at(l, 8, "neurons.swing_levels", "unknown key");
+  expect_error_at(l, 9, "neurons.levels", "unknown key");
+}
+
+TEST(ProfileConfig, OutOfRangeValuesAreReportedWithLineAndKey) {
+  const Loaded l = load(kSnake +
+                        "[learner]\n"             // 4
+                        "alpha = 0.7\n"           // 5
+                        "exploration = -0.1\n"    // 6
+                        "min_support = 1\n"       // 7
+                        "d_max = 9\n"             // 8
+                        "slice_budget = 0\n"      // 9
+                        "window = 100000\n"       // 10
+                        "cycle_timeout = 0\n"     // 11
+                        "test = \"chi2\"\n"       // 12
+                        "reward_horizon = 99\n"   // 13
+                        "min_decision_length = 0\n"  // 14
+                        "[neurons]\n"             // 15
+                        "output_levels = 9\n"     // 16
+                        "output_amplitude = 2\n");  // 17 (beyond the 1.2 rad joint limit)
+  expect_error_at(l, 5, "learner.alpha", "out of range");
+  expect_error_at(l, 6, "learner.exploration", "out of range");
+  expect_error_at(l, 7, "learner.min_support", "out of range");
+  expect_error_at(l, 8, "learner.d_max", "out of range");
+  expect_error_at(l, 9, "learner.slice_budget", "out of range");
+  expect_error_at(l, 10, "learner.window", "out of range");
+  expect_error_at(l, 11, "learner.cycle_timeout", "out of range");
+  expect_error_at(l, 12, "learner.test", "chi2");
+  expect_error_at(l, 13, "learner.reward_horizon", "out of range");
+  expect_error_at(l, 14, "learner.min_decision_length", "out of range");
+  expect_error_at(l, 16, "neurons.output_levels", "out of range");
+  expect_error_at(l, 17, "neurons.output_amplitude", "out of range");
+}
+
+TEST(ProfileConfig, WrongTypesAreReported) {
+  const Loaded l = load(kSnake + "[learner]\nexploration = \"high\"\nd0 = 1.5\n");
+  expect_error_at(l, 5, "learner.exploration", "expected a number");
+  expect_error_at(l, 6, "learner.d0", "expected an integer");
+}
+
+TEST(ProfileConfig, RelationsBetweenKeysAreReported) {
+  expect_error_at(load(kSnake + "[learner]\nd0 = 4\nd_max = 2\n"), 5, "learner.d0", "d_max");
+  // 7 levels would need 13 bending-angle bins; the firmware has 12.
+  expect_error_at(load(kSnake + "[neurons]\noutput_levels = 7\n"), 5, "neurons.output_levels", "levels");
+  expect_error_at(load(kMultiped + "[neurons]\nswing_levels = 3\nlift_levels = 3\n"), 5, "neurons.swing_levels",
+                  "at most");
+}
+
+TEST(ProfileConfig, TooManyModulesForTheFirmware) {
+  const Loaded l = load("[robot]\nkind = \"multiped\"\nmodules = 30\n");
+  ASSERT_FALSE(l.ok);
+  EXPECT_TRUE(mentions(l.error, l.path)) << l.error;
+  EXPECT_TRUE(mentions(l.error, "30 modules")) << l.error;
+}
+
+TEST(ProfileConfig, TheShippedFilesLoad) {
+  for (const char* name : {"snake6", "multiped6"}) {
+    auto config = load_robot_config(source_path(std::string("configs/") + name + ".toml"));
+    ASSERT_TRUE(config.ok()) << name;
+    auto profile = load_profile(config.value());
+    ASSERT_TRUE(profile.ok()) << name << ": " << profile.error().message;
+    EXPECT_EQ(profile.value().validate(), app::ProfileError::kOk);
+  }
+}
+
+}  // namespace
+}  // namespace vertebra::sim::learning::test

@@ -1,0 +1,109 @@
+// Shared by the integration tests: the shipped robot files, scratch directories, file and CSV helpers, and one
+// in-process learning run.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim_host/learning/learn_runner.hpp"
+#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/robot_config.hpp"
+
+namespace vertebra::sim::learning::test {
+
+inline std::string source_path(const std::string& relative) { return std::string(VERTEBRA_SOURCE_DIR) + "/" + relative; }
+
+// This process's scratch space: per process, so that suites run from several build directories at once do not
+// share files.
+inline const std::filesystem::path& scratch_root() {
+  static const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / ("vertebra_integration_tests." + std::to_string(::getpid()));
+  return root;
+}
+
+// Removes the scratch space when every test passed; a failed test's files stay for a look.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ignored;
+    if (::testing::UnitTest::GetInstance()->Passed()) std::filesystem::remove_all(scratch_root(), ignored);
+  }
+};
+inline ::testing::Environment* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+// An empty directory named after the running test (and `sub`, when a test needs several).
+inline std::string scratch_dir(const std::string& sub = "") {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::filesystem::path dir = scratch_root() / (std::string(info->test_suite_name()) + "." + info->name());
+  if (!sub.empty()) dir /= sub;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+inline std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  return parts;
+}
+
+// Rows of a CSV file, the header first.
+inline std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  for (const std::string& line : split(read_file(path), '\n')) {
+    if (!line.empty()) rows.push_back(split(line, ','));
+  }
+  return rows;
+}
+
+inline LoadedConfig shipped(const std::string& name) {
+  auto loaded = load_robot_config(source_path("configs/" + name + ".toml"));
+  EXPECT_TRUE(loaded.ok()) << (loaded.ok() ? "" : loaded.error().message);
+  return loaded.ok() ? std::move(loaded.value()) : LoadedConfig{};
+}
+
+inline app::RobotProfile profile_of(const LoadedConfig& config) {
+  auto profile = load_profile(config);
+  EXPECT_TRUE(profile.ok()) << (profile.ok() ? "" : profile.error().message);
+  return profile.ok() ? profile.value() : app::RobotProfile{};
+}
+
+// A learning run of the shipped robot `name` into `out`; the summary, or an empty object after a failure.
+inline nlohmann::json learn(const std::string& name, double seconds, std::uint64_t seed, const std::string& out,
+                            std::vector<ModuleKill> kills = {}) {
+  const LoadedConfig config = shipped(name);
+  LearnOptions options;
+  options.seconds = seconds;
+  options.seed = seed;
+  options.out = out;
+  options.trajectory = false;
+  options.kills = std::move(kills);
+  auto summary = run_learn(config, profile_of(config), options);
+  EXPECT_TRUE(summary.ok()) << (summary.ok() ? "" : summary.error().message);
+  return summary.ok() ? summary.value() : nlohmann::json::object();
+}
+
+}  // namespace vertebra::sim::learning::test
