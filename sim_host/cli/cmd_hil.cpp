@@ -93,7 +93,8 @@ void run_hil_command(const HilCommand& cmd) {
     failed += failed.empty() ? c.name : ", " + c.name;
   }
   if (outcome.stop_signal != 0) {
-    std::fprintf(stderr, "vertebra hil: interrupted by signal %d; every process was stopped\n", outcome.stop_signal);
+    std::fprintf(stderr, "vertebra hil: interrupted by signal %d; the simulator wrote the cycles run\n",
+                 outcome.stop_signal);
     throw ExitStatus{128 + outcome.stop_signal};
   }
   std::fprintf(stderr, "vertebra hil: failed: %s\n", failed.c_str());

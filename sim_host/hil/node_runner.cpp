@@ -1,5 +1,6 @@
 #include "sim_host/hil/node_runner.hpp"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -9,6 +10,7 @@
 #include "hal/host/clocks.hpp"
 #include "hal/host/simulated_joint_io.hpp"
 #include "hal/host/socketcan_port.hpp"
+#include "protocol/ids.hpp"
 #include "sim_host/learning/learn_runner.hpp"
 
 namespace vertebra::sim::hil {
@@ -67,14 +69,45 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
                  profile.modules, options.iface.c_str(), static_cast<unsigned long long>(options.run_seed));
   }
 
-  const int node_fd = node_port.value().fd();
+  // The node's own port hears every frame (the firmware counts what it cannot use), but only a few of them
+  // can let it act or need an answer: SYNC, REWARD, a service request to it, the feeder's SENSOR when the wiring
+  // reads it, and its joint's SENSOR (the joint socket). A third socket filtered to those in the kernel is what
+  // the loop sleeps on, so that peers' SAMPLE and STATUS frames wait in the queue for the next wake instead of
+  // waking the node one by one: inside user-mode Linux every wake costs several ~0.2 ms system calls
+  // (docs/vcan.md). If a wake frame reaches this socket a moment before the node's port on another CPU, the
+  // short poll while a decision is pending picks it up.
+  auto wake_port = Port::open(options.iface);
+  if (!wake_port) return Error{wake_port.error()};
+  std::array<hal::CanFilter, 4> wake_filters{};
+  std::uint8_t wake_count = 0;
+  wake_filters[wake_count++] = {protocol::make_id(protocol::MessageType::kSync, protocol::kPlantNodeId),
+                                protocol::kMaxStandardId};
+  wake_filters[wake_count++] = {protocol::make_id(protocol::MessageType::kReward, protocol::kPlantNodeId),
+                                protocol::kMaxStandardId};
+  wake_filters[wake_count++] = {protocol::make_id(protocol::MessageType::kServiceRequest, id),
+                                protocol::kMaxStandardId};
+  const std::uint8_t neuron = static_cast<std::uint8_t>(options.module - 1);
+  if (profile.needs_feeder_sensor(neuron)) {
+    const auto feeder = static_cast<std::uint8_t>(app::RobotProfile::feeder(neuron) + 1);
+    wake_filters[wake_count++] = {protocol::make_id(protocol::MessageType::kSensor, feeder),
+                                  protocol::kMaxStandardId};
+  }
+  if (!wake_port.value().set_filters(wake_filters.data(), wake_count)) {
+    return Error{"module " + std::to_string(options.module) + ": the CAN port refused the wake-up filters"};
+  }
+
+  const int wake_fd = wake_port.value().fd();
   const int joint_fd = joint_port.value().fd();
-  // Every system call counts inside user-mode Linux (docs/vcan.md: ~0.2 ms each): the stop descriptor is read
-  // only when poll says a signal is waiting.
+  unsigned ready = 1u;
   for (;;) {
+    if ((ready & 1u) != 0) {
+      protocol::CanFrame copy;
+      while (wake_port.value().receive(copy)) {
+      }
+    }
     node.poll();
     const bool deciding = node.has_cycle() && !node.decided();
-    const unsigned ready = wait_readable({node_fd, joint_fd, stop.fd()}, deciding ? kDecidingPoll : kIdlePoll);
+    ready = wait_readable({wake_fd, joint_fd, stop.fd()}, deciding ? kDecidingPoll : kIdlePoll);
     if ((ready & 4u) != 0 && stop.requested()) break;
   }
 

@@ -81,6 +81,9 @@ pid_t start(const ChildSpec& spec, std::string& error) {
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    // A process group of its own: a Ctrl-C in the terminal reaches the supervisor alone, which stops the
+    // simulator first (it then still reads the rules off the nodes) and the nodes after it.
+    ::setpgid(0, 0);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);  // the supervisor died before prctl took effect
     ::execv(argv[0], argv.data());
@@ -180,7 +183,7 @@ SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec
     if ((ready & 1u) != 0 && stop.requested() && !interrupted) {
       interrupted = true;
       result.stop_signal = stop.signal();
-      signal_all(children, SIGTERM);  // the simulator writes what it has and exits; the nodes stop
+      ::kill(simulator->outcome.pid, SIGTERM);  // it writes the files of the cycles run; the nodes stop after it
     }
   }
   std::vector<bool> ended_early(children.size(), false);
@@ -216,7 +219,8 @@ SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec
     if (o.pid < 0) {
       o.ok = false;  // did not start; `what` says why
     } else if (&c == simulator) {
-      o.ok = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+      // Asked to stop, it ends with status 130 after writing its files: that is what an interrupted run does.
+      o.ok = WIFEXITED(c.status) && (WEXITSTATUS(c.status) == 0 || (interrupted && WEXITSTATUS(c.status) == 130));
       o.what = describe_status(c.status);
     } else if (c.killed_by_us) {
       o.ok = false;

@@ -35,8 +35,10 @@ struct SupervisorOptions {
   bool announce = true;   // print "hil: started <name> (pid P)" on stdout as each child starts
 };
 
-// Starts `nodes` (in order), then `sim`; returns when every child has ended. Children get the default signal
-// mask and SIGTERM when the supervisor dies (PR_SET_PDEATHSIG), so none outlives it.
+// Starts `nodes` (in order), then `sim`; returns when every child has ended. Each child runs in a process group
+// of its own with the default signal mask, and gets SIGTERM when the supervisor dies (PR_SET_PDEATHSIG), so
+// none outlives it. When `stop` fires, the simulator gets SIGTERM (it writes what it has and exits 130), then the
+// nodes are stopped as usual; the outcome is then not ok and says which signal it was.
 SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec& sim, const SupervisorOptions& options,
                             StopSignals& stop);
 
