@@ -160,7 +160,8 @@ class Learner {
   }
 
   // Adds one sample (evicting the oldest when the window is full) and updates every statistic it belongs to.
-  // Cost: 2 * (rules + batch) sample-rule matches at most (eviction and insertion).
+  // Cost: kUnitsPerSampleBookkeeping plus one pass over the table and the batch for the eviction and one for the
+  // insertion (work_units.hpp), counted in Counters::sample_units and taken out of the next slice's budget.
   SampleStatus add_sample(const Sample<Cap>& s) {
     if (!configured_) return SampleStatus::kNotConfigured;
     const SampleStatus check = check_sample(s);
@@ -171,17 +172,16 @@ class Learner {
     if (window_.full()) evict_oldest();
     const Slot slot = Window<Cap>::to_slot(s);
     const bool is_high = binarise(s.reward);
-    const std::uint32_t seq = window_.end_seq();
     window_.push(slot, is_high);
     global_.add(slot.reward, is_high);
     std::uint32_t units = kUnitsPerSampleBookkeeping;
     units += apply_all<+1>(table_.data(), size_, slot, is_high);
     if (batch_live()) {
-      (void)seq;  // every sample entering after a scan started is past scan_end_: count it now
+      // every sample entering after a scan started is past scan_end_: count it now
       units += apply_all<+1>(batch_.data() + finalize_index_, batch_size_ - finalize_index_, slot, is_high);
     }
     counters_.sample_units += units;
-    pending_sample_units_ += units;
+    note_sample_work(units);
     ++counters_.samples_added;
     return SampleStatus::kOk;
   }
@@ -379,12 +379,17 @@ class Learner {
 
   bool batch_live() const { return phase_ != Phase::kGenerating; }
 
+  // Saturating: samples added while no slice runs (learning off) must not wrap the sum.
+  void note_sample_work(std::uint32_t units) {
+    pending_sample_units_ = pending_sample_units_ > 0xFFFFFFFFu - units ? 0xFFFFFFFFu : pending_sample_units_ + units;
+  }
+
   // This slice's budget: slice_budget less the sample work since the last slice, at least a quarter of it.
   std::uint32_t slice_budget_now() const {
     const std::uint32_t full = params_.slice_budget;
     if (!params_.sample_work_in_budget) return full;
     const std::uint32_t floor = full / 4u > 0u ? full / 4u : 1u;
-    return pending_sample_units_ + floor >= full ? floor : full - pending_sample_units_;
+    return pending_sample_units_ >= full - floor ? floor : full - pending_sample_units_;
   }
 
   // Applies a sample to `count` entries. Y is tested here, before the call, because it rejects most rules.
@@ -417,7 +422,7 @@ class Learner {
     }
     window_.pop();
     counters_.sample_units += units;
-    pending_sample_units_ += units;
+    note_sample_work(units);
     ++counters_.samples_evicted;
   }
 
