@@ -413,7 +413,8 @@ class ModuleNode {
     } else {
       protocol::StatusIoErrors e;
       e.node = id_;
-      e.send_failures = sat(counters_.send_failures + pc.send_dropped);
+      // Every refused send is already in send_failures (the port's send_dropped counts the same frames).
+      e.send_failures = sat(counters_.send_failures);
       e.storage_errors = 0;
       e.late_frames = sat(counters_.late_frames);
       send(e);
