@@ -5,7 +5,7 @@
 #
 # Runs `vertebra learn` and `vertebra hil` (through tools/vcan-run: natively where the kernel has vcan, else in
 # user-mode Linux) on snake6 for SECONDS simulated seconds (default 60), then a 24-module snake (--segments 25)
-# in process and, for a sixth of the time, over vcan. Prints simulated seconds per wall second (the lockstep
+# for a sixth of the time, both ways. Prints simulated seconds per wall second (the lockstep
 # part, from summary.json) and the worst-case bus load at 1 Mbit/s and 500 kbit/s. Not a test: figures depend
 # on the machine and its load (printed first).
 set -euo pipefail
@@ -47,11 +47,13 @@ report "snake6 hil over vcan" "$out/hil6"
 cmp -s "$out/learn6/learning.csv" "$out/hil6/learning.csv" && echo "snake6: learning.csv identical" ||
   echo "snake6: learning.csv DIFFERS"
 
-"$exe" learn --robot configs/snake6.toml --segments 25 --seconds "$seconds" --seed "$seed" --out "$out/learn24" \
+short=$(( seconds / 6 > 0 ? seconds / 6 : 1 ))
+"$exe" learn --robot configs/snake6.toml --segments 25 --seconds "$short" --seed "$seed" --out "$out/learn24" \
   --no-trajectory | head -n 1
 report "24 modules in-process" "$out/learn24"
-short=$(( seconds / 6 > 0 ? seconds / 6 : 1 ))
 "$root/tools/vcan-run" --timeout 3600 -- "$exe" hil --iface vcan0 --robot configs/snake6.toml --segments 25 \
   --seconds "$short" --seed "$seed" --out "$out/hil24" --no-trajectory >/dev/null
 report "24 modules hil over vcan" "$out/hil24"
+cmp -s "$out/learn24/learning.csv" "$out/hil24/learning.csv" && echo "24 modules: learning.csv identical" ||
+  echo "24 modules: learning.csv DIFFERS"
 echo "elapsed: $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.0f", b - a }') s"
