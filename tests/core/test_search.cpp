@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "firmware/core/capacity.hpp"
@@ -114,9 +115,11 @@ struct Discovery {
   int specific = -1;
 };
 
-Discovery discover(std::uint64_t seed, int max_cycles) {
+Discovery discover(std::uint64_t seed, int max_cycles, TestKind test = TestKind::kWelch) {
   auto learner = std::make_unique<Learner<ModuleCapacity>>();
-  EXPECT_TRUE(learner->configure(World::network<ModuleCapacity>(), {}, World::kSpecificNeuron).ok());
+  LearnerParams params;
+  params.test = test;
+  EXPECT_TRUE(learner->configure(World::network<ModuleCapacity>(), params, World::kSpecificNeuron).ok());
   World world(seed);
   Discovery d;
   std::array<int, World::kX1Levels> common{};
@@ -136,15 +139,19 @@ Discovery discover(std::uint64_t seed, int max_cycles) {
   return d;
 }
 
-TEST(Search, FindsPlantedCommonRulesBeforeTheSpecificOne) {
+class PlantedOrder : public ::testing::TestWithParam<TestKind> {};
+
+TEST_P(PlantedOrder, CommonRulesBeforeTheSpecificOne) {
+  const TestKind test = GetParam();
   int before = 0;
   std::vector<int> last_common;
   std::vector<int> specific;
   constexpr int kSeeds = 8;
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
-    const Discovery d = discover(seed, 3000);
-    std::printf("seed %d: common rules first at cycle %d, all by %d; specific rule at %d\n",
-                static_cast<int>(seed), d.first_common, d.last_common, d.specific);
+    const Discovery d = discover(seed, 3000, test);
+    std::printf("%s seed %d: common rules first at cycle %d, all by %d; specific rule at %d\n",
+                test == TestKind::kWelch ? "welch" : "fisher", static_cast<int>(seed), d.first_common,
+                d.last_common, d.specific);
     ASSERT_GE(d.first_common, 0) << seed;
     ASSERT_GE(d.last_common, 0) << seed;
     ASSERT_GE(d.specific, 0) << seed;
@@ -160,6 +167,11 @@ TEST(Search, FindsPlantedCommonRulesBeforeTheSpecificOne) {
   EXPECT_GE(before, kSeeds * 3 / 4);
   EXPECT_LT(last_common[kSeeds / 2], specific[kSeeds / 2]);
 }
+
+INSTANTIATE_TEST_SUITE_P(Search, PlantedOrder, ::testing::Values(TestKind::kWelch, TestKind::kFisher),
+                         [](const ::testing::TestParamInfo<TestKind>& kind) {
+                           return kind.param == TestKind::kWelch ? std::string("Welch") : std::string("Fisher");
+                         });
 
 // On null data (reward independent of every attribute) every law is spurious. With d_max = 2 every rule of
 // length 1 and 2 is tested; the share that passes is the per-rule false-positive rate, which the one-sided
