@@ -313,11 +313,14 @@ class Learner {
 
   std::size_t window_size() const { return window_.size(); }
   std::size_t window_capacity() const { return window_.capacity(); }
-  // The i-th sample of the window, oldest first.
+  // The i-th sample of the window, oldest first (a default Sample, and false, for i >= window_size()).
   Sample<Cap> window_sample(std::size_t i) const {
+    if (i >= window_.size()) return Sample<Cap>{};
     return Window<Cap>::to_sample(window_.at(window_.oldest_seq() + static_cast<std::uint32_t>(i)));
   }
-  bool window_high(std::size_t i) const { return window_.high(window_.oldest_seq() + static_cast<std::uint32_t>(i)); }
+  bool window_high(std::size_t i) const {
+    return i < window_.size() && window_.high(window_.oldest_seq() + static_cast<std::uint32_t>(i));
+  }
   const Stats& window_stats() const { return global_; }
   const Counters& counters() const { return counters_; }
   const LearnerParams& params() const { return params_; }
