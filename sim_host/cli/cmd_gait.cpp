@@ -80,6 +80,8 @@ void add_gait_command(CLI::App& app) {
                   "Round every target to this many levels in [-amplitude, amplitude], as a quantized controller "
                   "output would be (0: off)")
       ->check(CLI::Range(0, 1000))
+      ->check(CLI::Validator([](const std::string& text) { return text == "1" ? "one level cannot hold a wave" : ""; },
+                             "0 OR 2..1000"))
       ->capture_default_str();
   cmd->add_option("--frame-rate", state->frame_rate, "Trajectory frames per simulated second")
       ->check(CLI::Range(0.1, 1000.0))

@@ -73,6 +73,7 @@ TEST(Cli, FlagErrorsNameTheFlagAndExitWithTwo) {
       {base + "--step 0.003", "control.period"},
       {base + "--bogus", "--bogus"},
       {base + "--warmup 30", "--warmup"},
+      {base + "--levels 1", "--levels"},
   };
   for (const auto& c : cases) {
     const Outcome outcome = vertebra(c.args);
