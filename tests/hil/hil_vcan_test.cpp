@@ -200,15 +200,22 @@ CycleSeen drive_cycle(hal::SocketCanPort& plant, std::uint32_t k, bool episode_s
       }
     }
   }
-  // An error page follows the summary: give it a moment.
+  // Every 10th cycle an error page follows the summary (the frame-errors page on cycles 0, 30, 60, ...).
+  const bool page_due = k % 10 == 0;
+  bool page_in = !page_due;
+  const auto page_deadline = std::chrono::steady_clock::now() + (page_due ? 5s : 20ms);
   CanFrame f;
-  while (plant.receive_for(f, 20ms)) {
-    protocol::StatusPage page;
-    protocol::StatusFrameErrors e;
-    if (protocol::classify(f.id).node == kNode && protocol::status_page(f, page).ok() &&
-        page == protocol::StatusPage::kFrameErrors && protocol::decode(f, e).ok()) {
-      seen.frame_errors = e;
+  while (std::chrono::steady_clock::now() < page_deadline) {
+    if (!plant.receive_for(f, page_in ? 20ms : 100ms)) {
+      if (page_in) break;
+      continue;
     }
+    protocol::StatusPage page;
+    if (protocol::classify(f.id).node != kNode || !protocol::status_page(f, page).ok()) continue;
+    if (page == protocol::StatusPage::kSummary) continue;
+    page_in = true;
+    protocol::StatusFrameErrors e;
+    if (page == protocol::StatusPage::kFrameErrors && protocol::decode(f, e).ok()) seen.frame_errors = e;
   }
   return seen;
 }
