@@ -15,6 +15,12 @@ function(vertebra_strict target)
   target_compile_options(${target} ${scope}
     -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
     -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+  # GCC 12 at -O2/-O3 reports a false -Wrestrict inside libstdc++'s std::string concatenation (GCC bug 105329,
+  # fixed in GCC 13); with -Werror that breaks every optimised build of ordinary host code. Off for GCC 12 only.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} ${scope} -Wno-restrict)
+  endif()
 endfunction()
 
 function(vertebra_firmware target)

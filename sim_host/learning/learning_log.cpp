@@ -41,8 +41,10 @@ Result<LearningLog> LearningLog::open(const std::string& dir, int modules) {
   if (f == nullptr) return Error{"cannot write " + path + ": " + std::strerror(errno)};
   std::string header = "t,speed_mps,reward,common_rules,specific_rules,random_share";
   for (int i = 1; i <= modules; ++i) {
-    const std::string m = "m" + std::to_string(i);
-    header += "," + m + "_common," + m + "_specific," + m + "_random";
+    const std::string m = std::to_string(i);
+    for (const char* column : {"_common", "_specific", "_random"}) {
+      header.append(",m").append(m).append(column);
+    }
   }
   header += "\n";
   std::fputs(header.c_str(), f);
@@ -112,11 +114,12 @@ void LearningLog::row(double t, const CycleResult& cycle, const std::vector<Modu
   append_csv_number(line, cycle.reward_raw / 10000.0);
   line += ',';
   append_csv_number(line, common);
-  line += ',' + std::to_string(specific_sum) + ',';
+  line.append(",").append(std::to_string(specific_sum)).append(",");
   append_csv_number(line, random_share);
   for (const ModuleView& v : views) {
-    line += ',' + std::to_string(v.common_rules) + ',' + std::to_string(v.specific_rules) + ',' +
-            (v.random_output ? "1" : "0");
+    line.append(",").append(std::to_string(v.common_rules));
+    line.append(",").append(std::to_string(v.specific_rules));
+    line.append(v.random_output ? ",1" : ",0");
   }
   line += '\n';
   if (std::fputs(line.c_str(), file_) < 0) failed_ = true;

@@ -113,9 +113,11 @@ TEST(NodeService, ReadsEveryParameter) {
     const ServiceResponse r = ask(h, ServiceRequest::read_param(kModule, e.id));
     EXPECT_EQ(r.node, kModule);
     EXPECT_EQ(r.op, ServiceOp::kReadParam);
-    EXPECT_EQ(r.status, ServiceError::kOk) << protocol::find_param(static_cast<std::uint8_t>(e.id))->name;
+    const protocol::ParamInfo* info = protocol::find_param(static_cast<std::uint8_t>(e.id));
+    ASSERT_NE(info, nullptr);
+    EXPECT_EQ(r.status, ServiceError::kOk) << info->name;
     EXPECT_EQ(r.param, static_cast<std::uint8_t>(e.id));
-    EXPECT_EQ(r.value, e.value) << protocol::find_param(static_cast<std::uint8_t>(e.id))->name;
+    EXPECT_EQ(r.value, e.value) << info->name;
   }
   EXPECT_GT(n.learner().window_size(), 0u);
   EXPECT_GT(n.learner().rule_count(), 0u);
@@ -164,6 +166,7 @@ TEST(NodeService, RefusedWritesSayWhyAndChangeNothing) {
   for (const ParamId id : {ParamId::kRuleCount, ParamId::kCommonRuleCount, ParamId::kSpecificRuleCount,
                            ParamId::kWindowFill, ParamId::kProtocolVersion, ParamId::kNodeId}) {
     const protocol::ParamInfo* info = protocol::find_param(static_cast<std::uint8_t>(id));
+    ASSERT_NE(info, nullptr);
     const ServiceResponse r = ask(h, ServiceRequest::write_param(kModule, id, info->min == 0 ? 3 : info->min));
     EXPECT_EQ(r.status, ServiceError::kReadOnly) << info->name;
     EXPECT_EQ(r.param, static_cast<std::uint8_t>(id));
