@@ -9,6 +9,7 @@
 #include "hal/host/socketcan_port.hpp"
 #include "sim_host/hil/bus_monitor.hpp"
 #include "sim_host/learning/learning_log.hpp"
+#include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/plant_node.hpp"
 #include "sim_host/learning/rule_readout.hpp"
 #include "sim_host/learning/run_report.hpp"
@@ -102,13 +103,9 @@ void drain(int fd, Absorb&& absorb) {
 Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfile& profile, const SimOptions& options,
                                StopSignals& stop) {
   if (!stop.ok()) return Error{"sim: " + stop.error()};
-  Result<Plant> created = Plant::create(config.robot, options.seed);
+  Result<Plant> created = learning::create_plant(config.robot, profile, options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
-  if (plant.joint_count() != profile.modules) {
-    return Error{"the profile has " + std::to_string(profile.modules) + " modules but the robot " +
-                 std::to_string(plant.joint_count()) + " joints"};
-  }
   hal::SocketCanOptions port_options;
   port_options.receive_buffer_bytes = kPlantReceiveBuffer;
   auto opened = Port::open(options.iface, port_options);

@@ -9,6 +9,7 @@
 #include "hal/host/in_process_bus.hpp"
 #include "hal/host/simulated_joint_io.hpp"
 #include "sim_host/learning/learning_log.hpp"
+#include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/plant_node.hpp"
 #include "sim_host/learning/rule_readout.hpp"
 #include "sim_host/learning/run_report.hpp"
@@ -51,13 +52,9 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
                    std::to_string(profile.modules) + " and the time must be a non-negative number of seconds"};
     }
   }
-  Result<Plant> created = Plant::create(config.robot, options.seed);
+  Result<Plant> created = create_plant(config.robot, profile, options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
-  if (plant.joint_count() != profile.modules) {
-    return Error{"the profile has " + std::to_string(profile.modules) + " modules but the robot " +
-                 std::to_string(plant.joint_count()) + " joints"};
-  }
   RecorderOptions rec_options;
   rec_options.trajectory = options.trajectory;
   auto recorder = RunRecorder::open(options.out, plant, rec_options);

@@ -11,6 +11,16 @@ int module_count(const RobotConfig& robot) {
   return robot.kind == RobotKind::kSnake ? robot.snake.segments - 1 : robot.multiped.modules;
 }
 
+Result<Plant> create_plant(const RobotConfig& robot, const app::RobotProfile& profile, std::uint64_t seed) {
+  Result<Plant> created = Plant::create(robot, seed);
+  if (!created) return created.error();
+  if (created->joint_count() != profile.modules) {
+    return Error{"the profile has " + std::to_string(profile.modules) + " modules but the robot " +
+                 std::to_string(created->joint_count()) + " joints"};
+  }
+  return created;
+}
+
 namespace {
 
 void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot, int modules,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "firmware/app/robot_profile.hpp"
+#include "sim_host/plant.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
@@ -19,5 +20,8 @@ Result<app::RobotProfile> load_profile(const LoadedConfig& loaded);
 
 // Modules (neurons) the robot has: a snake's joints, a multiped's modules.
 int module_count(const RobotConfig& robot);
+
+// The plant for a run of `profile`'s nodes: an Error when the robot's joints and the profile's modules differ.
+Result<Plant> create_plant(const RobotConfig& robot, const app::RobotProfile& profile, std::uint64_t seed);
 
 }  // namespace vertebra::sim::learning
