@@ -63,7 +63,6 @@ class ModuleNode {
     const hal::CanFilter all{0, 0};
     if (!port_.set_filters(&all, 1)) return NodeInitError::kFilters;
     rng_.reseed(seed);
-    exploration_ = profile.learner.exploration;
     reset_cycles();
     learning_ = true;
     state_ = protocol::NodeState::kRunning;
@@ -580,7 +579,6 @@ class ModuleNode {
   std::uint8_t id_ = 0;
   std::uint8_t neuron_ = 0;
   std::uint8_t feeder_ = 0;
-  float exploration_ = 0.0f;
   bool learning_ = true;       // the service parameter
   bool sync_learning_ = true;  // the plant's SYNC flag
 
