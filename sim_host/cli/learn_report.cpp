@@ -18,8 +18,9 @@ void print_learning_summary(const nlohmann::json& s, double wall) {
   if (s.contains("time_to_80pct_s") && s["time_to_80pct_s"].is_number()) {
     std::printf("  time to 80%% of final speed: %.1f s\n", s["time_to_80pct_s"].get<double>());
   }
-  std::printf("  laws: %.1f common per module, %d specific in all; random outputs in the last 60 s: %.1f%%\n",
-              s.value("common_rules", 0.0), s.value("specific_rules", 0), 100.0 * s.value("random_share_last_60s", 0.0));
+  std::printf("  laws: %.1f common per module, %d specific in all; random outputs in the last %.0f s: %.1f%%\n",
+              s.value("common_rules", 0.0), s.value("specific_rules", 0), s.value("final_speed_window_s", 0.0),
+              100.0 * s.value("random_share_last_60s", 0.0));
   if (s.contains("bus") && s["bus"].is_object()) {
     const nlohmann::json& b = s["bus"];
     std::printf("  bus: %.0f frames/s, worst-case load %.2f%% at 1 Mbit/s, %.2f%% at 500 kbit/s\n",
