@@ -152,7 +152,7 @@ class ModuleNode {
     if (!decoded(protocol::decode(frame, sync))) return;
     if (current_.open && sync.cycle == current_.cycle) return;  // a repeated SYNC: nothing new
     if (!current_.open || sync.episode_start || sync.cycle != current_.cycle + 1) {
-      // A new episode, the first SYNC heard, or a jump in the cycle count (the plant restarted, or cycles were
+      // An episode start, the first SYNC heard, or a jump in the cycle count (the plant restarted, or cycles were
       // lost): nothing staged can be paired with a reward any more.
       if (previous_.open) ++counters_.missing_rewards;
       if (current_.open && !sync.episode_start) ++counters_.missing_rewards;
@@ -233,7 +233,7 @@ class ModuleNode {
   // the decision) its samples join the window at once. With H > 1 they wait for the rewards of the next H-1
   // cycles and join with the mean of the H rewards: a decision's effect on the speed outlasts its own period
   // (the followers pass the head's output down the body one period per module), and the mean credits it.
-  // A gap in the rewards (a missing REWARD, a new episode) drops the cycles whose horizon it breaks.
+  // A gap in the rewards (a missing REWARD, an episode start) drops the cycles whose horizon it breaks.
   void close_previous(std::int16_t reward) {
     previous_.open = false;
     if (!learning()) {

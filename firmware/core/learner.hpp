@@ -10,7 +10,7 @@
 // Search. The table starts with the roots (y=c). A resumable generator walks the table forever; at each rule
 // it re-tests the rule (dropping it when it is no longer a law, unless it is a base rule) and, if the rule is
 // refinable (length < d0, or a law of length < d_max), enumerates its refinements: the rule plus one P or X
-// predicate it lacks. A refinement already in the table is skipped (it is tested at its own place); a new one
+// predicate it lacks. A refinement already in the table is skipped (it is tested at its own place); an unseen one
 // joins a batch. A full batch is evaluated by a backfill scan of the window, oldest first, while add_sample()
 // keeps the batch exact (samples entering during the scan are added, samples leaving are subtracted if the
 // scan had counted them, and skipped otherwise). After the scan each candidate is tested; laws and rules
@@ -115,8 +115,8 @@ class Learner {
   // Changes the parameters of a running learner (a service write) without forgetting the window or the rules:
   // the law test, exploration and search depths apply from the next slice; the window size cannot change
   // (params.window must equal the current one, or 0 for the capacity). Invalid parameters change nothing.
-  // The batch in progress is abandoned (its candidates come round again), rules longer than the new d_max are
-  // removed, and the base flags follow the new d0. Cost: one pass over the table, plus LawTest::configure().
+  // The batch in progress is abandoned (its candidates come round again), rules longer than the changed d_max are
+  // removed, and the base flags follow the changed d0. Cost: one pass over the table, plus LawTest::configure().
   ConfigStatus set_params(const LearnerParams& params) {
     if (!configured_) return {ConfigError::kNotConfigured};
     ConfigStatus status = validate<Cap>(params);
@@ -154,7 +154,7 @@ class Learner {
     cycle_end_pending_ = false;
     gen_slot_ = 0;
     gen_visited_ = false;
-    changes_ = 1;  // the table may have changed: no convergence before a full new cycle
+    changes_ = 1;  // the table may have changed: no convergence before a further full cycle
     converged_ = false;
     return {};
   }
@@ -638,7 +638,7 @@ class Learner {
     }
   }
 
-  // Table-full policy: the new rule replaces the stored non-base rule with the lowest estimate (ties: smaller
+  // Table-full policy: the incoming rule replaces the stored non-base rule with the lowest estimate (ties: smaller
   // support, then the later slot) when it is a base rule or its estimate is higher; otherwise it is dropped.
   bool store(const Entry& c, std::uint32_t& units) {
     if (size_ < Cap::kRules) {

@@ -11,7 +11,7 @@ namespace vertebra::board {
 
 // Exit statuses the board itself produces (a program's own status is clamped to 0..kMaxProgramStatus).
 inline constexpr int kMaxProgramStatus = 250;
-inline constexpr int kExitAbort = 252;  // abort(), a failed assert(), a library "throw"
+inline constexpr int kExitAbort = 252;  // abort(), a failed assert(), a library exception
 inline constexpr int kExitFault = 254;  // HardFault, MemManage (stack overflow), BusFault, UsageFault, NMI, stray IRQ
 
 // Flushes the console and ends the program with `status` (clamped to 0..kMaxProgramStatus unless it is one of

@@ -25,7 +25,7 @@ void* __dso_handle = nullptr;
 
 }  // extern "C"
 
-// libstdc++ calls these where it would throw; with -fno-exceptions the program cannot recover, so report and stop.
+// libstdc++ calls these where it would raise an exception; with -fno-exceptions the program cannot recover, so report and stop.
 namespace std {
 
 void __throw_bad_exception() { vertebra::board::panic("std::bad_exception", nullptr, 0); }
