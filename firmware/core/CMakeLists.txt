@@ -14,6 +14,3 @@ target_compile_options(vertebra_core PRIVATE -ffp-contract=off -fno-math-errno)
 vertebra_firmware(vertebra_core)
 add_library(vertebra::core ALIAS vertebra_core)
 
-if(NOT CMAKE_CROSSCOMPILING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()

@@ -53,3 +53,6 @@ add_test(NAME rulemine.dataset_is_reproducible
 
 get_property(rulemine_cli_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${rulemine_cli_tests} PROPERTIES LABELS core)
+
+# The host benchmark of one control cycle (docs/learner.md); not a test.
+add_subdirectory(bench)
