@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/files.hpp"
+
 namespace vertebra::hil_test {
 
 namespace fs = std::filesystem;
@@ -39,12 +41,7 @@ inline std::string work_dir(const std::string& name) {
   return dir.string();
 }
 
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using vertebra::test::read_file;
 
 inline nlohmann::json read_json(const std::string& path) {
   const std::string text = read_file(path);

@@ -12,28 +12,15 @@
 #include <nlohmann/json.hpp>
 
 #include "support.hpp"
+#include "tests/support/run_cli.hpp"
 
 namespace vertebra::sim::learning::test {
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
+using vertebra::test::mentions;
+using vertebra::test::Outcome;
+using vertebra::test::vertebra;
 
-Outcome vertebra(const std::string& args) {
-  const std::string command = std::string("cd ") + VERTEBRA_SOURCE_DIR + " && " + VERTEBRA_CLI + " " + args + " 2>&1";
-  Outcome outcome;
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) outcome.output.append(buffer, n);
-  const int status = pclose(pipe);
-  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
-}
-
-bool mentions(const Outcome& o, const std::string& text) { return o.output.find(text) != std::string::npos; }
 
 TEST(CliLearn, Help) {
   const Outcome help = vertebra("learn --help");

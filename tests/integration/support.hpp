@@ -3,6 +3,8 @@
 #pragma once
 
 #include <gtest/gtest.h>
+
+#include "tests/support/files.hpp"
 #include <unistd.h>
 
 #include <filesystem>
@@ -19,7 +21,7 @@
 
 namespace vertebra::sim::learning::test {
 
-inline std::string source_path(const std::string& relative) { return std::string(VERTEBRA_SOURCE_DIR) + "/" + relative; }
+using vertebra::test::source_path;
 
 // This process's scratch space: per process, so that suites run from several build directories at once do not
 // share files.
@@ -49,18 +51,8 @@ inline std::string scratch_dir(const std::string& sub = "") {
   return dir.string();
 }
 
-inline std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using vertebra::test::read_file;
+using vertebra::test::write_file;
 
 inline std::vector<std::string> split(const std::string& text, char sep) {
   std::vector<std::string> parts;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/files.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,7 +14,7 @@
 
 namespace vertebra::sim::test {
 
-inline std::string source_path(const std::string& relative) { return std::string(VERTEBRA_SOURCE_DIR) + "/" + relative; }
+using vertebra::test::source_path;
 
 inline RobotConfig shipped(const std::string& name) {
   auto loaded = load_robot_config(source_path("configs/" + name + ".toml"));
@@ -30,17 +32,7 @@ inline std::string scratch_dir() {
   return dir.string();
 }
 
-inline std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using vertebra::test::read_file;
+using vertebra::test::write_file;
 
 }  // namespace vertebra::sim::test
