@@ -57,6 +57,7 @@ add_library(vertebra_learning STATIC
   learning/rule_text.cpp
   learning/learn_runner.cpp
   learning/run_report.cpp
+  learning/credit_probe.cpp
 )
 target_include_directories(vertebra_learning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vertebra_learning PUBLIC vertebra_sim vertebra_app vertebra_hal_host)
@@ -74,5 +75,5 @@ add_library(vertebra_hil STATIC
 target_include_directories(vertebra_hil PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vertebra_hil PUBLIC vertebra_learning)
 vertebra_strict(vertebra_hil)
-target_sources(vertebra_cli PRIVATE cli/learn_report.cpp cli/cmd_node.cpp cli/cmd_sim.cpp cli/cmd_hil.cpp)
+target_sources(vertebra_cli PRIVATE cli/learn_report.cpp cli/cmd_node.cpp cli/cmd_sim.cpp cli/cmd_hil.cpp cli/cmd_credit.cpp)
 target_link_libraries(vertebra_cli PUBLIC vertebra_hil)

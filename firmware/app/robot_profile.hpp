@@ -87,9 +87,14 @@ constexpr const char* to_string(ProfileError e) {
   return "invalid profile error";
 }
 
+// What an output index stands for: a target angle (kLevels, the seed's quantized outputs), or a phase of one
+// oscillation whose targets the alphabet lists in order (kCycle: index p + 1 is the phase after p, modulo the size).
+enum class AlphabetKind : std::uint8_t { kLevels = 0, kCycle };
+
 struct RobotProfile {
   std::uint8_t modules = 0;  // neurons; module ids 1..modules
   std::uint8_t outputs = 0;  // output alphabet size
+  AlphabetKind alphabet_kind = AlphabetKind::kLevels;
   std::array<hal::JointTargets, Cap::kOutputs> alphabet{};
   std::array<InputSpec, Cap::kInputs> inputs{};
   core::LearnerParams learner{};
@@ -223,6 +228,56 @@ constexpr RobotProfile snake_profile(std::uint8_t joints, std::uint8_t levels = 
   return p;
 }
 
+// Sine and cosine for the cycle alphabets, in constexpr form (no <cmath> on the target). Range reduction to
+// [-pi, pi] and a Taylor series to x^13: error below 1e-6 there, far under a servo's resolution.
+constexpr float cycle_sin(float x) {
+  constexpr float kPi = 3.14159265358979f;
+  while (x > kPi) x -= 2.0f * kPi;
+  while (x < -kPi) x += 2.0f * kPi;
+  float term = x;
+  float sum = x;
+  for (int n = 1; n <= 6; ++n) {
+    term *= -x * x / static_cast<float>((2 * n) * (2 * n + 1));
+    sum += term;
+  }
+  return sum;
+}
+
+// The phase of output index p of a `steps`-step cycle alphabet, in rad.
+constexpr float cycle_phase(std::uint8_t p, std::uint8_t steps) {
+  return 2.0f * 3.14159265358979f * static_cast<float>(p) / static_cast<float>(steps);
+}
+
+// The snake with a *cycle* alphabet: output index p stands for the horizontal target A sin(2 pi p / P), one of
+// P phases of one oscillation. The index names the phase, not just the angle: the levels alphabet's index names
+// the angle only, and a neuron whose input is its own last output cannot tell from that angle whether the joint
+// is on its way out or back (a sweep 0,1,2,3,4,3,2,1 passes each inner level both ways), so no rule
+// "(x2=a) & (y=b)" can make a full oscillation out of it. With the phase as the symbol, "advance by one" is a
+// single consistent rule at every phase (the head's oscillator), and "(x1=a) & (y=a)", copying the previous
+// neuron's last phase, makes a travelling wave with a lag of 2 pi / P per joint (docs/learning.md has the
+// measured speeds). The head keeps the seed's bending-angle input, in `angle_bins` bins over [-A, A] (0: none).
+constexpr RobotProfile snake_cycle_profile(std::uint8_t joints, std::uint8_t steps = 6, float amplitude = 1.0f,
+                                           std::uint8_t angle_bins = 3) {
+  RobotProfile p{};
+  p.learner = tuned_learner();
+  p.modules = joints;
+  p.outputs = steps;
+  p.alphabet_kind = AlphabetKind::kCycle;
+  for (std::uint8_t y = 0; y < steps && y < Cap::kOutputs; ++y) {
+    p.alphabet[y] = {amplitude * cycle_sin(cycle_phase(y, steps)), 0.0f};
+  }
+  p.inputs[0].source = InputSource::kFeederOutput;
+  p.inputs[0].scope = InputScope::kFollowers;
+  p.inputs[1].source = InputSource::kOwnOutput;
+  p.inputs[1].scope = InputScope::kHead;
+  if (angle_bins > 0) {
+    p.inputs[2].source = InputSource::kOwnAngleH;
+    p.inputs[2].scope = InputScope::kHead;
+    p.inputs[2].quantizer = core::Quantizer<Cap::kLevels>::uniform(-amplitude, amplitude, angle_bins);
+  }
+  return p;
+}
+
 // The seed's multiped (Fig. 5): one neuron per module, driving its left leg (the right one follows in
 // counterphase in the body). x1, x2 = the previous module's leg angles, horizontal (swing) and vertical (lift)
 // (followers); x3, x4 = the head module's own leg angles (head only). The alphabet is a grid of `swings`
@@ -248,6 +303,35 @@ constexpr RobotProfile multiped_profile(std::uint8_t modules, std::uint8_t swing
   const auto swing_q = core::Quantizer<Cap::kLevels>::uniform(-swing - swing_step / 2.0f, swing + swing_step / 2.0f,
                                                                 swings);
   const auto lift_q = core::Quantizer<Cap::kLevels>::uniform(-lift_step / 2.0f, lift + lift_step / 2.0f, lifts);
+  const InputSource sources[4] = {InputSource::kFeederAngleH, InputSource::kFeederAngleV, InputSource::kOwnAngleH,
+                                  InputSource::kOwnAngleV};
+  for (std::size_t k = 0; k < 4 && k < Cap::kInputs; ++k) {
+    p.inputs[k].source = sources[k];
+    p.inputs[k].scope = k < 2 ? InputScope::kFollowers : InputScope::kHead;
+    p.inputs[k].quantizer = k % 2 == 0 ? swing_q : lift_q;
+  }
+  return p;
+}
+
+// The multiped with a cycle alphabet: output index p stands for the leg at phase theta = 2 pi p / P of a step,
+// swing S sin(theta) and lift L sin(theta + phi), the metachronal gait's leg trajectory (sim_host/gaits.cpp).
+// The inputs are the seed's (the previous module's leg angles for the followers, the head's own), with the swing
+// in `swing_bins` bins over [-S, S] and the lift in `lift_bins` over [-L, L], so that the cell a leg is in tells
+// the phase of its step.
+constexpr RobotProfile multiped_cycle_profile(std::uint8_t modules, std::uint8_t steps = 6, float swing = 1.2f,
+                                              float lift = 0.2f, float lift_phase = 1.0472f,
+                                              std::uint8_t swing_bins = 3, std::uint8_t lift_bins = 3) {
+  RobotProfile p{};
+  p.learner = tuned_learner();
+  p.modules = modules;
+  p.outputs = steps;
+  p.alphabet_kind = AlphabetKind::kCycle;
+  for (std::uint8_t y = 0; y < steps && y < Cap::kOutputs; ++y) {
+    const float theta = cycle_phase(y, steps);
+    p.alphabet[y] = {swing * cycle_sin(theta), lift * cycle_sin(theta + lift_phase)};
+  }
+  const auto swing_q = core::Quantizer<Cap::kLevels>::uniform(-swing, swing, swing_bins);
+  const auto lift_q = core::Quantizer<Cap::kLevels>::uniform(-lift, lift, lift_bins);
   const InputSource sources[4] = {InputSource::kFeederAngleH, InputSource::kFeederAngleV, InputSource::kOwnAngleH,
                                   InputSource::kOwnAngleV};
   for (std::size_t k = 0; k < 4 && k < Cap::kInputs; ++k) {

@@ -32,5 +32,6 @@ void add_learn_command(CLI::App& app);
 void add_node_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_hil_command(CLI::App& app);
+void add_credit_command(CLI::App& app);
 
 }  // namespace vertebra::sim::cli

@@ -9,5 +9,6 @@ int main(int argc, char** argv) {
   vertebra::sim::cli::add_node_command(app);
   vertebra::sim::cli::add_sim_command(app);
   vertebra::sim::cli::add_hil_command(app);
+  vertebra::sim::cli::add_credit_command(app);
   return vertebra::sim::cli::run_app(app, argc, argv);
 }

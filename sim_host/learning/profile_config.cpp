@@ -1,5 +1,8 @@
 #include "sim_host/learning/profile_config.hpp"
 
+#include <algorithm>
+#include <string>
+
 #include <toml++/toml.h>
 
 #include "firmware/core/config_error.hpp"
@@ -23,23 +26,53 @@ Result<Plant> create_plant(const RobotConfig& robot, const app::RobotProfile& pr
 
 namespace {
 
+// [neurons] alphabet = "levels" (the seed's evenly spaced targets) or "cycle" (the phases of one oscillation,
+// robot_profile.hpp); the other keys are the chosen alphabet's, and a key of the other one is reported unknown.
 void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot, int modules,
                   app::RobotProfile& profile) {
   const auto n = static_cast<std::uint8_t>(modules);
   const int max_outputs = static_cast<int>(app::Cap::kOutputs);
-  if (robot.kind == RobotKind::kSnake) {
+  const int max_bins = static_cast<int>(app::Cap::kLevels);
+  std::string alphabet = "levels";
+  t.choice("alphabet", alphabet, {"levels", "cycle"});
+  if (robot.kind == RobotKind::kSnake && alphabet == "cycle") {
+    int steps = 6;
+    int bins = 3;
+    double amplitude = 1.0;
+    t.integer("cycle_steps", steps, 3, std::min(max_outputs, max_bins));
+    t.number("output_amplitude", amplitude, 0.0, robot.limits.horizontal, true);
+    t.integer("angle_bins", bins, 0, max_bins);
+    profile = app::snake_cycle_profile(n, static_cast<std::uint8_t>(steps), static_cast<float>(amplitude),
+                                       static_cast<std::uint8_t>(bins));
+  } else if (robot.kind == RobotKind::kSnake) {
     int levels = 3;
     double amplitude = 0.8;
     t.integer("output_levels", levels, 2, max_outputs);
     t.number("output_amplitude", amplitude, 0.0, robot.limits.horizontal, true);
     // The bending-angle quantizer has 2*levels-1 bins: it must fit the firmware's level capacity.
-    if (2 * levels - 1 > static_cast<int>(app::Cap::kLevels)) {
+    if (2 * levels - 1 > max_bins) {
       errors.add(t.where("output_levels"), t.dotted("output_levels"),
                  "at most " + std::to_string((app::Cap::kLevels + 1) / 2) +
                      " levels: the head's bending angle uses 2 x levels - 1 bins");
       levels = 3;
     }
     profile = app::snake_profile(n, static_cast<std::uint8_t>(levels), static_cast<float>(amplitude));
+  } else if (alphabet == "cycle") {
+    int steps = 6;
+    int swing_bins = 3;
+    int lift_bins = 3;
+    double swing = 1.2;
+    double lift = 0.2;
+    double lift_phase = 1.0472;
+    t.integer("cycle_steps", steps, 3, max_outputs);
+    t.number("swing_amplitude", swing, 0.0, robot.limits.horizontal, true);
+    t.number("lift_amplitude", lift, 0.0, robot.limits.vertical, true);
+    t.number("lift_phase", lift_phase, -3.1416, 3.1416);
+    t.integer("swing_bins", swing_bins, 1, max_bins);
+    t.integer("lift_bins", lift_bins, 1, max_bins);
+    profile = app::multiped_cycle_profile(n, static_cast<std::uint8_t>(steps), static_cast<float>(swing),
+                                          static_cast<float>(lift), static_cast<float>(lift_phase),
+                                          static_cast<std::uint8_t>(swing_bins), static_cast<std::uint8_t>(lift_bins));
   } else {
     int swings = 3;
     int lifts = 2;
