@@ -228,12 +228,15 @@ constexpr RobotProfile snake_profile(std::uint8_t joints, std::uint8_t levels = 
   return p;
 }
 
-// Sine and cosine for the cycle alphabets, in constexpr form (no <cmath> on the target). Range reduction to
-// [-pi, pi] and a Taylor series to x^13: error below 1e-6 there, far under a servo's resolution.
+// Sine for the cycle alphabets, in constexpr form (no <cmath> on the target). Range reduction to [-pi, pi], then
+// to [-pi/2, pi/2] by sin(pi - x) = sin(x), and a Taylor series to x^13, whose truncation error there is below
+// 1e-9: what is left is float rounding (a few 1e-7 over several turns), far under a servo's resolution.
 constexpr float cycle_sin(float x) {
   constexpr float kPi = 3.14159265358979f;
   while (x > kPi) x -= 2.0f * kPi;
   while (x < -kPi) x += 2.0f * kPi;
+  if (x > kPi / 2.0f) x = kPi - x;
+  if (x < -kPi / 2.0f) x = -kPi - x;
   float term = x;
   float sum = x;
   for (int n = 1; n <= 6; ++n) {

@@ -3,6 +3,7 @@
 # conversion warnings the firmware build uses.
 add_executable(app_tests
   init_test.cpp
+  profile_test.cpp
   cycle_test.cpp
   experience_test.cpp
   timeout_test.cpp

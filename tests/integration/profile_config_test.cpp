@@ -55,6 +55,7 @@ void expect_error_at(const Loaded& l, int line, const std::string& key, const st
 
 void expect_same(const app::RobotProfile& got, const app::RobotProfile& expected) {
   EXPECT_EQ(got.modules, expected.modules);
+  EXPECT_EQ(got.alphabet_kind, expected.alphabet_kind);
   ASSERT_EQ(got.outputs, expected.outputs);
   for (std::size_t y = 0; y < expected.outputs; ++y) {
     EXPECT_FLOAT_EQ(got.alphabet[y].horizontal, expected.alphabet[y].horizontal) << y;
@@ -145,6 +146,41 @@ TEST(ProfileConfig, MultipedNeuronKeysShapeTheAlphabet) {
   EXPECT_FLOAT_EQ(l.profile.alphabet[1].horizontal, 0.4f);
   EXPECT_FLOAT_EQ(l.profile.alphabet[0].vertical, 0.0f);
   EXPECT_FLOAT_EQ(l.profile.alphabet[5].vertical, 0.3f);
+}
+
+TEST(ProfileConfig, CycleAlphabetKeys) {
+  const Loaded snake =
+      load(kSnake + "[neurons]\nalphabet = \"cycle\"\ncycle_steps = 8\noutput_amplitude = 0.9\nangle_bins = 5\n");
+  ASSERT_TRUE(snake.ok) << snake.error;
+  expect_same(snake.profile, app::snake_cycle_profile(5, 8, 0.9f, 5));
+  EXPECT_EQ(snake.profile.alphabet_kind, app::AlphabetKind::kCycle);
+  const Loaded defaults = load(kSnake + "[neurons]\nalphabet = \"cycle\"\n");
+  ASSERT_TRUE(defaults.ok) << defaults.error;
+  expect_same(defaults.profile, app::snake_cycle_profile(5));
+  const Loaded multiped = load(kMultiped +
+                               "[neurons]\nalphabet = \"cycle\"\ncycle_steps = 4\nswing_amplitude = 1.0\n"
+                               "lift_amplitude = 0.3\nlift_phase = 1.5\nswing_bins = 4\nlift_bins = 2\n");
+  ASSERT_TRUE(multiped.ok) << multiped.error;
+  expect_same(multiped.profile, app::multiped_cycle_profile(6, 4, 1.0f, 0.3f, 1.5f, 4, 2));
+  const Loaded levels = load(kSnake + "[neurons]\nalphabet = \"levels\"\n");
+  ASSERT_TRUE(levels.ok) << levels.error;
+  expect_same(levels.profile, app::snake_profile(5));
+}
+
+TEST(ProfileConfig, CycleAlphabetMistakesAreReported) {
+  expect_error_at(load(kSnake + "[neurons]\nalphabet = \"spiral\"\n"), 5, "neurons.alphabet", "spiral");
+  // A levels key with the cycle alphabet, and the other way round.
+  expect_error_at(load(kSnake + "[neurons]\nalphabet = \"cycle\"\noutput_levels = 3\n"), 6,
+                  "neurons.output_levels", "unknown key");
+  expect_error_at(load(kSnake + "[neurons]\ncycle_steps = 6\n"), 5, "neurons.cycle_steps", "unknown key");
+  expect_error_at(load(kSnake + "[neurons]\nalphabet = \"cycle\"\ncycle_steps = 2\n"), 6, "neurons.cycle_steps",
+                  "out of range");
+  expect_error_at(load(kSnake + "[neurons]\nalphabet = \"cycle\"\ncycle_steps = 13\n"), 6,
+                  "neurons.cycle_steps", "out of range");
+  expect_error_at(load(kMultiped + "[neurons]\nalphabet = \"cycle\"\nlift_phase = 4\n"), 6, "neurons.lift_phase",
+                  "out of range");
+  expect_error_at(load(kMultiped + "[neurons]\nalphabet = \"cycle\"\nswing_bins = 0\n"), 6, "neurons.swing_bins",
+                  "out of range");
 }
 
 TEST(ProfileConfig, UnknownKeysAreReportedWithLineAndKey) {

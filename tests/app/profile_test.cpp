@@ -1,0 +1,96 @@
+// The robot profiles' alphabets and wiring: the seed's levels alphabets and the cycle alphabets
+// (robot_profile.hpp), including the constexpr sine the cycle alphabets are computed with.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "firmware/app/robot_profile.hpp"
+
+namespace vertebra::app::test {
+namespace {
+
+constexpr double kPi = 3.14159265358979;
+
+TEST(Profile, CycleSineMatchesTheLibrarySine) {
+  double worst = 0.0;
+  for (int i = -2000; i <= 2000; ++i) {
+    const float x = static_cast<float>(i) * 0.01f;  // -20 .. 20 rad: several turns either way
+    worst = std::max(worst, std::fabs(static_cast<double>(cycle_sin(x)) - std::sin(static_cast<double>(x))));
+  }
+  EXPECT_LT(worst, 2e-6);
+  static_assert(cycle_sin(0.0f) == 0.0f);
+}
+
+TEST(Profile, SnakeLevelsAlphabetIsEvenlySpacedAngles) {
+  const RobotProfile p = snake_profile(5, 3, 0.8f);
+  EXPECT_EQ(p.alphabet_kind, AlphabetKind::kLevels);
+  ASSERT_EQ(p.outputs, 3);
+  EXPECT_FLOAT_EQ(p.alphabet[0].horizontal, -0.8f);
+  EXPECT_FLOAT_EQ(p.alphabet[1].horizontal, 0.0f);
+  EXPECT_FLOAT_EQ(p.alphabet[2].horizontal, 0.8f);
+  EXPECT_EQ(p.validate(), ProfileError::kOk);
+}
+
+TEST(Profile, SnakeCycleAlphabetListsThePhasesOfASine) {
+  const RobotProfile p = snake_cycle_profile(5, 8, 1.0f, 3);
+  EXPECT_EQ(p.alphabet_kind, AlphabetKind::kCycle);
+  ASSERT_EQ(p.outputs, 8);
+  for (std::uint8_t y = 0; y < 8; ++y) {
+    EXPECT_NEAR(p.alphabet[y].horizontal, std::sin(2.0 * kPi * y / 8.0), 1e-5) << int{y};
+    EXPECT_EQ(p.alphabet[y].vertical, 0.0f) << int{y};
+  }
+  // Phases 1 and 3 share a target: the index, not the angle, tells the way the joint goes.
+  EXPECT_NEAR(p.alphabet[1].horizontal, p.alphabet[3].horizontal, 1e-5);
+  EXPECT_EQ(p.validate(), ProfileError::kOk);
+  // The seed's wiring: followers hear the previous neuron's output, the head its own and its bending angle.
+  EXPECT_EQ(p.inputs[0].source, InputSource::kFeederOutput);
+  EXPECT_EQ(p.inputs[0].scope, InputScope::kFollowers);
+  EXPECT_EQ(p.inputs[1].source, InputSource::kOwnOutput);
+  EXPECT_EQ(p.inputs[1].scope, InputScope::kHead);
+  EXPECT_EQ(p.inputs[2].source, InputSource::kOwnAngleH);
+  EXPECT_EQ(p.inputs[2].quantizer.levels(), 3);
+  const auto net = p.network();
+  EXPECT_EQ(net.neuron[0].inputs[1].levels(), 8);  // own output: one level per phase
+  EXPECT_FALSE(net.neuron[0].inputs[0].present());
+  EXPECT_FALSE(net.neuron[3].inputs[1].present());
+}
+
+TEST(Profile, SnakeCycleWithoutBendingAngle) {
+  const RobotProfile p = snake_cycle_profile(5, 6, 1.0f, 0);
+  EXPECT_EQ(p.inputs[2].source, InputSource::kNone);
+  EXPECT_EQ(p.validate(), ProfileError::kOk);
+}
+
+TEST(Profile, MultipedCycleAlphabetIsTheMetachronalLegTrajectory) {
+  const double swing = 1.2;
+  const double lift = 0.2;
+  const double phase = 1.0472;
+  const RobotProfile p = multiped_cycle_profile(6, 6, 1.2f, 0.2f, 1.0472f, 3, 3);
+  EXPECT_EQ(p.alphabet_kind, AlphabetKind::kCycle);
+  ASSERT_EQ(p.outputs, 6);
+  std::set<std::pair<int, int>> cells;
+  for (std::uint8_t y = 0; y < 6; ++y) {
+    const double theta = 2.0 * kPi * y / 6.0;
+    EXPECT_NEAR(p.alphabet[y].horizontal, swing * std::sin(theta), 1e-5) << int{y};
+    EXPECT_NEAR(p.alphabet[y].vertical, lift * std::sin(theta + phase), 1e-5) << int{y};
+    // Every phase's target falls in its own swing x lift cell, so a leg's position tells its phase.
+    cells.insert({p.inputs[2].quantizer.quantize(p.alphabet[y].horizontal),
+                  p.inputs[3].quantizer.quantize(p.alphabet[y].vertical)});
+  }
+  EXPECT_EQ(cells.size(), 6u);
+  EXPECT_EQ(p.inputs[0].source, InputSource::kFeederAngleH);
+  EXPECT_EQ(p.inputs[0].scope, InputScope::kFollowers);
+  EXPECT_EQ(p.inputs[3].source, InputSource::kOwnAngleV);
+  EXPECT_EQ(p.inputs[3].scope, InputScope::kHead);
+  EXPECT_EQ(p.validate(), ProfileError::kOk);
+}
+
+TEST(Profile, CycleAlphabetBeyondTheCapacityIsRefused) {
+  const RobotProfile p = snake_cycle_profile(5, static_cast<std::uint8_t>(Cap::kOutputs + 1), 1.0f, 3);
+  EXPECT_EQ(p.validate(), ProfileError::kTooManyOutputs);
+}
+
+}  // namespace
+}  // namespace vertebra::app::test
