@@ -199,6 +199,28 @@ constexpr core::LearnerParams tuned_learner() {
   return l;
 }
 
+// The seed's snake wiring (Fig. 3): x1 = the previous neuron's delayed output (followers), x2 = the head's own
+// delayed output. The head's bending angle, x3, is the profile's to quantize.
+constexpr void wire_snake(RobotProfile& p) {
+  p.inputs[0].source = InputSource::kFeederOutput;
+  p.inputs[0].scope = InputScope::kFollowers;
+  p.inputs[1].source = InputSource::kOwnOutput;
+  p.inputs[1].scope = InputScope::kHead;
+}
+
+// The seed's multiped wiring (Fig. 5): x1, x2 = the previous module's leg angles, swing and lift (followers);
+// x3, x4 = the head module's own (head only).
+constexpr void wire_multiped(RobotProfile& p, const core::Quantizer<Cap::kLevels>& swing_q,
+                             const core::Quantizer<Cap::kLevels>& lift_q) {
+  const InputSource sources[4] = {InputSource::kFeederAngleH, InputSource::kFeederAngleV, InputSource::kOwnAngleH,
+                                  InputSource::kOwnAngleV};
+  for (std::size_t k = 0; k < 4 && k < Cap::kInputs; ++k) {
+    p.inputs[k].source = sources[k];
+    p.inputs[k].scope = k < 2 ? InputScope::kFollowers : InputScope::kHead;
+    p.inputs[k].quantizer = k % 2 == 0 ? swing_q : lift_q;
+  }
+}
+
 // The seed's snake (Fig. 3): one neuron per joint. x1 = the previous neuron's delayed output (followers); x2 = the
 // head's own delayed output and x3 = its bending angle (head only). The alphabet is `levels` horizontal targets
 // evenly spread over [-amplitude, amplitude] with the vertical joint held at 0; the output levels are x1's and
@@ -215,10 +237,7 @@ constexpr RobotProfile snake_profile(std::uint8_t joints, std::uint8_t levels = 
     const float t = levels > 1 ? static_cast<float>(y) / static_cast<float>(levels - 1) : 0.5f;
     p.alphabet[y] = {-amplitude + 2.0f * amplitude * t, 0.0f};
   }
-  p.inputs[0].source = InputSource::kFeederOutput;
-  p.inputs[0].scope = InputScope::kFollowers;
-  p.inputs[1].source = InputSource::kOwnOutput;
-  p.inputs[1].scope = InputScope::kHead;
+  wire_snake(p);
   p.inputs[2].source = InputSource::kOwnAngleH;
   p.inputs[2].scope = InputScope::kHead;
   const auto bins = static_cast<std::uint8_t>(2 * levels - 1);
@@ -269,10 +288,7 @@ constexpr RobotProfile snake_cycle_profile(std::uint8_t joints, std::uint8_t ste
   for (std::uint8_t y = 0; y < steps && y < Cap::kOutputs; ++y) {
     p.alphabet[y] = {amplitude * cycle_sin(cycle_phase(y, steps)), 0.0f};
   }
-  p.inputs[0].source = InputSource::kFeederOutput;
-  p.inputs[0].scope = InputScope::kFollowers;
-  p.inputs[1].source = InputSource::kOwnOutput;
-  p.inputs[1].scope = InputScope::kHead;
+  wire_snake(p);
   if (angle_bins > 0) {
     p.inputs[2].source = InputSource::kOwnAngleH;
     p.inputs[2].scope = InputScope::kHead;
@@ -306,13 +322,7 @@ constexpr RobotProfile multiped_profile(std::uint8_t modules, std::uint8_t swing
   const auto swing_q = core::Quantizer<Cap::kLevels>::uniform(-swing - swing_step / 2.0f, swing + swing_step / 2.0f,
                                                                 swings);
   const auto lift_q = core::Quantizer<Cap::kLevels>::uniform(-lift_step / 2.0f, lift + lift_step / 2.0f, lifts);
-  const InputSource sources[4] = {InputSource::kFeederAngleH, InputSource::kFeederAngleV, InputSource::kOwnAngleH,
-                                  InputSource::kOwnAngleV};
-  for (std::size_t k = 0; k < 4 && k < Cap::kInputs; ++k) {
-    p.inputs[k].source = sources[k];
-    p.inputs[k].scope = k < 2 ? InputScope::kFollowers : InputScope::kHead;
-    p.inputs[k].quantizer = k % 2 == 0 ? swing_q : lift_q;
-  }
+  wire_multiped(p, swing_q, lift_q);
   return p;
 }
 
@@ -335,13 +345,7 @@ constexpr RobotProfile multiped_cycle_profile(std::uint8_t modules, std::uint8_t
   }
   const auto swing_q = core::Quantizer<Cap::kLevels>::uniform(-swing, swing, swing_bins);
   const auto lift_q = core::Quantizer<Cap::kLevels>::uniform(-lift, lift, lift_bins);
-  const InputSource sources[4] = {InputSource::kFeederAngleH, InputSource::kFeederAngleV, InputSource::kOwnAngleH,
-                                  InputSource::kOwnAngleV};
-  for (std::size_t k = 0; k < 4 && k < Cap::kInputs; ++k) {
-    p.inputs[k].source = sources[k];
-    p.inputs[k].scope = k < 2 ? InputScope::kFollowers : InputScope::kHead;
-    p.inputs[k].quantizer = k % 2 == 0 ? swing_q : lift_q;
-  }
+  wire_multiped(p, swing_q, lift_q);
   return p;
 }
 
