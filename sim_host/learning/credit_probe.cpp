@@ -1,28 +1,15 @@
 #include "sim_host/learning/credit_probe.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "firmware/core/rng.hpp"
+#include "firmware/core/stats.hpp"
 #include "sim_host/learning/profile_config.hpp"
 
 namespace vertebra::sim::learning {
-
-double normal_upper_quantile(double alpha) {
-  // P(Z > z) = erfc(z / sqrt 2) / 2 falls with z: bisect on [-40, 40].
-  double lo = -40.0;
-  double hi = 40.0;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (0.5 * std::erfc(mid / std::sqrt(2.0)) > alpha) {
-      lo = mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return 0.5 * (lo + hi);
-}
 
 namespace {
 
@@ -118,7 +105,7 @@ Result<CreditResult> run_credit_probe(const LoadedConfig& config, const app::Rob
   result.periods = measured;
   result.horizon = horizon;
   result.alpha = profile.learner.alpha;
-  const double z = normal_upper_quantile(result.alpha);
+  const double z = core::normal_upper_quantile(result.alpha);
   result.head = head.finish(z);
   result.followers = followers.finish(z);
   return result;

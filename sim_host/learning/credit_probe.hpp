@@ -59,7 +59,4 @@ Result<CreditResult> run_credit_probe(const LoadedConfig& config, const app::Rob
 
 nlohmann::json to_json(const CreditResult& result);
 
-// Upper alpha quantile of the standard normal (0 < alpha < 1), by bisection on erfc.
-double normal_upper_quantile(double alpha);
-
 }  // namespace vertebra::sim::learning

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "firmware/core/stats.hpp"
 #include "sim_host/learning/credit_probe.hpp"
 #include "support.hpp"
 #include "tests/support/run_cli.hpp"
@@ -27,10 +28,11 @@ LoadedConfig cycle_robot(const std::string& name) {
   return loaded.ok() ? std::move(loaded.value()) : LoadedConfig{};
 }
 
+// The probe's z_alpha comes from the core's quantile, the one the law test uses.
 TEST(CreditProbe, NormalQuantile) {
-  EXPECT_NEAR(normal_upper_quantile(0.05), 1.644854, 1e-5);
-  EXPECT_NEAR(normal_upper_quantile(0.5), 0.0, 1e-9);
-  EXPECT_NEAR(normal_upper_quantile(0.001), 3.090232, 1e-5);
+  EXPECT_NEAR(core::normal_upper_quantile(0.05), 1.644854, 1e-5);
+  EXPECT_NEAR(core::normal_upper_quantile(0.5), 0.0, 1e-9);
+  EXPECT_NEAR(core::normal_upper_quantile(0.001), 3.090232, 1e-5);
 }
 
 // The whole wave (head advancing, followers copying) is the gait the snake's cycle alphabet is built for; when
