@@ -1,5 +1,5 @@
 # vertebra_hal: the interfaces the module firmware sees (C++20 concepts, header-only, freestanding):
-# can_port.hpp, joint_io.hpp, cycle_clock.hpp, storage.hpp, entropy.hpp.
+# can_port.hpp, joint_io.hpp, cycle_clock.hpp, storage.hpp, entropy.hpp, and crc32.hpp (the stored blobs' check).
 # The host implementations live in hal/host (target vertebra_hal_host) and never build for the MCU.
 add_library(vertebra_hal INTERFACE)
 add_library(vertebra::hal ALIAS vertebra_hal)

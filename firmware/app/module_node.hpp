@@ -15,12 +15,17 @@
 //                    JointIo) and SAMPLE(k), and a STATUS page.
 // Frames that are not for the node are ignored; frames with an unknown identifier, and known frames that do not
 // decode, are counted and ignored. Nothing here blocks: poll() drains the port and acts when it can.
+//
+// Persistence: a node built with a Storage saves its learner image (learner_image.hpp: rules and window) on the
+// service kSaveRules, forgets it on kEraseRules, and restores it in init(). A missing image means a fresh start;
+// an unusable one (corrupt, another profile, ...) is counted in storage_errors and the node starts fresh.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <cstdint>
 
+#include "firmware/app/learner_image.hpp"
 #include "firmware/app/node_counters.hpp"
 #include "firmware/app/robot_profile.hpp"
 #include "firmware/core/learner.hpp"
@@ -28,6 +33,7 @@
 #include "hal/can_port.hpp"
 #include "hal/cycle_clock.hpp"
 #include "hal/joint_io.hpp"
+#include "hal/storage.hpp"
 #include "protocol/codec.hpp"
 #include "protocol/ids.hpp"
 #include "protocol/messages.hpp"
@@ -39,12 +45,15 @@ namespace vertebra::app {
 
 enum class NodeInitError : std::uint8_t { kOk = 0, kBadModuleId, kBadProfile, kBadLearner, kFilters };
 
-template <hal::CanPort Port, hal::JointIo Joint, hal::CycleClock Clock>
+template <hal::CanPort Port, hal::JointIo Joint, hal::CycleClock Clock, hal::Storage Store = hal::NoStorage>
 class ModuleNode {
  public:
   using Learner = core::Learner<Cap>;
 
-  ModuleNode(Port& port, Joint& joint, const Clock& clock) : port_(port), joint_(joint), clock_(clock) {}
+  // Without storage (nullptr) kSaveRules and kEraseRules are refused (kNotPermitted). The storage must outlive
+  // the node.
+  ModuleNode(Port& port, Joint& joint, const Clock& clock, Store* store = nullptr)
+      : port_(port), joint_(joint), clock_(clock), store_(store) {}
   ModuleNode(const ModuleNode&) = delete;
   ModuleNode& operator=(const ModuleNode&) = delete;
 
@@ -62,6 +71,7 @@ class ModuleNode {
     // counted (an MCU with few hardware filters would do the same).
     const hal::CanFilter all{0, 0};
     if (!port_.set_filters(&all, 1)) return NodeInitError::kFilters;
+    restore_image();
     rng_.reseed(seed);
     reset_cycles();
     learning_ = true;
@@ -89,6 +99,8 @@ class ModuleNode {
   bool decided() const { return decided_; }
   std::uint8_t last_output() const { return last_output_; }
   bool learning() const { return learning_ && sync_learning_; }
+  // What init() made of the saved image (kEmpty: none, or no storage).
+  const ImageResult& restored() const { return restored_; }
 
   std::uint16_t common_rules() const { return count_rules(false); }
   std::uint16_t specific_rules() const { return count_rules(true); }
@@ -414,7 +426,7 @@ class ModuleNode {
       e.node = id_;
       // Every refused send is already in send_failures (the port's send_dropped counts the same frames).
       e.send_failures = sat(counters_.send_failures);
-      e.storage_errors = 0;
+      e.storage_errors = sat(counters_.storage_errors);
       e.late_frames = sat(counters_.late_frames);
       send(e);
     }
@@ -465,15 +477,48 @@ class ModuleNode {
         resp.segment = req.segment;
         break;
       }
-      case protocol::ServiceOp::kSaveRules:
-      case protocol::ServiceOp::kEraseRules:
-        // Persistent rule storage needs a way to restore rules into the learner, which the rule engine does not
-        // offer yet: refused explicitly rather than pretending to save.
-        resp.status = protocol::ServiceError::kNotPermitted;
-        break;
+      case protocol::ServiceOp::kSaveRules: resp.status = save_image(resp.rule); break;
+      case protocol::ServiceOp::kEraseRules: resp.status = erase_image(resp.rule); break;
     }
     if (resp.status != protocol::ServiceError::kOk) ++counters_.service_errors;
     send(resp);
+  }
+
+  // --- Persistence --------------------------------------------------------------------------------------------
+  void restore_image() {
+    restored_ = ImageResult{};
+    restored_.error = ImageError::kEmpty;
+    if (store_ == nullptr) return;
+    restored_ = load_learner_image(*store_, profile_.fingerprint(), learner_);
+    if (restored_.ok() || restored_.error == ImageError::kEmpty) return;
+    ++counters_.storage_errors;
+    // Part of it may be in: start from nothing rather than from a mixture.
+    learner_.configure(profile_.network(), profile_.learner, neuron_);
+  }
+
+  // The whole table and window in one call. On a module that means erasing and programming a flash sector, which
+  // takes far longer than a control period: a service tool saves while the robot stands still.
+  protocol::ServiceError save_image(std::uint16_t& rules_saved) {
+    rules_saved = 0;
+    if (store_ == nullptr) return protocol::ServiceError::kNotPermitted;
+    const ImageResult r = save_learner_image(learner_, profile_.fingerprint(), *store_);
+    if (!r.ok()) {
+      ++counters_.storage_errors;
+      return protocol::ServiceError::kStorageFailed;
+    }
+    rules_saved = r.rules;
+    return protocol::ServiceError::kOk;
+  }
+
+  // Forgets the saved image; the running learner keeps its rules until the module restarts.
+  protocol::ServiceError erase_image(std::uint16_t& rules_saved) {
+    rules_saved = 0;
+    if (store_ == nullptr) return protocol::ServiceError::kNotPermitted;
+    if (store_->erase() != hal::StorageStatus::kOk) {
+      ++counters_.storage_errors;
+      return protocol::ServiceError::kStorageFailed;
+    }
+    return protocol::ServiceError::kOk;
   }
 
   void reply_decode_error(const protocol::CanFrame& frame, protocol::CodecResult r) {
@@ -571,6 +616,8 @@ class ModuleNode {
   Port& port_;
   Joint& joint_;
   const Clock& clock_;
+  Store* store_ = nullptr;
+  ImageResult restored_{};
   RobotProfile profile_{};
   Learner learner_{};
   core::Rng rng_{0};

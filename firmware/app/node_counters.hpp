@@ -25,6 +25,7 @@ struct NodeCounters {
   std::uint32_t encode_failures = 0;   // messages that did not encode (a bug: counted, never sent)
   std::uint32_t service_requests = 0;  // well-formed service requests served
   std::uint32_t service_errors = 0;    // service responses with an error status
+  std::uint32_t storage_errors = 0;    // saves, erases and start-up restores of the learner image that failed
   std::uint32_t learn_units = 0;       // learner work units spent (wraps)
 };
 

@@ -26,6 +26,7 @@
 #include "firmware/core/capacity.hpp"
 #include "firmware/core/config.hpp"
 #include "firmware/core/quantizer.hpp"
+#include "hal/crc32.hpp"
 #include "hal/joint_io.hpp"
 #include "protocol/ids.hpp"
 #include "protocol/messages.hpp"
@@ -179,6 +180,38 @@ struct RobotProfile {
     if (cycle_timeout_us == 0) return ProfileError::kBadTimeout;
     if (reward_horizon < 1 || reward_horizon > kMaxRewardHorizon) return ProfileError::kBadRewardHorizon;
     return ProfileError::kOk;
+  }
+
+  // A CRC-32 of everything that gives a saved rule or sample its meaning: the modules, the output alphabet (what
+  // each output index stands for), the inputs (source, scope, quantizer) and the reward horizon (what a reward
+  // credits). A learner image (learner_image.hpp) records it, and a module refuses an image made under another
+  // profile. The learner's parameters are not in it: they may change between saves (a restored learner re-tests
+  // its rules under the current ones).
+  constexpr std::uint32_t fingerprint() const {
+    hal::Crc32 crc;
+    crc.add_u8(modules);
+    crc.add_u8(outputs);
+    crc.add_u8(static_cast<std::uint8_t>(alphabet_kind));
+    for (std::uint8_t y = 0; y < outputs && y < Cap::kOutputs; ++y) {
+      crc.add_f32(alphabet[y].horizontal);
+      crc.add_f32(alphabet[y].vertical);
+    }
+    for (const InputSpec& in : inputs) {
+      crc.add_u8(static_cast<std::uint8_t>(in.source));
+      crc.add_u8(static_cast<std::uint8_t>(in.scope));
+      if (in.source == InputSource::kNone || is_output_source(in.source)) continue;
+      const core::Quantizer<Cap::kLevels>& q = in.quantizer;
+      crc.add_u8(static_cast<std::uint8_t>(q.kind()));
+      crc.add_u8(q.levels());
+      if (q.kind() == core::QuantizerKind::kUniform) {
+        crc.add_f32(q.lo());
+        crc.add_f32(q.hi());
+      } else {
+        for (std::size_t i = 0; i + 1 < q.levels(); ++i) crc.add_f32(q.threshold(i));
+      }
+    }
+    crc.add_u8(reward_horizon);
+    return crc.value();
   }
 
  private:

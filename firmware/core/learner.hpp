@@ -52,6 +52,18 @@ enum class SampleStatus : std::uint8_t {
   kBadLevel,    // a level outside its quantizer's range, or a level for an input the neuron does not have
 };
 
+// Why restore_rule() refused a rule.
+enum class RestoreStatus : std::uint8_t {
+  kOk,
+  kNotConfigured,
+  kWindowNotEmpty,  // restoring is for a learner that has no samples yet (see restore_rule())
+  kNotApplicable,   // the rule cannot apply to this learner's neuron(s): bad neuron, level or output
+  kTooLong,         // longer than d_max
+  kNotALaw,         // a rule of length >= d0 that is not a law (the table keeps only laws there)
+  kDuplicate,       // already restored (roots are not duplicates: restoring one sets its law flag)
+  kTableFull,
+};
+
 template <class Cap>
 class Learner {
  public:
@@ -164,26 +176,14 @@ class Learner {
   // insertion (work_units.hpp), counted in Counters::sample_units and taken out of the next slice's budget.
   SampleStatus add_sample(const Sample<Cap>& s) {
     if (!configured_) return SampleStatus::kNotConfigured;
-    const SampleStatus check = check_sample(s);
-    if (check != SampleStatus::kOk) {
-      ++counters_.samples_rejected;
-      return check;
-    }
-    if (window_.full()) evict_oldest();
-    const Slot slot = Window<Cap>::to_slot(s);
-    const bool is_high = binarise(s.reward);
-    window_.push(slot, is_high);
-    global_.add(slot.reward, is_high);
-    std::uint32_t units = kUnitsPerSampleBookkeeping;
-    units += apply_all<+1>(table_.data(), size_, slot, is_high);
-    if (batch_live()) {
-      // every sample entering after a scan started is past scan_end_: count it now
-      units += apply_all<+1>(batch_.data() + finalize_index_, batch_size_ - finalize_index_, slot, is_high);
-    }
-    counters_.sample_units += units;
-    note_sample_work(units);
-    ++counters_.samples_added;
-    return SampleStatus::kOk;
+    return insert(s, false, false);
+  }
+
+  // add_sample() for a sample of a saved window (restore_rule()), with the Fisher "high" flag it had then
+  // (window_high()): against the mean of the samples replayed before it, it could come out otherwise.
+  SampleStatus restore_sample(const Sample<Cap>& s, bool is_high) {
+    if (!configured_) return SampleStatus::kNotConfigured;
+    return insert(s, true, is_high);
   }
 
   // One bounded piece of the search. Returns the units spent (< slice_budget + max_step_units(); see the top).
@@ -277,6 +277,36 @@ class Learner {
       ++counters_.decisions_common;
     }
     return d;
+  }
+
+  // Restores one rule of a saved learner (firmware/app/rule_image.hpp): the rule joins the table with its law
+  // flag, as if the search had found it. Only while the window is empty, i.e. right after configure(): the saved
+  // samples, added afterwards with restore_sample(), then give every rule exact statistics, and the generator re-tests
+  // the rules on them as it walks the table. The learner must be configured as the saved one was.
+  RestoreStatus restore_rule(const Premise<Cap>& premise, bool law) {
+    if (!configured_) return RestoreStatus::kNotConfigured;
+    if (window_.size() != 0) return RestoreStatus::kWindowNotEmpty;
+    const Entry e = Entry::from_premise(premise);
+    if (premise.neuron != kNone && premise.neuron >= neurons_) return RestoreStatus::kNotApplicable;
+    if (!applicable_somewhere(e)) return RestoreStatus::kNotApplicable;
+    const std::uint8_t length = e.length();
+    if (length > params_.d_max && length > 1) return RestoreStatus::kTooLong;
+    const bool base = length < params_.d0 || length == 1;
+    if (!base && !law) return RestoreStatus::kNotALaw;
+    const std::uint16_t existing = find_entry(e);
+    Entry* target = nullptr;
+    if (existing != kNoRule) {
+      if (!table_[existing].base() || length != 1) return RestoreStatus::kDuplicate;
+      target = &table_[existing];
+    } else {
+      if (size_ >= Cap::kRules) return RestoreStatus::kTableFull;
+      table_[size_] = e;
+      target = &table_[size_++];
+    }
+    target->flags = static_cast<std::uint8_t>((law ? Entry::kLaw : 0u) | (base ? Entry::kBase : 0u));
+    ++changes_;
+    converged_ = false;
+    return RestoreStatus::kOk;
   }
 
   // --- Inspection -------------------------------------------------------------------------------------------
@@ -381,6 +411,30 @@ class Learner {
   }
 
   bool batch_live() const { return phase_ != Phase::kGenerating; }
+
+  // The "high" flag is the given one, or binarise() against the window as it is after the eviction.
+  SampleStatus insert(const Sample<Cap>& s, bool given, bool given_high) {
+    const SampleStatus check = check_sample(s);
+    if (check != SampleStatus::kOk) {
+      ++counters_.samples_rejected;
+      return check;
+    }
+    if (window_.full()) evict_oldest();
+    const bool is_high = given ? given_high : binarise(s.reward);
+    const Slot slot = Window<Cap>::to_slot(s);
+    window_.push(slot, is_high);
+    global_.add(slot.reward, is_high);
+    std::uint32_t units = kUnitsPerSampleBookkeeping;
+    units += apply_all<+1>(table_.data(), size_, slot, is_high);
+    if (batch_live()) {
+      // every sample entering after a scan started is past scan_end_: count it now
+      units += apply_all<+1>(batch_.data() + finalize_index_, batch_size_ - finalize_index_, slot, is_high);
+    }
+    counters_.sample_units += units;
+    note_sample_work(units);
+    ++counters_.samples_added;
+    return SampleStatus::kOk;
+  }
 
   // Saturating: samples added while no slice runs (learning off) must not wrap the sum.
   void note_sample_work(std::uint32_t units) {

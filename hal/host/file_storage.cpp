@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "hal/host/crc32.hpp"
+#include "hal/crc32.hpp"
 
 namespace vertebra::hal {
 
@@ -37,22 +37,39 @@ StorageStatus FileStorage::fail(StorageStatus status, const std::string& what) {
   return status;
 }
 
-StorageStatus FileStorage::save(const std::uint8_t* data, std::size_t size) {
-  if (size > capacity_) {
+StorageStatus FileStorage::begin_save() {
+  writing_.clear();
+  is_writing_ = true;
+  return StorageStatus::kOk;
+}
+
+StorageStatus FileStorage::append(const std::uint8_t* data, std::size_t size) {
+  if (!is_writing_) return fail(StorageStatus::kNotWriting, "append without begin_save");
+  if (size > capacity_ - writing_.size()) {
+    const std::size_t total = writing_.size() + size;
+    is_writing_ = false;
+    writing_.clear();
     return fail(StorageStatus::kTooLarge,
-                "blob of " + std::to_string(size) + " bytes exceeds capacity " + std::to_string(capacity_));
+                "blob of " + std::to_string(total) + " bytes exceeds capacity " + std::to_string(capacity_));
   }
+  writing_.insert(writing_.end(), data, data + size);
+  return StorageStatus::kOk;
+}
+
+StorageStatus FileStorage::commit() {
+  if (!is_writing_) return fail(StorageStatus::kNotWriting, "commit without begin_save");
+  const std::size_t size = writing_.size();
   std::uint8_t header[kHeaderSize] = {};
   std::memcpy(header, kMagic, sizeof kMagic);
   put_u32(header + 4, kFormatVersion);
   put_u32(header + 8, static_cast<std::uint32_t>(size));
-  put_u32(header + 12, crc32(data, size));
+  put_u32(header + 12, crc32(writing_.data(), size));
 
   const std::string temp = path_ + ".tmp";
   std::FILE* file = std::fopen(temp.c_str(), "wb");
   if (file == nullptr) return fail(StorageStatus::kIoError, "cannot create " + temp + ": " + errno_text());
   bool written = std::fwrite(header, 1, kHeaderSize, file) == kHeaderSize;
-  if (written && size > 0) written = std::fwrite(data, 1, size, file) == size;
+  if (written && size > 0) written = std::fwrite(writing_.data(), 1, size, file) == size;
   written = std::fflush(file) == 0 && written;
   written = std::fclose(file) == 0 && written;
   if (!written) {
@@ -64,11 +81,17 @@ StorageStatus FileStorage::save(const std::uint8_t* data, std::size_t size) {
     std::remove(temp.c_str());
     return fail(StorageStatus::kIoError, "cannot replace the file: " + reason);
   }
+  cache_.swap(writing_);
+  cached_ = true;
+  writing_.clear();
+  is_writing_ = false;
   last_error_.clear();
   return StorageStatus::kOk;
 }
 
-LoadResult FileStorage::load(std::uint8_t* out, std::size_t capacity) {
+LoadResult FileStorage::saved() {
+  cached_ = false;
+  cache_.clear();
   std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path_.c_str(), "rb"));
   if (!file) {
     if (errno == ENOENT) {
@@ -96,11 +119,6 @@ LoadResult FileStorage::load(std::uint8_t* out, std::size_t capacity) {
                                               std::to_string(capacity_)),
             0};
   }
-  if (size > capacity) {
-    return {fail(StorageStatus::kBufferTooSmall, "blob of " + std::to_string(size) + " bytes, buffer of " +
-                                                     std::to_string(capacity)),
-            0};
-  }
   std::vector<std::uint8_t> blob(size);
   if (std::fread(blob.data(), 1, size, file.get()) != size) {
     return {fail(StorageStatus::kCorrupt, "truncated blob (header says " + std::to_string(size) + " bytes)"), 0};
@@ -109,12 +127,29 @@ LoadResult FileStorage::load(std::uint8_t* out, std::size_t capacity) {
   if (crc32(blob.data(), size) != get_u32(header + 12)) {
     return {fail(StorageStatus::kCorrupt, "CRC mismatch"), 0};
   }
-  if (size > 0) std::memcpy(out, blob.data(), size);
+  cache_.swap(blob);
+  cached_ = true;
   last_error_.clear();
   return {StorageStatus::kOk, size};
 }
 
+StorageStatus FileStorage::read(std::size_t offset, std::uint8_t* out, std::size_t size) {
+  if (!cached_) {
+    const LoadResult checked = saved();
+    if (checked.status != StorageStatus::kOk) return checked.status;
+  }
+  if (offset > cache_.size() || size > cache_.size() - offset) {
+    return fail(StorageStatus::kOutOfRange, "read of " + std::to_string(size) + " bytes at offset " +
+                                                std::to_string(offset) + " past the blob's " +
+                                                std::to_string(cache_.size()));
+  }
+  if (size > 0) std::memcpy(out, cache_.data() + offset, size);
+  return StorageStatus::kOk;
+}
+
 StorageStatus FileStorage::erase() {
+  cached_ = false;
+  cache_.clear();
   if (std::remove(path_.c_str()) != 0 && errno != ENOENT) {
     return fail(StorageStatus::kIoError, "cannot remove: " + errno_text());
   }

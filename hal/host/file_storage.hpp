@@ -1,12 +1,14 @@
 // hal::Storage in a file, for node processes on Linux. File layout (little-endian):
 //   [0..3] magic "VTBS", [4..7] format version 1, [8..11] blob length, [12..15] CRC-32 of the blob, [16..] blob.
-// save() writes PATH.tmp and renames it over PATH, so a crash mid-save leaves the previous blob intact.
+// The blob being written is kept in memory; commit() writes PATH.tmp and renames it over PATH, so a crash
+// mid-save leaves the previous blob intact. saved() reads and checks the whole file and keeps it for read().
 // Every failure leaves a message naming the file and the problem in last_error().
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "hal/storage.hpp"
 
@@ -20,8 +22,11 @@ class FileStorage {
   FileStorage(std::string path, std::size_t capacity) : path_(std::move(path)), capacity_(capacity) {}
 
   std::size_t capacity() const { return capacity_; }
-  StorageStatus save(const std::uint8_t* data, std::size_t size);
-  LoadResult load(std::uint8_t* out, std::size_t capacity);
+  StorageStatus begin_save();
+  StorageStatus append(const std::uint8_t* data, std::size_t size);
+  StorageStatus commit();
+  LoadResult saved();
+  StorageStatus read(std::size_t offset, std::uint8_t* out, std::size_t size);
   StorageStatus erase();
 
   const std::string& path() const { return path_; }
@@ -33,6 +38,10 @@ class FileStorage {
   std::string path_;
   std::size_t capacity_;
   std::string last_error_;
+  std::vector<std::uint8_t> writing_;
+  bool is_writing_ = false;
+  std::vector<std::uint8_t> cache_;  // the file's blob as saved() last checked it
+  bool cached_ = false;
 };
 
 static_assert(Storage<FileStorage>);

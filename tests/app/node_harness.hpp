@@ -7,11 +7,13 @@
 
 #include <array>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "firmware/app/module_node.hpp"
 #include "hal/host/clocks.hpp"
 #include "hal/host/in_process_bus.hpp"
+#include "hal/host/memory_storage.hpp"
 #include "hal/host/simulated_joint_io.hpp"
 #include "protocol/codec.hpp"
 
@@ -19,7 +21,7 @@ namespace vertebra::app::test {
 
 using Port = hal::InProcessPort;
 using Joint = hal::SimulatedJointIo<Port>;
-using Node = ModuleNode<Port, Joint, hal::ManualClock>;
+using Node = ModuleNode<Port, Joint, hal::ManualClock, hal::MemoryStorage>;
 using Levels = std::array<std::uint8_t, protocol::kMaxInputs>;
 
 inline constexpr std::uint8_t kAbsent = protocol::kAbsentLevel;
@@ -55,11 +57,12 @@ struct Sent {
 class Harness {
  public:
   // The joint (and the SENSOR filter) are module `joint_module`'s; init() may still give the node another id.
-  explicit Harness(std::uint8_t joint_module, std::size_t node_queue = 1024)
+  // `store`, when given, is the node's persistent storage (it must outlive the harness).
+  explicit Harness(std::uint8_t joint_module, std::size_t node_queue = 1024, hal::MemoryStorage* store = nullptr)
       : plant_(bus_.attach(8192)),
         joint_(bus_.attach(64), joint_module),
         node_port_(bus_.attach(node_queue)),
-        node_(node_port_, joint_, clock_) {}
+        node_(node_port_, joint_, clock_, store) {}
   Harness(const Harness&) = delete;
   Harness& operator=(const Harness&) = delete;
 
@@ -170,6 +173,37 @@ class Harness {
 // delayed output; the head x2 = its own delayed output, x3 = its bending-angle level.
 inline Levels snake_follower_levels(std::uint8_t x1) { return {x1, kAbsent, kAbsent, kAbsent}; }
 inline Levels snake_head_levels(std::uint8_t x2, std::uint8_t x3) { return {kAbsent, x2, x3, kAbsent}; }
+
+// A few hundred cycles of a 5-joint snake (test_snake(), the node is module 2) in which copying the previous
+// joint's output pays: the node's learner ends with laws, common and specific. Seeded: always the same run.
+inline void learn_snake_copying(Harness& h, std::uint32_t cycles) {
+  constexpr std::uint8_t kModule = 2;
+  std::mt19937 rng(4242);
+  std::array<std::uint8_t, 5> outputs{};
+  std::array<std::uint8_t, 5> previous{};
+  std::int16_t reward = 0;
+  for (std::uint32_t k = 0; k < cycles; ++k) {
+    const Sent s = h.cycle(kModule, k, 0.0f, reward, k == 0);
+    ASSERT_EQ(s.samples.size(), 1u);
+    outputs[1] = s.samples[0].output;
+    int r = 0;
+    for (std::uint8_t j = 0; j < 5; ++j) {
+      if (j == 1) {
+        if (k > 0 && outputs[1] == previous[0]) r += 1500;
+        continue;
+      }
+      const bool copy = j > 0 && k > 0 && rng() % 2 == 0;
+      outputs[j] = copy ? previous[j - 1] : static_cast<std::uint8_t>(rng() % 5);
+      if (copy) r += 1500;
+      const std::uint8_t delayed = k == 0 ? kAbsent : previous[j == 0 ? 0 : j - 1];
+      const Levels levels = j == 0 ? snake_head_levels(delayed, static_cast<std::uint8_t>(rng() % 9))
+                                   : snake_follower_levels(delayed);
+      h.sample(static_cast<std::uint8_t>(j + 1), k, outputs[j], levels);
+    }
+    reward = static_cast<std::int16_t>(r - 2000 + static_cast<int>(rng() % 400));
+    previous = outputs;
+  }
+}
 
 inline float target_of(const protocol::Motor& m) { return protocol::raw_to_angle<float>(m.horizontal); }
 

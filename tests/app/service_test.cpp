@@ -1,12 +1,11 @@
 // The node's services: every parameter reads back what the node uses; exploration, learning_enabled and alpha
 // can be written (the response echoes the value in force); read-only and out-of-range writes are refused with
 // the right ServiceError; malformed requests get an error answer; the rule table read segment by segment
-// reassembles (protocol::RuleAssembler) into the node's rules; save and erase answer kNotPermitted (persistent
-// rule storage is not supported yet).
+// reassembles (protocol::RuleAssembler) into the node's rules; without storage, save and erase answer
+// kNotPermitted (persistence_test.cpp covers a node with storage).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <vector>
 
 #include "node_harness.hpp"
@@ -54,40 +53,10 @@ protocol::CanFrame request_frame(std::initializer_list<std::uint8_t> bytes, std:
   return f;
 }
 
-// A few hundred cycles of a 5-joint snake in which copying the previous joint's output pays: module 2's
-// learner ends with laws, common and specific, to read back.
-void learn_something(Harness& h, std::uint32_t cycles) {
-  std::mt19937 rng(4242);
-  std::array<std::uint8_t, 5> outputs{};
-  std::array<std::uint8_t, 5> previous{};
-  std::int16_t reward = 0;
-  for (std::uint32_t k = 0; k < cycles; ++k) {
-    const Sent s = h.cycle(kModule, k, 0.0f, reward, k == 0);
-    ASSERT_EQ(s.samples.size(), 1u);
-    outputs[1] = s.samples[0].output;
-    int r = 0;
-    for (std::uint8_t j = 0; j < 5; ++j) {
-      if (j == 1) {
-        if (k > 0 && outputs[1] == previous[0]) r += 1500;
-        continue;
-      }
-      const bool copy = j > 0 && k > 0 && rng() % 2 == 0;
-      outputs[j] = copy ? previous[j - 1] : static_cast<std::uint8_t>(rng() % 5);
-      if (copy) r += 1500;
-      const std::uint8_t delayed = k == 0 ? kAbsent : previous[j == 0 ? 0 : j - 1];
-      const Levels levels = j == 0 ? snake_head_levels(delayed, static_cast<std::uint8_t>(rng() % 9))
-                                   : snake_follower_levels(delayed);
-      h.sample(static_cast<std::uint8_t>(j + 1), k, outputs[j], levels);
-    }
-    reward = static_cast<std::int16_t>(r - 2000 + static_cast<int>(rng() % 400));
-    previous = outputs;
-  }
-}
-
 TEST(NodeService, ReadsEveryParameter) {
   Harness h(kModule);
   h.start(test_snake(), kModule);
-  learn_something(h, 60);
+  learn_snake_copying(h, 60);
   const Node& n = h.node();
   const core::LearnerParams& p = n.profile().learner;
   const struct {
@@ -262,17 +231,6 @@ TEST(NodeService, RequestsForAnotherModuleAreNotAnswered) {
   EXPECT_EQ(h.node().counters().malformed_frames, 0u);
 }
 
-TEST(NodeService, SaveAndEraseAreNotSupportedYet) {
-  Harness h(kModule);
-  h.start(test_snake(), kModule);
-  for (const ServiceRequest& req : {ServiceRequest::save_rules(kModule), ServiceRequest::erase_rules(kModule)}) {
-    const ServiceResponse r = ask(h, req);
-    EXPECT_EQ(r.op, req.op);
-    EXPECT_EQ(r.status, ServiceError::kNotPermitted);
-  }
-  EXPECT_EQ(h.node().counters().service_errors, 2u);
-}
-
 // Reads rule `index` segment by segment, as a service client would.
 protocol::AssemblyStatus read_rule(Harness& h, std::uint16_t index, protocol::RuleRecord& out) {
   protocol::RuleAssembler assembler;
@@ -292,7 +250,7 @@ protocol::AssemblyStatus read_rule(Harness& h, std::uint16_t index, protocol::Ru
 TEST(NodeService, TheRuleTableReadsBackSegmentBySegment) {
   Harness h(kModule);
   h.start(test_snake(), kModule);
-  learn_something(h, 400);
+  learn_snake_copying(h, 400);
   const Node& n = h.node();
   const std::size_t count = n.learner().rule_count();
   ASSERT_GT(n.common_rules() + n.specific_rules(), 0) << "the scenario produced no laws to read";

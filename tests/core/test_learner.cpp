@@ -342,5 +342,74 @@ TEST(Learner, ModuleKeepsOnlyRulesThatCanApplyToItsNeuron) {
   }
 }
 
+// restore_rule(): a learned table rebuilt rule by rule, then its window replayed, is the same table with the
+// same statistics; and every refusal has its own status.
+TEST(Learner, RestoredRulesAndReplayedSamplesRebuildTheTable) {
+  constexpr std::uint8_t own = 0;
+  auto learned = std::make_unique<Learner<Cap>>();
+  ASSERT_TRUE(learned->configure(World::network<Cap>(), {}, own).ok());
+  World world(17);
+  for (int cycle = 0; cycle < 800; ++cycle) {
+    for (std::uint8_t j = 0; j < World::kNeurons; ++j) learned->add_sample(world.sample<Cap>(j));
+    learned->learn_slice();
+  }
+  ASSERT_GT(learned->rule_count(), learned->outputs(own)) << "the scenario found no rule beyond the roots";
+
+  auto restored = std::make_unique<Learner<Cap>>();
+  ASSERT_TRUE(restored->configure(World::network<Cap>(), {}, own).ok());
+  for (std::size_t i = 0; i < learned->rule_count(); ++i) {
+    const RuleInfo<Cap> r = learned->rule(i);
+    ASSERT_EQ(restored->restore_rule(r.premise, r.law), RestoreStatus::kOk) << "rule " << i;
+  }
+  for (std::size_t i = 0; i < learned->window_size(); ++i) {
+    ASSERT_EQ(restored->restore_sample(learned->window_sample(i), learned->window_high(i)), SampleStatus::kOk);
+  }
+  ASSERT_EQ(restored->rule_count(), learned->rule_count());
+  for (std::size_t i = 0; i < learned->rule_count(); ++i) {
+    const RuleInfo<Cap> a = learned->rule(i);
+    const std::uint16_t at = restored->find(a.premise);
+    ASSERT_NE(at, kNoRule) << "rule " << i;
+    const RuleInfo<Cap> b = restored->rule(at);
+    EXPECT_EQ(a.law, b.law) << "rule " << i;
+    EXPECT_EQ(a.base, b.base) << "rule " << i;
+    EXPECT_EQ(a.stats, b.stats) << "rule " << i;
+  }
+  EXPECT_TRUE(test::table_is_exact(*restored));
+
+  // Refusals.
+  Premise<Cap> law;
+  for (std::size_t i = 0; i < learned->rule_count(); ++i) {
+    if (learned->rule(i).law && learned->rule(i).length > 1) law = learned->rule(i).premise;
+  }
+  ASSERT_GT(law.length(), 1u);
+  EXPECT_EQ(restored->restore_rule(law, true), RestoreStatus::kWindowNotEmpty);
+  auto fresh = std::make_unique<Learner<Cap>>();
+  EXPECT_EQ(fresh->restore_rule(law, true), RestoreStatus::kNotConfigured);
+  ASSERT_TRUE(fresh->configure(World::network<Cap>(), {}, own).ok());
+  EXPECT_EQ(fresh->restore_rule(law, false), RestoreStatus::kNotALaw);
+  ASSERT_EQ(fresh->restore_rule(law, true), RestoreStatus::kOk);
+  EXPECT_EQ(fresh->restore_rule(law, true), RestoreStatus::kDuplicate);
+  Premise<Cap> root;
+  root.output = 1;
+  EXPECT_EQ(fresh->restore_rule(root, true), RestoreStatus::kOk);  // a root: sets its law flag
+  EXPECT_TRUE(fresh->rule(fresh->find(root)).law);
+  Premise<Cap> other_neuron = law;
+  other_neuron.neuron = 3;  // a module learner for neuron 0 keeps no rule specific to neuron 3
+  EXPECT_EQ(fresh->restore_rule(other_neuron, true), RestoreStatus::kNotApplicable);
+  other_neuron.neuron = 200;
+  EXPECT_EQ(fresh->restore_rule(other_neuron, true), RestoreStatus::kNotApplicable);
+  Premise<Cap> bad_output = law;
+  bad_output.output = 7;  // the planted world's neurons have fewer outputs
+  EXPECT_EQ(fresh->restore_rule(bad_output, true), RestoreStatus::kNotApplicable);
+  Premise<Cap> too_long;
+  too_long.neuron = own;
+  too_long.levels = {0, 0, kNone, kNone};  // (i=1)&(x1=0)&(x2=0)&(y=0): length 4
+  LearnerParams shallow;
+  shallow.d_max = 3;
+  auto short_learner = std::make_unique<Learner<Cap>>();
+  ASSERT_TRUE(short_learner->configure(World::network<Cap>(), shallow, own).ok());
+  EXPECT_EQ(short_learner->restore_rule(too_long, true), RestoreStatus::kTooLong);
+}
+
 }  // namespace
 }  // namespace vertebra::core

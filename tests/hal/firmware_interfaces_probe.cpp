@@ -46,20 +46,40 @@ struct TickClock {
   std::uint64_t now_us() const { return ticks; }
 };
 
+// A flash sector written in place: the blob's size is programmed last, so an unfinished save leaves none.
 struct FlashSector {
   std::array<std::uint8_t, 32> cells = {};
   std::size_t used = 0;
+  std::size_t written = 0;
+  bool writing = false;
   std::size_t capacity() { return cells.size(); }
-  StorageStatus save(const std::uint8_t* data, std::size_t size) {
-    if (size > cells.size()) return StorageStatus::kTooLarge;
-    std::memcpy(cells.data(), data, size);
-    used = size;
+  StorageStatus begin_save() {
+    used = 0;
+    written = 0;
+    writing = true;
     return StorageStatus::kOk;
   }
-  LoadResult load(std::uint8_t* out, std::size_t size) {
-    if (used > size) return {StorageStatus::kBufferTooSmall, 0};
-    std::memcpy(out, cells.data(), used);
-    return {StorageStatus::kOk, used};
+  StorageStatus append(const std::uint8_t* data, std::size_t size) {
+    if (!writing) return StorageStatus::kNotWriting;
+    if (size > cells.size() - written) {
+      writing = false;
+      return StorageStatus::kTooLarge;
+    }
+    std::memcpy(cells.data() + written, data, size);
+    written += size;
+    return StorageStatus::kOk;
+  }
+  StorageStatus commit() {
+    if (!writing) return StorageStatus::kNotWriting;
+    used = written;
+    writing = false;
+    return StorageStatus::kOk;
+  }
+  LoadResult saved() { return used == 0 ? LoadResult{StorageStatus::kEmpty, 0} : LoadResult{StorageStatus::kOk, used}; }
+  StorageStatus read(std::size_t offset, std::uint8_t* out, std::size_t size) {
+    if (offset > used || size > used - offset) return StorageStatus::kOutOfRange;
+    std::memcpy(out, cells.data() + offset, size);
+    return StorageStatus::kOk;
   }
   StorageStatus erase() {
     used = 0;
@@ -109,11 +129,11 @@ int run_firmware_interface_probe() {
   if (joint.last.horizontal != 0.5f) return 3;
   FlashSector flash;
   const std::uint8_t blob[3] = {7, 8, 9};
-  if (flash.save(blob, 3) != StorageStatus::kOk) return 4;
+  if (save_blob(flash, blob, 3) != StorageStatus::kOk) return 4;
   std::uint8_t out[2];
-  if (flash.load(out, 2).status != StorageStatus::kBufferTooSmall) return 5;
+  if (load_blob(flash, out, 2).status != StorageStatus::kBufferTooSmall) return 5;
   std::uint8_t all[3];
-  const LoadResult loaded = flash.load(all, 3);
+  const LoadResult loaded = load_blob(flash, all, 3);
   if (loaded.status != StorageStatus::kOk || loaded.size != 3 || all[2] != 9) return 6;
   CounterEntropy entropy;
   if (entropy.seed() == entropy.seed()) return 7;
