@@ -20,6 +20,7 @@ struct LearnCommand {
   bool no_trajectory = false;
   bool progress = false;
   std::vector<std::string> kills;
+  std::string images;
 };
 
 learning::ModuleKill parse_kill(const std::string& text) {
@@ -50,6 +51,7 @@ void run_learn_command(const LearnCommand& cmd) {
   options.out = cmd.run.out;
   options.trajectory = !cmd.no_trajectory;
   options.progress = cmd.progress;
+  options.images = cmd.images;
   for (const std::string& k : cmd.kills) options.kills.push_back(parse_kill(k));
   const auto start = std::chrono::steady_clock::now();
   auto summary = learning::run_learn(loaded, *profile, options);
@@ -58,6 +60,7 @@ void run_learn_command(const LearnCommand& cmd) {
   print_learning_summary(*summary, wall);
   std::printf("wrote %s/{log.csv,learning.csv,summary.json%s,rules/}\n", cmd.run.out.c_str(),
               cmd.no_trajectory ? "" : ",trajectory.bin");
+  if (!cmd.images.empty()) std::printf("learner images in %s/module_<i>.image\n", cmd.images.c_str());
 }
 
 }  // namespace
@@ -70,6 +73,10 @@ void add_learn_command(CLI::App& app) {
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
   cmd->add_flag("--progress", state->progress, "Print a progress line every 10 simulated seconds");
   cmd->add_option("--kill", state->kills, "Stop a module's node at a simulated time, MODULE@SECONDS (repeatable)");
+  cmd->add_option("--images", state->images,
+                  "Directory of the modules' learner images: each restores DIR/module_<i>.image if present and "
+                  "saves it (service kSaveRules) after the last cycle")
+      ->type_name("DIR");
   cmd->callback([state] { run_learn_command(*state); });
 }
 

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <system_error>
 
 #include "firmware/app/module_node.hpp"
 #include "hal/host/clocks.hpp"
+#include "hal/host/file_storage.hpp"
 #include "hal/host/in_process_bus.hpp"
 #include "hal/host/simulated_joint_io.hpp"
 #include "sim_host/learning/learning_log.hpp"
@@ -29,11 +32,12 @@ namespace {
 
 using Port = hal::InProcessPort;
 using Joint = hal::SimulatedJointIo<Port>;
-using Node = app::ModuleNode<Port, Joint, hal::ManualClock>;
+using Node = app::ModuleNode<Port, Joint, hal::ManualClock, hal::FileStorage>;
 
 constexpr std::size_t kNodeQueue = 512;
 
 struct Module {
+  std::unique_ptr<hal::FileStorage> store;  // the learner image's file, with LearnOptions::images
   std::unique_ptr<Joint> joint;
   std::unique_ptr<Node> node;
   double dies_at = -1.0;  // simulated time from which the node no longer runs (< 0: never)
@@ -41,6 +45,27 @@ struct Module {
 
 std::uint64_t to_us(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e6)); }
 
+std::string image_path(const std::string& dir, int module) {
+  return (std::filesystem::path(dir) / ("module_" + std::to_string(module) + ".image")).string();
+}
+
+// What a node made of its image at start, for summary.json (and a warning when it could not use it).
+nlohmann::json restore_summary(const Module& m, int module) {
+  const app::ImageResult& r = m.node->restored();
+  nlohmann::json j = {{"file", m.store->path()}, {"restored", r.ok()}, {"restored_rules", r.rules},
+                      {"restored_samples", r.samples}};
+  if (!r.ok() && r.error != app::ImageError::kEmpty) {
+    std::string why = app::to_string(r.error);
+    if (r.error == app::ImageError::kStorage && !m.store->last_error().empty()) why += ": " + m.store->last_error();
+    if (r.error == app::ImageError::kBadRule || r.error == app::ImageError::kBadSample) {
+      why += " (record " + std::to_string(r.index) + ")";
+    }
+    j["restore_error"] = why;
+    std::fprintf(stderr, "module %d: ignored its image %s: %s; it starts with no rules\n", module,
+                 m.store->path().c_str(), why.c_str());
+  }
+  return j;
+}
 }  // namespace
 
 Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotProfile& profile,
@@ -66,12 +91,20 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   hal::ManualClock clock;
   Port& plant_port = bus.attach(kNodeQueue);
   PlantNode<Port> plant_node(plant, plant_port);
+  if (!options.images.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.images, ec);
+    if (ec) return Error{"--images " + options.images + ": cannot create the directory: " + ec.message()};
+  }
   std::vector<Module> modules(profile.modules);
   for (int j = 0; j < profile.modules; ++j) {
     const auto id = static_cast<std::uint8_t>(j + 1);
     Module& m = modules[static_cast<std::size_t>(j)];
+    if (!options.images.empty()) {
+      m.store = std::make_unique<hal::FileStorage>(image_path(options.images, id), app::kMaxImageSize<app::Cap>);
+    }
     m.joint = std::make_unique<Joint>(bus.attach(16), id);
-    m.node = std::make_unique<Node>(bus.attach(kNodeQueue), *m.joint, clock);
+    m.node = std::make_unique<Node>(bus.attach(kNodeQueue), *m.joint, clock, m.store.get());
     const app::NodeInitError e = m.node->init(profile, id, module_seed(options.seed, id));
     if (e != app::NodeInitError::kOk) {
       return Error{"module " + std::to_string(id) + " refused its profile (error " +
@@ -143,6 +176,21 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
                     {"missing_samples", nc.missing_samples},
                     {"malformed_frames", nc.malformed_frames},
                     {"unknown_frames", nc.unknown_frames}};
+    if (m.store) {
+      nlohmann::json image = restore_summary(m, report.module);
+      // Saved the way a service tool saves: the kSaveRules request over the bus.
+      auto saved = alive ? service_call(client, protocol::ServiceRequest::save_rules(static_cast<std::uint8_t>(j + 1)), wait)
+                         : Result<protocol::ServiceResponse>{Error{"the module's node is dead"}};
+      if (saved && saved->status == protocol::ServiceError::kOk) {
+        image["saved_rules"] = saved->rule;
+      } else {
+        std::string why = saved ? std::string(protocol::to_string(saved->status)) : saved.error().message;
+        if (saved && !m.store->last_error().empty()) why += ": " + m.store->last_error();
+        image["save_error"] = why;
+        std::fprintf(stderr, "module %d: image not saved: %s\n", report.module, why.c_str());
+      }
+      report.stats["image"] = std::move(image);
+    }
     reports.push_back(std::move(report));
   }
 

@@ -29,9 +29,13 @@ struct LearnOptions {
   double poll_step_s = 0.001;      // simulated time between polls while waiting
   std::vector<ModuleKill> kills;   // failure injection
   bool progress = false;           // a line on stderr every 10 simulated seconds
+  // Directory of the modules' learner images (firmware/app/learner_image.hpp), "" for none. Each node restores
+  // DIR/module_<i>.image at start when it is there, and is asked over the bus to save it after the last cycle.
+  std::string images;
 };
 
 // Runs and writes DIR/{log.csv,summary.json,trajectory.bin,learning.csv,rules/module_<i>.txt}. Returns the summary.
+// With LearnOptions::images, each module's entry in summary.json also says what it restored and saved.
 Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotProfile& profile,
                                  const LearnOptions& options);
 

@@ -25,7 +25,8 @@ using vertebra::test::vertebra;
 TEST(CliLearn, Help) {
   const Outcome help = vertebra("learn --help");
   EXPECT_EQ(help.status, 0);
-  for (const char* flag : {"--robot", "--segments", "--seconds", "--seed", "--out", "--kill", "--no-trajectory"}) {
+  for (const char* flag : {"--robot", "--segments", "--seconds", "--seed", "--out", "--kill", "--no-trajectory",
+                           "--images"}) {
     EXPECT_TRUE(mentions(help, flag)) << "learn --help lacks " << flag;
   }
 }
@@ -53,6 +54,7 @@ TEST(CliLearn, BadFlagsExitWithTwoAndNameTheFlag) {
       {base + "--kill 9@1", "9"},  // the snake has modules 1..5
       {base + "--friction sticky", "--friction"},
       {base + "--bogus", "--bogus"},
+      {base + "--images /proc/vertebra/images", "--images"},  // /proc takes no new directory
   };
   for (const auto& c : cases) {
     const Outcome o = vertebra(c.args);

@@ -1,0 +1,93 @@
+// `vertebra learn --images DIR` (LearnOptions::images): after the last cycle every module saves its learner
+// image through the service request, a second run restores them and starts from the saved rules and window,
+// a dead module's image is not saved, and an image that does not fit (corrupt, or another robot's) is named
+// in summary.json and ignored, the run going on without it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "support.hpp"
+
+namespace vertebra::sim::learning::test {
+namespace {
+
+const nlohmann::json& image_of(const nlohmann::json& summary, int module) {
+  return summary.at("module_stats").at(static_cast<std::size_t>(module - 1)).at("image");
+}
+
+TEST(LearnerImages, SavedAfterTheRunAndRestoredByTheNext) {
+  const std::string images = scratch_dir("images");
+  const nlohmann::json first = learn("snake6", 30.0, 5, scratch_dir("first"), {}, images);
+  ASSERT_FALSE(first.empty());
+  for (int m = 1; m <= 5; ++m) {
+    const nlohmann::json& img = image_of(first, m);
+    EXPECT_FALSE(img.at("restored").get<bool>()) << m;
+    EXPECT_FALSE(img.contains("restore_error")) << m;  // no file yet is not an error
+    ASSERT_TRUE(img.contains("saved_rules")) << img.dump();
+    EXPECT_EQ(img.at("saved_rules").get<int>(), first.at("module_stats")[m - 1].at("rule_table_size").get<int>());
+    EXPECT_TRUE(std::filesystem::exists(images + "/module_" + std::to_string(m) + ".image")) << m;
+  }
+
+  const nlohmann::json second = learn("snake6", 30.0, 5, scratch_dir("second"), {}, images);
+  ASSERT_FALSE(second.empty());
+  for (int m = 1; m <= 5; ++m) {
+    const nlohmann::json& img = image_of(second, m);
+    EXPECT_TRUE(img.at("restored").get<bool>()) << img.dump();
+    EXPECT_EQ(img.at("restored_rules").get<int>(), image_of(first, m).at("saved_rules").get<int>()) << m;
+    EXPECT_EQ(img.at("restored_samples").get<int>(), 1024) << m;  // 30 s of 5 modules fill the window
+  }
+  // The restored modules act on their laws from the first cycle: more law-made decisions than the first run.
+  const auto random_of = [](const nlohmann::json& s) {
+    long n = 0;
+    for (const nlohmann::json& m : s.at("module_stats")) n += m.at("random_decisions").get<long>();
+    return n;
+  };
+  EXPECT_LT(random_of(second), random_of(first));
+}
+
+TEST(LearnerImages, ADeadModuleSavesNothingAndABadImageIsNamedAndIgnored) {
+  const std::string images = scratch_dir("images");
+  const nlohmann::json first = learn("snake6", 10.0, 6, scratch_dir("first"), {{3, 5.0}}, images);
+  ASSERT_FALSE(first.empty());
+  EXPECT_TRUE(image_of(first, 3).contains("save_error"));
+  EXPECT_FALSE(std::filesystem::exists(images + "/module_3.image"));
+  ASSERT_TRUE(image_of(first, 2).contains("saved_rules"));
+
+  // Module 1's file corrupted; module 2's replaced by module 4's (another module's image).
+  const std::string one = images + "/module_1.image";
+  std::vector<char> bytes;
+  {
+    std::ifstream in(one, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_GT(bytes.size(), 40u);
+  bytes[40] = static_cast<char>(bytes[40] ^ 0x20);
+  {
+    std::ofstream out(one, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  std::filesystem::copy_file(images + "/module_4.image", images + "/module_2.image",
+                             std::filesystem::copy_options::overwrite_existing);
+
+  const nlohmann::json second = learn("snake6", 10.0, 6, scratch_dir("second"), {}, images);
+  ASSERT_FALSE(second.empty());
+  const nlohmann::json& m1 = image_of(second, 1);
+  EXPECT_FALSE(m1.at("restored").get<bool>());
+  ASSERT_TRUE(m1.contains("restore_error")) << m1.dump();
+  EXPECT_NE(m1.at("restore_error").get<std::string>().find("CRC"), std::string::npos) << m1.dump();
+  const nlohmann::json& m2 = image_of(second, 2);
+  ASSERT_TRUE(m2.contains("restore_error")) << m2.dump();
+  EXPECT_NE(m2.at("restore_error").get<std::string>().find("another module"), std::string::npos) << m2.dump();
+  EXPECT_TRUE(image_of(second, 4).at("restored").get<bool>());
+  EXPECT_FALSE(image_of(second, 3).at("restored").get<bool>());  // none was saved
+  // Every module saved at the end of the second run, the two that started fresh included.
+  for (int m = 1; m <= 5; ++m) EXPECT_TRUE(image_of(second, m).contains("saved_rules")) << m;
+}
+
+}  // namespace
+}  // namespace vertebra::sim::learning::test
