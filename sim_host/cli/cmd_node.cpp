@@ -18,6 +18,7 @@ struct NodeCommand {
   std::uint64_t seed = 1;
   double cycle_timeout_ms = 1000.0;
   bool quiet = false;
+  std::string image;
 };
 
 void run_node_command(const NodeCommand& cmd) {
@@ -32,6 +33,7 @@ void run_node_command(const NodeCommand& cmd) {
   options.run_seed = cmd.seed;
   options.cycle_timeout_us = static_cast<std::uint32_t>(cmd.cycle_timeout_ms * 1000.0 + 0.5);
   options.quiet = cmd.quiet;
+  options.image = cmd.image;
   auto report = hil::run_node(*profile, options, stop);
   if (!report) throw CommandError(report.error().message);
 }
@@ -54,6 +56,10 @@ void add_node_command(CLI::App& app) {
       ->capture_default_str()
       ->type_name("MS");
   cmd->add_flag("--quiet", state->quiet, "No start and stop lines on stderr");
+  cmd->add_option("--image", state->image,
+                  "The module's learner image file: restored at start if present, written on the service "
+                  "request save-rules, removed on erase-rules")
+      ->type_name("FILE");
   cmd->callback([state] { run_node_command(*state); });
 }
 

@@ -8,6 +8,7 @@
 
 #include "firmware/app/module_node.hpp"
 #include "hal/host/clocks.hpp"
+#include "hal/host/file_storage.hpp"
 #include "hal/host/simulated_joint_io.hpp"
 #include "hal/host/socketcan_port.hpp"
 #include "protocol/ids.hpp"
@@ -18,7 +19,7 @@ namespace {
 
 using Port = hal::SocketCanPort;
 using Joint = hal::SimulatedJointIo<Port>;
-using Node = app::ModuleNode<Port, Joint, hal::SteadyClock>;
+using Node = app::ModuleNode<Port, Joint, hal::SteadyClock, hal::FileStorage>;
 
 // While a cycle is open and undecided the node must notice its own timeout; otherwise it only waits for frames.
 constexpr std::chrono::milliseconds kDecidingPoll{2};
@@ -58,7 +59,9 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
     return Error{std::string("module ") + std::to_string(options.module) + ": " + e.what()};
   }
   hal::SteadyClock clock;
-  Node node(node_port.value(), *joint, clock);
+  std::optional<hal::FileStorage> store;
+  if (!options.image.empty()) store.emplace(options.image, app::kMaxImageSize<app::Cap>);
+  Node node(node_port.value(), *joint, clock, store ? &*store : nullptr);
   const std::uint64_t seed = learning::module_seed(options.run_seed, options.module);
   const app::NodeInitError e = node.init(profile, id, seed);
   if (e != app::NodeInitError::kOk) {
@@ -67,6 +70,21 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
   if (!options.quiet) {
     std::fprintf(stderr, "node %d: module %d of %d on %s, seed %llu\n", options.module, options.module,
                  profile.modules, options.iface.c_str(), static_cast<unsigned long long>(options.run_seed));
+  }
+  if (store) {
+    // An image the node cannot use is not fatal (it starts with no rules), but it is always said.
+    const app::ImageResult& r = node.restored();
+    if (r.ok()) {
+      if (!options.quiet) {
+        std::fprintf(stderr, "node %d: restored %u rules and %u samples from %s\n", options.module,
+                     unsigned{r.rules}, unsigned{r.samples}, options.image.c_str());
+      }
+    } else if (r.error != app::ImageError::kEmpty) {
+      std::string why = app::to_string(r.error);
+      if (!store->last_error().empty()) why += " (" + store->last_error() + ")";
+      std::fprintf(stderr, "node %d: ignored the image %s: %s; starting with no rules\n", options.module,
+                   options.image.c_str(), why.c_str());
+    }
   }
 
   // The node's own port hears every frame (the firmware counts what it cannot use), but only a few of them

@@ -25,6 +25,9 @@ struct NodeOptions {
   // shared machine a scheduling delay must never make a node act early (that would change what it learns).
   std::uint32_t cycle_timeout_us = 1000000;
   bool quiet = false;             // no start/stop lines on stderr
+  // The module's persistent storage: its learner image (firmware/app/learner_image.hpp), restored at start when
+  // the file is there, written on the service kSaveRules and removed on kEraseRules. "" for none (both refused).
+  std::string image;
 };
 
 struct NodeReport {

@@ -6,11 +6,15 @@
 //     them in its STATUS page, keeps working across a simulator restart, and exits 0 on SIGTERM;
 //   - a node killed with SIGKILL in the middle of a `vertebra hil --realtime` run: the simulator fails it after
 //     its timeout, logs it, finishes the run, and `hil` exits non-zero naming the node;
+//   - a `vertebra node --image FILE` saves its learner image when asked with cansend, restores it when
+//     restarted, and removes it when asked to erase;
 //   - a missing interface is a clear error for node, sim and hil.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -301,6 +305,64 @@ TEST(Hil, NodeSurvivesMalformedFramesAndCountsThemInItsStatus) {
   ASSERT_TRUE(node.wait(10s)) << "the node did not stop on SIGTERM";
   EXPECT_EQ(node.exit_code(), 0) << node.err();
   EXPECT_NE(node.err().find("stopped (signal 15)"), std::string::npos) << node.err();
+}
+
+// A service answer from module kNode to `op`, within 5 s (nullopt when none came).
+std::optional<protocol::ServiceResponse> await_response(hal::SocketCanPort& plant, protocol::ServiceOp op) {
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  CanFrame f;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (!plant.receive_for(f, 100ms)) continue;
+    protocol::ServiceResponse r;
+    if (protocol::classify(f.id).type == protocol::MessageType::kServiceResponse && protocol::decode(f, r).ok() &&
+        r.node == kNode && r.op == op) {
+      return r;
+    }
+  }
+  return std::nullopt;
+}
+
+TEST(Hil, NodeSavesItsImageOnRequestAndRestoresItWhenRestarted) {
+  const std::string dir = work_dir("image");
+  const std::string image = dir + "/module_2.image";
+  std::remove(image.c_str());
+  const std::vector<std::string> args = {kExe,     "node", "--iface",  kBus, "--id", std::to_string(kNode),
+                                         "--robot", kSnake6, "--seed", "3", "--image", image};
+  auto opened = hal::SocketCanPort::open(kBus);
+  ASSERT_TRUE(opened.ok()) << opened.error();
+  hal::SocketCanPort& plant = opened.value();
+  {
+    Process node(args, dir + "/node1.out", dir + "/node1.err");
+    ASSERT_TRUE(ping(plant)) << "the node never answered: " << node.err();
+    for (std::uint32_t k = 0; k < 12; ++k) ASSERT_TRUE(drive_cycle(plant, k, k == 0, k > 0).motor) << "cycle " << k;
+    // The request as a service tool sends it: cansend, op 4 (save rules).
+    ASSERT_EQ(shell("cansend " + std::string(kBus) + " 302#04"), 0);
+    const auto saved = await_response(plant, protocol::ServiceOp::kSaveRules);
+    ASSERT_TRUE(saved.has_value()) << "no answer to save-rules: " << node.err();
+    EXPECT_EQ(saved->status, protocol::ServiceError::kOk);
+    EXPECT_GT(saved->rule, 0);
+    EXPECT_TRUE(std::filesystem::exists(image));
+    node.signal(SIGTERM);
+    ASSERT_TRUE(node.wait(10s));
+  }
+  {
+    Process node(args, dir + "/node2.out", dir + "/node2.err");
+    ASSERT_TRUE(ping(plant)) << "the restarted node never answered: " << node.err();
+    // "node 2: restored R rules and S samples from FILE": its own samples of the rewarded cycles.
+    const std::string err = node.err();
+    const std::size_t at = err.find(" rules and ");
+    ASSERT_NE(at, std::string::npos) << err;
+    EXPECT_NE(err.find("samples from " + image), std::string::npos) << err;
+    EXPECT_GT(std::atoi(err.c_str() + at + 11), 0) << err;
+    ASSERT_EQ(shell("cansend " + std::string(kBus) + " 302#05"), 0);  // op 5: erase rules
+    const auto erased = await_response(plant, protocol::ServiceOp::kEraseRules);
+    ASSERT_TRUE(erased.has_value()) << "no answer to erase-rules: " << node.err();
+    EXPECT_EQ(erased->status, protocol::ServiceError::kOk);
+    EXPECT_FALSE(std::filesystem::exists(image));
+    node.signal(SIGTERM);
+    ASSERT_TRUE(node.wait(10s));
+    EXPECT_EQ(node.exit_code(), 0) << node.err();
+  }
 }
 
 // --- Failure and errors -------------------------------------------------------------------------------------
