@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -60,11 +59,7 @@ TEST(LearnerImages, ADeadModuleSavesNothingAndABadImageIsNamedAndIgnored) {
 
   // Module 1's file corrupted; module 2's replaced by module 4's (another module's image).
   const std::string one = images + "/module_1.image";
-  std::vector<char> bytes;
-  {
-    std::ifstream in(one, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  std::string bytes = vertebra::test::read_file(one);
   ASSERT_GT(bytes.size(), 40u);
   bytes[40] = static_cast<char>(bytes[40] ^ 0x20);
   {
