@@ -66,7 +66,7 @@ class ModuleNode {
     id_ = module_id;
     neuron_ = static_cast<std::uint8_t>(module_id - 1);
     feeder_ = RobotProfile::feeder(neuron_);
-    if (!learner_.configure(profile.network(), profile.learner, neuron_).ok()) return NodeInitError::kBadLearner;
+    if (!learner_.configure(profile.shape(), profile.learner, neuron_).ok()) return NodeInitError::kBadLearner;
     // Every frame is let through: the node classifies in software so that unknown and malformed frames can be
     // counted (an MCU with few hardware filters would do the same).
     const hal::CanFilter all{0, 0};
@@ -493,7 +493,7 @@ class ModuleNode {
     if (restored_.ok() || restored_.error == ImageError::kEmpty) return;
     ++counters_.storage_errors;
     // Part of it may be in: start from nothing rather than from a mixture.
-    learner_.configure(profile_.network(), profile_.learner, neuron_);
+    learner_.configure(profile_.shape(), profile_.learner, neuron_);
   }
 
   // The whole table and window in one call. On a module that means erasing and programming a flash sector, which

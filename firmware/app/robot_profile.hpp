@@ -157,6 +157,22 @@ struct RobotProfile {
     return net;
   }
 
+  // What the learner needs of network(): each neuron's output count and input levels. Small enough for a
+  // module's stack, where network() (every neuron's quantizers, 5.5 KB) is not.
+  constexpr core::NetworkShape<Cap> shape() const {
+    core::NetworkShape<Cap> s{};
+    s.neurons = modules;
+    s.reward_scale = 1.0f / static_cast<float>(protocol::kSpeedUnitsPerMps);
+    for (std::uint8_t j = 0; j < modules && j < Cap::kNeurons; ++j) {
+      s.neuron[j].outputs = outputs;
+      for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+        if (!input_present(j, k)) continue;
+        s.neuron[j].levels[k] = is_output_source(inputs[k].source) ? outputs : inputs[k].quantizer.levels();
+      }
+    }
+    return s;
+  }
+
   constexpr ProfileError validate() const {
     if (modules == 0) return ProfileError::kNoModules;
     if (modules > Cap::kNeurons) return ProfileError::kTooManyModules;
@@ -176,7 +192,8 @@ struct RobotProfile {
       }
     }
     if (!core::validate<Cap>(learner).ok()) return ProfileError::kBadLearnerParams;
-    if (!network().validate().ok()) return ProfileError::kBadInput;
+    // The quantizers are checked above; this checks the counts against the capacity without building network().
+    if (!shape().validate().ok()) return ProfileError::kBadInput;
     if (cycle_timeout_us == 0) return ProfileError::kBadTimeout;
     if (reward_horizon < 1 || reward_horizon > kMaxRewardHorizon) return ProfileError::kBadRewardHorizon;
     return ProfileError::kOk;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -15,6 +16,38 @@ template <class Cap>
 struct NeuronSpec {
   std::array<Quantizer<Cap::kLevels>, Cap::kInputs> inputs{};  // absent by default
   std::uint8_t outputs = 0;                                     // output alphabet size y_0..y_{outputs-1}
+};
+
+// What the learner keeps of a network: per neuron its output count and the number of levels of each input (0 for
+// an input it lacks). A few bytes per neuron, where the quantizers behind them take tens: a module builds this on
+// its small stack (RobotProfile::shape()) rather than a whole NetworkConfig.
+template <class Cap>
+struct NeuronShape {
+  std::uint8_t outputs = 0;
+  std::array<std::uint8_t, Cap::kInputs> levels{};
+};
+
+template <class Cap>
+struct NetworkShape {
+  std::uint8_t neurons = 0;
+  std::array<NeuronShape<Cap>, Cap::kNeurons> neuron{};
+  float reward_scale = 1e-4f;
+
+  constexpr ConfigStatus validate() const {
+    if (neurons == 0) return {ConfigError::kNoNeurons};
+    if (neurons > Cap::kNeurons) return {ConfigError::kTooManyNeurons};
+    if (!(reward_scale > 0.0f) || !(reward_scale <= std::numeric_limits<float>::max())) {
+      return {ConfigError::kBadRewardScale};
+    }
+    for (std::uint8_t j = 0; j < neurons; ++j) {
+      if (neuron[j].outputs == 0) return {ConfigError::kNoOutputs, j};
+      if (neuron[j].outputs > Cap::kOutputs) return {ConfigError::kTooManyOutputs, j};
+      for (std::uint8_t k = 0; k < Cap::kInputs; ++k) {
+        if (neuron[j].levels[k] > Cap::kLevels) return {ConfigError::kTooManyLevels, j, k};
+      }
+    }
+    return {};
+  }
 };
 
 template <class Cap>
@@ -40,6 +73,17 @@ struct NetworkConfig {
       }
     }
     return {};
+  }
+
+  constexpr NetworkShape<Cap> shape() const {
+    NetworkShape<Cap> s;
+    s.neurons = neurons;
+    s.reward_scale = reward_scale;
+    for (std::size_t j = 0; j < Cap::kNeurons; ++j) {
+      s.neuron[j].outputs = neuron[j].outputs;
+      for (std::size_t k = 0; k < Cap::kInputs; ++k) s.neuron[j].levels[k] = neuron[j].inputs[k].levels();
+    }
+    return s;
   }
 };
 

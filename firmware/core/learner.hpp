@@ -73,6 +73,14 @@ class Learner {
   // Validates both objects and (re)starts the learner empty: window, table (roots only), counters.
   ConfigStatus configure(const NetworkConfig<Cap>& net, const LearnerParams& params, std::uint8_t own_neuron) {
     configured_ = false;
+    const ConfigStatus status = net.validate();
+    if (!status.ok()) return status;
+    return configure(net.shape(), params, own_neuron);
+  }
+
+  // The same from the network's shape alone (its quantizers validated by whoever holds them).
+  ConfigStatus configure(const NetworkShape<Cap>& net, const LearnerParams& params, std::uint8_t own_neuron) {
+    configured_ = false;
     ConfigStatus status = net.validate();
     if (!status.ok()) return status;
     status = validate<Cap>(params);
@@ -90,7 +98,7 @@ class Learner {
     for (std::uint8_t j = 0; j < neurons_; ++j) {
       shape_[j].outputs = net.neuron[j].outputs;
       for (std::size_t k = 0; k < Cap::kInputs; ++k) {
-        shape_[j].levels[k] = net.neuron[j].inputs[k].levels();
+        shape_[j].levels[k] = net.neuron[j].levels[k];
         if (module() && j != own_) continue;
         if (shape_[j].levels[k] > max_levels_[k]) max_levels_[k] = shape_[j].levels[k];
       }
@@ -386,10 +394,7 @@ class Learner {
   enum class Phase : std::uint8_t { kGenerating, kScanning, kFinalizing };
   enum class Step : std::uint8_t { kBusy, kCandidate, kWrapped };
 
-  struct Shape {
-    std::uint8_t outputs = 0;
-    std::array<std::uint8_t, Cap::kInputs> levels{};  // 0 = the neuron lacks this input
-  };
+  using Shape = NeuronShape<Cap>;  // levels 0 = the neuron lacks this input
 
   bool module() const { return own_ != kAllNeurons; }
 

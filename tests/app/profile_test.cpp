@@ -93,4 +93,21 @@ TEST(Profile, CycleAlphabetBeyondTheCapacityIsRefused) {
 }
 
 }  // namespace
+// shape() is what the node configures its learner with (network() does not fit a module's stack): it must say
+// exactly what network() says of every neuron.
+TEST(Profile, ShapeIsTheNetworksShape) {
+  for (const RobotProfile& p : {snake_profile(5), snake_cycle_profile(5), multiped_profile(6, 3, 0.5f, 2, 0.4f),
+                                multiped_cycle_profile(6), snake_profile(23, 5, 0.8f)}) {
+    const core::NetworkShape<Cap> a = p.shape();
+    const core::NetworkShape<Cap> b = p.network().shape();
+    EXPECT_EQ(a.neurons, b.neurons);
+    EXPECT_EQ(a.reward_scale, b.reward_scale);
+    for (std::size_t j = 0; j < Cap::kNeurons; ++j) {
+      EXPECT_EQ(a.neuron[j].outputs, b.neuron[j].outputs) << j;
+      EXPECT_EQ(a.neuron[j].levels, b.neuron[j].levels) << j;
+    }
+    EXPECT_TRUE(a.validate().ok());
+  }
+}
+
 }  // namespace vertebra::app::test

@@ -154,3 +154,35 @@ if(TARGET vertebra_core)
     set_tests_properties(target.learner.planted_rules_match_host PROPERTIES TIMEOUT 240 LABELS target)
   endif()
 endif()
+
+# --- The module node on the target (issue 4): app::ModuleNode behind a loopback CAN port, a scripted plant ---------
+if(TARGET vertebra_core AND TARGET vertebra_app)
+  vertebra_target_test(vertebra_target_node
+    SOURCES node/node.cpp
+    LIBRARIES vertebra_app vertebra_core vertebra_protocol)
+  target_link_libraries(vertebra_target_node PRIVATE vertebra_board_mps2_an386)
+
+  # The node scenario built with the host compiler: the target's report must be the host's, line for line.
+  if(VERTEBRA_HOST_CXX)
+    file(GLOB node_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/core/*.cpp ${PROJECT_SOURCE_DIR}/firmware/core/*.hpp
+         ${PROJECT_SOURCE_DIR}/firmware/app/*.hpp ${PROJECT_SOURCE_DIR}/protocol/*.cpp ${PROJECT_SOURCE_DIR}/protocol/*.hpp
+         ${PROJECT_SOURCE_DIR}/hal/*.hpp)
+    set(node_sources ${node_files})
+    list(FILTER node_sources INCLUDE REGEX "\\.cpp$")
+    set(node_reference ${CMAKE_CURRENT_BINARY_DIR}/node_host_reference)
+    add_custom_command(OUTPUT ${node_reference}
+      COMMAND ${VERTEBRA_HOST_CXX} -std=c++20 -O2 -ffp-contract=off -fno-math-errno -Wall -Wextra -Werror
+              -I${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/host_reference/node_main.cpp ${node_sources}
+              -o ${node_reference}
+      DEPENDS host_reference/node_main.cpp scenarios/node_scenario.hpp scenarios/planted_scenario.hpp
+              ${PROJECT_SOURCE_DIR}/firmware/boards/mps2_an386/loopback_can_port.hpp ${node_files}
+      COMMENT "Building the node scenario's host reference with ${VERTEBRA_HOST_CXX}"
+      VERBATIM)
+    add_custom_target(vertebra_node_host_reference ALL DEPENDS ${node_reference})
+    add_test(NAME target.node.report_matches_host
+      COMMAND ${CMAKE_COMMAND} -DEMULATOR=${target_emulator} -DIMAGE=$<TARGET_FILE:vertebra_target_node>
+              -DHOST=${node_reference} -DFILTER=LearnsToCopy -DBLOCKS=run -DSCENARIO=node
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_host.cmake)
+    set_tests_properties(target.node.report_matches_host PROPERTIES TIMEOUT 240 LABELS target)
+  endif()
+endif()

@@ -4,6 +4,10 @@ cmake_policy(VERSION 3.25)
 # flags), the learner's counters and the cycles at which the planted laws appeared.
 #   -DEMULATOR=<emulator command, '|'-separated>  -DIMAGE=<target test image>  -DHOST=<host reference program>
 #   -DFILTER=<harness filter selecting the planted cases>  -DBLOCKS=<names, '|'-separated>
+#   -DSCENARIO=<the reports' marker word: "=== SCENARIO NAME begin ===">  (default planted)
+if(NOT DEFINED SCENARIO)
+  set(SCENARIO planted)
+endif()
 string(REPLACE "|" ";" emulator "${EMULATOR}")
 string(REPLACE "|" ";" blocks "${BLOCKS}")
 execute_process(COMMAND ${HOST} RESULT_VARIABLE host_status OUTPUT_VARIABLE host_out ERROR_VARIABLE host_err
@@ -19,8 +23,8 @@ if(NOT target_status EQUAL 0)
 endif()
 
 function(extract_block text name out)
-  string(FIND "${text}" "=== planted ${name} begin ===" begin)
-  string(FIND "${text}" "=== planted ${name} end:" end)
+  string(FIND "${text}" "=== ${SCENARIO} ${name} begin ===" begin)
+  string(FIND "${text}" "=== ${SCENARIO} ${name} end:" end)
   if(begin EQUAL -1 OR end EQUAL -1)
     set(${out} "" PARENT_SCOPE)
     return()
@@ -60,9 +64,9 @@ foreach(name IN LISTS blocks)
       endif()
       math(EXPR index "${index} + 1")
     endwhile()
-    message(FATAL_ERROR "planted ${name}: target and host differ at line ${index}:\n  host:   ${h}\n  target: ${t}\n"
+    message(FATAL_ERROR "${SCENARIO} ${name}: target and host differ at line ${index}:\n  host:   ${h}\n  target: ${t}\n"
                         "host report:\n${host_block}\ntarget report:\n${target_block}")
   endif()
   string(REGEX MATCH "fnv1a=[0-9]+" hash "${host_block}")
-  message(STATUS "planted ${name}: target and host reports identical (${hash})")
+  message(STATUS "${SCENARIO} ${name}: target and host reports identical (${hash})")
 endforeach()

@@ -1,0 +1,175 @@
+// The module node (app::ModuleNode) driven through its CAN port by the board's scripted plant
+// (firmware/boards/mps2_an386/synthetic/scripted_plant.hpp, which describes the script), the same way on the host
+// and on the target, so the two reports can be compared text for text (target.node.report_matches_host).
+// The node's port is a board::LoopbackCanPort, its joint and clock are the script's, and its storage is a
+// SectorStorage: a fixed array standing in for a flash sector. Freestanding (no heap, no I/O): the report goes
+// through the caller's `write`.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/app/learner_image.hpp"
+#include "firmware/app/module_node.hpp"
+#include "firmware/app/robot_profile.hpp"
+#include "firmware/boards/mps2_an386/loopback_can_port.hpp"
+#include "firmware/boards/mps2_an386/synthetic/scripted_plant.hpp"
+#include "hal/storage.hpp"
+#include "protocol/codec.hpp"
+#include "tests/target/scenarios/planted_scenario.hpp"
+
+namespace vertebra::scenario {
+
+// hal::Storage over a fixed array, as a flash sector is used: begin_save() erases, append() programs in order,
+// commit() programs the blob's length last, so a save cut short leaves no blob (here: the previous one's length
+// is kept until commit, since the array is not erased for real).
+template <std::size_t Capacity>
+class SectorStorage {
+ public:
+  std::size_t capacity() const { return Capacity; }
+  hal::StorageStatus begin_save() {
+    writing_ = true;
+    written_ = 0;
+    return hal::StorageStatus::kOk;
+  }
+  hal::StorageStatus append(const std::uint8_t* data, std::size_t size) {
+    if (!writing_) return hal::StorageStatus::kNotWriting;
+    if (size > Capacity - written_) {
+      writing_ = false;
+      return hal::StorageStatus::kTooLarge;
+    }
+    for (std::size_t i = 0; i < size; ++i) pending_[written_ + i] = data[i];
+    written_ += size;
+    return hal::StorageStatus::kOk;
+  }
+  hal::StorageStatus commit() {
+    if (!writing_) return hal::StorageStatus::kNotWriting;
+    cells_ = pending_;
+    size_ = written_;
+    has_blob_ = true;
+    writing_ = false;
+    return hal::StorageStatus::kOk;
+  }
+  hal::LoadResult saved() {
+    return has_blob_ ? hal::LoadResult{hal::StorageStatus::kOk, size_} : hal::LoadResult{hal::StorageStatus::kEmpty, 0};
+  }
+  hal::StorageStatus read(std::size_t offset, std::uint8_t* out, std::size_t size) {
+    if (!has_blob_) return hal::StorageStatus::kEmpty;
+    if (offset > size_ || size > size_ - offset) return hal::StorageStatus::kOutOfRange;
+    for (std::size_t i = 0; i < size; ++i) out[i] = cells_[offset + i];
+    return hal::StorageStatus::kOk;
+  }
+  hal::StorageStatus erase() {
+    has_blob_ = false;
+    size_ = 0;
+    return hal::StorageStatus::kOk;
+  }
+
+ private:
+  std::array<std::uint8_t, Capacity> cells_{};
+  std::array<std::uint8_t, Capacity> pending_{};
+  std::size_t size_ = 0;
+  std::size_t written_ = 0;
+  bool has_blob_ = false;
+  bool writing_ = false;
+};
+
+using board::synthetic::kNodeCycles;
+using board::synthetic::kNodeModule;
+using board::synthetic::kNodeSeed;
+using board::synthetic::kSnakeJoints;
+using board::synthetic::node_profile;
+using board::synthetic::NodeOutcome;
+using board::synthetic::ScriptedPlant;
+using board::synthetic::ScriptedClock;
+using board::synthetic::ScriptedJoint;
+
+using NodePort = board::LoopbackCanPort<64>;
+using NodeStorage = SectorStorage<app::kMaxImageSize<app::Cap>>;
+using ScenarioNode = app::ModuleNode<NodePort, ScriptedJoint, ScriptedClock, NodeStorage>;
+
+// One node and everything around it. Tens of KiB: keep it static.
+struct NodeRig {
+  NodePort port{};
+  ScriptedJoint joint{};
+  ScriptedClock clock{};
+  NodeStorage storage{};
+  ScenarioNode node{port, joint, clock, &storage};
+};
+
+// Initialises rig.node (restoring its image, if the storage has one) and runs `cycles` cycles of the script.
+inline NodeOutcome run_node(NodeRig& rig, std::uint32_t cycles) {
+  rig.joint.commands = 0;
+  if (rig.node.init(node_profile(), kNodeModule, kNodeSeed) != app::NodeInitError::kOk) return NodeOutcome{};
+  ScriptedPlant script(cycles);
+  for (std::uint32_t k = 0; k < cycles; ++k) {
+    script.begin_cycle(rig);
+    rig.node.poll();
+    script.end_cycle(rig);
+  }
+  NodeOutcome out = script.outcome();
+  out.init_ok = true;
+  return out;
+}
+
+// A service request to the node and its response (status kOk expected by the caller).
+inline protocol::ServiceResponse ask(NodeRig& rig, const protocol::ServiceRequest& request) {
+  protocol::ServiceResponse response;
+  response.status = protocol::ServiceError::kMalformedRequest;
+  board::synthetic::node_detail::deliver(rig.port, request);
+  rig.node.poll();
+  protocol::CanFrame f;
+  while (rig.port.take_sent(f)) {
+    if (protocol::classify(f.id).type == protocol::MessageType::kServiceResponse) {
+      if (!protocol::decode(f, response).ok()) response.status = protocol::ServiceError::kMalformedRequest;
+    }
+  }
+  return response;
+}
+
+// The report both sides print: the node's rule table and counters (planted_scenario.hpp's dump_table), the
+// outcome's counts, and the node's own counters.
+inline std::uint32_t report_node(const NodeRig& rig, const NodeOutcome& o, const char* name, Write write) {
+  write("=== node ");
+  write(name);
+  write(" begin ===\n");
+  Fnv1a hash;
+  auto emit = [&hash, write](const char* text) {
+    hash.add(text);
+    write(text);
+  };
+  char number[24];
+  auto field = [&](const char* label, std::uint64_t v) {
+    emit(label);
+    detail::put_unsigned(number, sizeof number, v);
+    emit(number);
+    emit("\n");
+  };
+  field("cycles ", o.cycles);
+  field("joint_commands ", o.joint_commands);
+  field("own_samples ", o.own_samples);
+  field("status_frames ", o.status_frames);
+  field("copies ", o.copies);
+  field("copies_last_quarter ", o.copies_last_quarter);
+  const app::NodeCounters& c = rig.node.counters();
+  field("node.decisions ", c.decisions);
+  field("node.random_decisions ", c.random_decisions);
+  field("node.missing_rewards ", c.missing_rewards);
+  field("node.missing_samples ", c.missing_samples);
+  field("node.malformed_frames ", c.malformed_frames);
+  field("node.send_failures ", c.send_failures);
+  field("node.common_rules ", rig.node.common_rules());
+  field("node.specific_rules ", rig.node.specific_rules());
+  const std::uint32_t table = dump_table(rig.node.learner(), write);
+  field("table_fnv1a ", table);
+  write("=== node ");
+  write(name);
+  write(" end: fnv1a=");
+  detail::put_unsigned(number, sizeof number, hash.value());
+  write(number);
+  write(" ===\n");
+  return hash.value();
+}
+
+}  // namespace vertebra::scenario
