@@ -103,6 +103,21 @@ if(TARGET vertebra_module_image)
                        target.module_image_runs PROPERTIES TIMEOUT 120 LABELS target)
 endif()
 
+# The node image (firmware/boards/mps2_an386/node_image): the module node itself, in the node budget.
+if(TARGET vertebra_node_image)
+  add_test(NAME target.heap.node_image_has_no_heap_symbols
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=$<TARGET_FILE:vertebra_node_image>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/heap/check_symbols.cmake)
+  add_test(NAME target.size.node_image_within_budget
+    COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DIMAGE=$<TARGET_FILE:vertebra_node_image>
+            -DRAM_BUDGET=${VERTEBRA_NODE_RAM_BYTES} -DFLASH_BUDGET=${VERTEBRA_MODULE_FLASH_BYTES}
+            -DSTACK_RESERVE=${VERTEBRA_MODULE_STACK_BYTES}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_size.cmake)
+  add_test(NAME target.node_image_runs COMMAND vertebra_node_image)
+  set_tests_properties(target.heap.node_image_has_no_heap_symbols target.size.node_image_within_budget
+                       target.node_image_runs PROPERTIES TIMEOUT 120 LABELS target)
+endif()
+
 # --- Instructions per control cycle (issue 2, part 6) ----------------------------------------------------------------
 # Heap wrapped like the module image, but in the QEMU layout: its instrumentation (a profile buffer) does not
 # belong in the module budget, which the module image checks. tools/target-cycle-count runs it for the figures; the

@@ -6,6 +6,9 @@
 set(VERTEBRA_MODULE_RAM_BYTES 24576 CACHE INTERNAL "module MCU RAM budget (bytes, stack reserve included)")
 set(VERTEBRA_MODULE_FLASH_BYTES 65536 CACHE INTERNAL "module MCU flash budget (bytes)")
 set(VERTEBRA_MODULE_STACK_BYTES 2048 CACHE INTERNAL "main stack reserve of a module image (bytes)")
+# The node budget: the whole module firmware (app::ModuleNode: the learner, its reward-horizon ring and staged
+# samples, the profile) on a module MCU of the STM32G431 class, 32 KiB RAM, with the same flash and stack reserve.
+set(VERTEBRA_NODE_RAM_BYTES 32768 CACHE INTERNAL "node MCU RAM budget (bytes, stack reserve included)")
 
 # Any heap use fails the link: these symbols are wrapped and no __wrap_* definition exists anywhere.
 set(VERTEBRA_NO_HEAP_LINK_FLAGS
@@ -13,9 +16,16 @@ set(VERTEBRA_NO_HEAP_LINK_FLAGS
     CACHE INTERNAL "link flags that make any heap use an undefined reference")
 
 configure_file(linker/module_mcu.ld.in ${CMAKE_CURRENT_BINARY_DIR}/module_mcu.ld @ONLY)
+# The same template with the node's RAM size.
+function(vertebra_configure_node_script)
+  set(VERTEBRA_MODULE_RAM_BYTES ${VERTEBRA_NODE_RAM_BYTES})
+  configure_file(linker/module_mcu.ld.in ${CMAKE_CURRENT_BINARY_DIR}/node_mcu.ld @ONLY)
+endfunction()
+vertebra_configure_node_script()
 set(VERTEBRA_MPS2_LINKER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/linker CACHE INTERNAL "")
 set(VERTEBRA_MPS2_QEMU_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/linker/qemu_mps2_an386.ld CACHE INTERNAL "")
 set(VERTEBRA_MPS2_MODULE_SCRIPT ${CMAKE_CURRENT_BINARY_DIR}/module_mcu.ld CACHE INTERNAL "")
+set(VERTEBRA_MPS2_NODE_SCRIPT ${CMAKE_CURRENT_BINARY_DIR}/node_mcu.ld CACHE INTERNAL "")
 
 add_library(vertebra_board_mps2_an386 OBJECT
   board.cpp
@@ -34,17 +44,20 @@ target_include_directories(vertebra_board_mps2_an386 PUBLIC ${PROJECT_SOURCE_DIR
 target_link_libraries(vertebra_board_mps2_an386 PUBLIC vertebra_hal)
 vertebra_firmware(vertebra_board_mps2_an386)
 
-# vertebra_target_image(<executable> [MODULE] [NO_HEAP] [PRINT_SIZE])
+# vertebra_target_image(<executable> [MODULE | NODE] [NO_HEAP] [PRINT_SIZE])
 #   Links <executable> with the board's startup and a linker script:
 #   default  the QEMU layout (4 MiB flash, 4 MiB RAM, 256 KiB stack): test images;
 #   MODULE   the module MCU budget (64 KiB flash, 24 KiB RAM with a 2 KiB stack): an image over budget fails to link;
+#   NODE     the node MCU budget (64 KiB flash, 32 KiB RAM with a 2 KiB stack), likewise;
 #   NO_HEAP  adds VERTEBRA_NO_HEAP_LINK_FLAGS, so an image that reaches malloc/free/_sbrk fails to link;
 #   PRINT_SIZE prints arm-none-eabi-size (text/data/bss) after every link.
 #   A link map is written next to the image (<image>.map).
 function(vertebra_target_image target)
-  cmake_parse_arguments(arg "MODULE;NO_HEAP;PRINT_SIZE" "" "" ${ARGN})
+  cmake_parse_arguments(arg "MODULE;NODE;NO_HEAP;PRINT_SIZE" "" "" ${ARGN})
   if(arg_MODULE)
     set(script ${VERTEBRA_MPS2_MODULE_SCRIPT})
+  elseif(arg_NODE)
+    set(script ${VERTEBRA_MPS2_NODE_SCRIPT})
   else()
     set(script ${VERTEBRA_MPS2_QEMU_SCRIPT})
   endif()
@@ -67,4 +80,7 @@ endfunction()
 if(TARGET vertebra_core)
   add_subdirectory(synthetic)
   add_subdirectory(module_image)
+endif()
+if(TARGET vertebra_core AND TARGET vertebra_app)
+  add_subdirectory(node_image)
 endif()
