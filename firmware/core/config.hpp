@@ -57,22 +57,17 @@ struct NetworkConfig {
   // real reward = raw * reward_scale (the protocol's REWARD carries 1e-4 m/s per unit).
   float reward_scale = 1e-4f;
 
+  // Every quantizer's checks, then the shape's (outputs, reward scale, levels against the capacity).
   constexpr ConfigStatus validate() const {
-    if (neurons == 0) return {ConfigError::kNoNeurons};
-    if (neurons > Cap::kNeurons) return {ConfigError::kTooManyNeurons};
-    if (!(reward_scale > 0.0f) || !(reward_scale <= std::numeric_limits<float>::max())) {
-      return {ConfigError::kBadRewardScale};
-    }
+    const NetworkShape<Cap> s = shape();
+    if (s.neurons == 0 || s.neurons > Cap::kNeurons) return s.validate();
     for (std::uint8_t j = 0; j < neurons; ++j) {
-      const NeuronSpec<Cap>& spec = neuron[j];
-      if (spec.outputs == 0) return {ConfigError::kNoOutputs, j};
-      if (spec.outputs > Cap::kOutputs) return {ConfigError::kTooManyOutputs, j};
       for (std::uint8_t k = 0; k < Cap::kInputs; ++k) {
-        const ConfigError e = spec.inputs[k].validate();
+        const ConfigError e = neuron[j].inputs[k].validate();
         if (e != ConfigError::kOk) return {e, j, k};
       }
     }
-    return {};
+    return s.validate();
   }
 
   constexpr NetworkShape<Cap> shape() const {
