@@ -2,8 +2,10 @@
 // module as child processes of this executable on the interface, waits for the simulator, stops the nodes and
 // fails, naming the process, if any of them failed.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "hal/host/socketcan_port.hpp"
@@ -27,6 +29,7 @@ struct HilCommand {
   double grace_s = 2.0;
   bool no_trajectory = false;
   bool progress = false;
+  std::string images;
 };
 
 std::string number(double v) {
@@ -60,6 +63,11 @@ void run_hil_command(const HilCommand& cmd) {
   }
   const std::vector<std::string> robot = robot_args(cmd.robot);
   const std::string seed = std::to_string(cmd.run.seed);
+  if (!cmd.images.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(cmd.images, ec);
+    if (ec) throw CommandError("--images " + cmd.images + ": cannot create the directory: " + ec.message());
+  }
 
   std::vector<hil::ChildSpec> nodes;
   for (int j = 1; j <= profile->modules; ++j) {
@@ -67,6 +75,10 @@ void run_hil_command(const HilCommand& cmd) {
                         {kSelf, "node", "--iface", cmd.iface, "--id", std::to_string(j), "--seed", seed,
                          "--cycle-timeout-ms", number(cmd.node_cycle_timeout_ms), "--quiet"}};
     node.argv.insert(node.argv.end(), robot.begin(), robot.end());
+    if (!cmd.images.empty()) {
+      node.argv.insert(node.argv.end(),
+                       {"--image", (std::filesystem::path(cmd.images) / ("module_" + std::to_string(j) + ".image")).string()});
+    }
     nodes.push_back(std::move(node));
   }
   hil::ChildSpec sim{"sim",
@@ -76,6 +88,7 @@ void run_hil_command(const HilCommand& cmd) {
   if (cmd.realtime) sim.argv.emplace_back("--realtime");
   if (cmd.no_trajectory) sim.argv.emplace_back("--no-trajectory");
   if (cmd.progress) sim.argv.emplace_back("--progress");
+  if (!cmd.images.empty()) sim.argv.emplace_back("--save-images");
 
   hil::SupervisorOptions options;
   options.grace_s = cmd.grace_s;
@@ -126,6 +139,10 @@ void add_hil_command(CLI::App& app) {
       ->type_name("S");
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
   cmd->add_flag("--progress", state->progress, "Simulator: a progress line every 10 simulated seconds");
+  cmd->add_option("--images", state->images,
+                  "Directory of the modules' learner images: node j runs with --image DIR/module_<j>.image (restored "
+                  "at start) and the simulator asks every module to save it after the run")
+      ->type_name("DIR");
   cmd->callback([state] { run_hil_command(*state); });
 }
 

@@ -25,6 +25,7 @@ struct SimCommand {
   double startup_timeout_s = 10.0;
   bool no_trajectory = false;
   bool progress = false;
+  bool save_images = false;
 };
 
 int run_sim_command(const SimCommand& cmd) {
@@ -42,6 +43,7 @@ int run_sim_command(const SimCommand& cmd) {
   options.timeout_s = cmd.timeout_ms / 1000.0;
   options.startup_timeout_s = cmd.startup_timeout_s;
   options.progress = cmd.progress;
+  options.save_images = cmd.save_images;
   const auto start = std::chrono::steady_clock::now();
   auto summary = hil::run_sim(loaded, *profile, options, stop);
   if (!summary) throw CommandError(summary.error().message);
@@ -79,6 +81,8 @@ void add_sim_command(CLI::App& app) {
       ->type_name("S");
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
   cmd->add_flag("--progress", state->progress, "Print a progress line every 10 simulated seconds");
+  cmd->add_flag("--save-images", state->save_images,
+                "After the run, ask every module to save its learner image (nodes started with --image)");
   cmd->callback([state] {
     const int status = run_sim_command(*state);
     if (status != 0) throw ExitStatus{status};

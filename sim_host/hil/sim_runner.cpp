@@ -199,6 +199,17 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     }
     report.stats = {{"common_rules", view.common_rules}, {"specific_rules", view.specific_rules},
                     {"failed", view.failed}};
+    if (options.save_images) {
+      auto saved = learning::service_call(port, protocol::ServiceRequest::save_rules(static_cast<std::uint8_t>(j)),
+                                          wait, readout);
+      if (saved && saved->status == protocol::ServiceError::kOk) {
+        report.stats["image"] = {{"saved_rules", saved->rule}};
+      } else {
+        const std::string why = saved ? std::string(protocol::to_string(saved->status)) : saved.error().message;
+        report.stats["image"] = {{"save_error", why}};
+        std::fprintf(stderr, "module %d: image not saved: %s\n", j, why.c_str());
+      }
+    }
     report.stats.update(board.counters(j));
     reports.push_back(std::move(report));
   }

@@ -34,6 +34,9 @@ struct SimOptions {
   double timeout_s = 1.0;          // wall time a cycle waits for the modules before failing the silent ones
   double startup_timeout_s = 10.0; // wall time to wait for every node to answer before cycle 0
   bool progress = false;           // a line on stderr every 10 simulated seconds
+  // After the rule readout, ask every module to save its learner image (the service save-rules): for nodes
+  // started with --image. summary.json's module_stats then say what each saved.
+  bool save_images = false;
 };
 
 // Runs and writes DIR/{log.csv,learning.csv,summary.json,trajectory.bin,rules/}. Returns the summary, whose

@@ -74,6 +74,10 @@ TEST(CandumpDecode, EveryMessageDecodesToTheCodecsFields) {
   segment.segment = 4;
   segment.last = true;
   segment.data = {0x11, 0x22, 0x33};
+  protocol::ServiceResponse saved;
+  saved.node = 2;
+  saved.op = protocol::ServiceOp::kSaveRules;
+  saved.rule = 7;
   const std::vector<CanFrame> frames = {
       encoded(protocol::Sync{70000, true, true}),
       encoded(protocol::Reward{69999, -1234}),
@@ -84,6 +88,10 @@ TEST(CandumpDecode, EveryMessageDecodesToTheCodecsFields) {
       encoded(frame_errors),
       encoded(protocol::ServiceRequest::write_param(2, protocol::ParamId::kExplorationRate, 250)),
       encoded(segment),
+      // Save and erase requests are the op byte alone: a multiplexor value with no signals of its own.
+      encoded(protocol::ServiceRequest::save_rules(2)),
+      encoded(protocol::ServiceRequest::erase_rules(2)),
+      encoded(saved),
   };
   std::vector<std::string> lines;
   for (std::size_t i = 0; i < frames.size(); ++i) lines.push_back(log_line(1000.0 + 0.001 * i, frames[i]));
@@ -140,6 +148,13 @@ TEST(CandumpDecode, EveryMessageDecodesToTheCodecsFields) {
   EXPECT_EQ(sig(8, "segment"), 4);
   EXPECT_EQ(sig(8, "last_segment"), 1);
   EXPECT_EQ(sig(8, "segment_data"), 0x332211);
+  EXPECT_EQ(out[9]["message"], "SVC_REQ_M2");
+  EXPECT_EQ(sig(9, "op"), 4);
+  EXPECT_EQ(sig(10, "op"), 5);
+  EXPECT_EQ(out[11]["message"], "SVC_RESP_M2");
+  EXPECT_EQ(sig(11, "op"), 4);
+  EXPECT_EQ(sig(11, "status"), 0);
+  EXPECT_EQ(sig(11, "saved_rules"), 7);
 }
 
 TEST(CandumpDecode, FramesOutsideTheProtocolAreFlagged) {

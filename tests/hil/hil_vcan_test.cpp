@@ -78,8 +78,12 @@ TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
 
   std::optional<Process> candump;
   ASSERT_TRUE(start_candump(candump, dir, live_log)) << "candump did not start capturing";
+  const std::string hil_images = dir + "/hil_images";
+  const std::string learn_images = dir + "/learn_images";
+  fs::remove_all(hil_images);
+  fs::remove_all(learn_images);
   const int hil = run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", seconds, "--seed", seed, "--out",
-                       hil_out},
+                       hil_out, "--images", hil_images},
                       dir, "hil");
   std::this_thread::sleep_for(200ms);  // candump's last lines
   candump->signal(SIGINT);
@@ -88,8 +92,9 @@ TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
   fs::remove(live_log);
   ASSERT_EQ(hil, 0) << read_file(dir + "/hil.out") << read_file(dir + "/hil.err");
 
-  ASSERT_EQ(run({kExe, "learn", "--robot", kSnake6, "--seconds", seconds, "--seed", seed, "--out", learn_out}, dir,
-                "learn"),
+  ASSERT_EQ(run({kExe, "learn", "--robot", kSnake6, "--seconds", seconds, "--seed", seed, "--out", learn_out,
+                 "--images", learn_images},
+                dir, "learn"),
             0)
       << read_file(dir + "/learn.err");
 
@@ -103,6 +108,11 @@ TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
     const std::string name = "/rules/module_" + std::to_string(j) + ".txt";
     EXPECT_TRUE(fs::exists(hil_out + name)) << name;
     EXPECT_EQ(read_file(hil_out + name), read_file(learn_out + name)) << name;
+    // Each module saved its learner image on the simulator's request: the same bytes as the in-process node's.
+    const std::string image = "/module_" + std::to_string(j) + ".image";
+    const std::string hil_image = read_file(hil_images + image);
+    EXPECT_GT(hil_image.size(), 1000u) << image;
+    EXPECT_EQ(hil_image, read_file(learn_images + image)) << image;
   }
 
   const nlohmann::json h = read_json(hil_out + "/summary.json");
