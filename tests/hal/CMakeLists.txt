@@ -4,7 +4,8 @@ add_executable(hal_tests
   in_process_bus_test.cpp
   simulated_joint_io_test.cpp
   clocks_entropy_test.cpp
-  storage_test.cpp)
+  storage_test.cpp
+  two_sector_storage_test.cpp)
 target_include_directories(hal_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hal_tests PRIVATE vertebra_hal_host GTest::gtest_main)
 vertebra_strict(hal_tests)

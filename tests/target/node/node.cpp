@@ -1,6 +1,7 @@
 // The module node (app::ModuleNode) on the target: driven through its CAN port by the scripted plant of
 // tests/target/scenarios/node_scenario.hpp, it learns the copy rules, sends one SAMPLE and commands its joint
-// once per cycle, saves its learner image when asked, and a restarted node resumes from it with the same table.
+// once per cycle, saves its learner image to two-sector flash when asked, and a restarted node resumes from it
+// with the same table.
 // The report of the first case is compared with the host's by target.node.report_matches_host.
 #include <cstdint>
 
@@ -63,8 +64,8 @@ VTEST(Node, SavesItsImageAndARestartedNodeResumes) {
   const protocol::ServiceResponse saved = scenario::ask(first, protocol::ServiceRequest::save_rules(scenario::kNodeModule));
   VCHECK_EQ(saved.status, protocol::ServiceError::kOk);
   VCHECK_EQ(saved.rule, first.node.learner().rule_count());
-  // The restarted module: a new node on the same sector.
-  second.storage = first.storage;
+  // The restarted module: a new node on the same flash.
+  second.flash_memory = first.flash_memory;
   VREQUIRE(second.node.init(scenario::node_profile(), scenario::kNodeModule, scenario::kNodeSeed) ==
            app::NodeInitError::kOk);
   VCHECK(second.node.restored().ok());

@@ -2,7 +2,8 @@
 // (firmware/boards/mps2_an386/synthetic/scripted_plant.hpp, which describes the script), the same way on the host
 // and on the target, so the two reports can be compared text for text (target.node.report_matches_host).
 // The node's port is a board::LoopbackCanPort, its joint and clock are the script's, and its storage is a
-// SectorStorage: a fixed array standing in for a flash sector. Freestanding (no heap, no I/O): the report goes
+// hal::TwoSectorStorage on emulated flash in an array (a copy of the array is a module restarted with that
+// flash). Freestanding (no heap, no I/O): the report goes
 // through the caller's `write`.
 #pragma once
 
@@ -15,65 +16,13 @@
 #include "firmware/app/robot_profile.hpp"
 #include "firmware/boards/mps2_an386/loopback_can_port.hpp"
 #include "firmware/boards/mps2_an386/synthetic/scripted_plant.hpp"
+#include "hal/emulated_flash.hpp"
 #include "hal/storage.hpp"
+#include "hal/two_sector_storage.hpp"
 #include "protocol/codec.hpp"
 #include "tests/target/scenarios/planted_scenario.hpp"
 
 namespace vertebra::scenario {
-
-// hal::Storage over a fixed array, as a flash sector is used: begin_save() erases, append() programs in order,
-// commit() programs the blob's length last, so a save cut short leaves no blob (here: the previous one's length
-// is kept until commit, since the array is not erased for real).
-template <std::size_t Capacity>
-class SectorStorage {
- public:
-  std::size_t capacity() const { return Capacity; }
-  hal::StorageStatus begin_save() {
-    writing_ = true;
-    written_ = 0;
-    return hal::StorageStatus::kOk;
-  }
-  hal::StorageStatus append(const std::uint8_t* data, std::size_t size) {
-    if (!writing_) return hal::StorageStatus::kNotWriting;
-    if (size > Capacity - written_) {
-      writing_ = false;
-      return hal::StorageStatus::kTooLarge;
-    }
-    for (std::size_t i = 0; i < size; ++i) pending_[written_ + i] = data[i];
-    written_ += size;
-    return hal::StorageStatus::kOk;
-  }
-  hal::StorageStatus commit() {
-    if (!writing_) return hal::StorageStatus::kNotWriting;
-    cells_ = pending_;
-    size_ = written_;
-    has_blob_ = true;
-    writing_ = false;
-    return hal::StorageStatus::kOk;
-  }
-  hal::LoadResult saved() {
-    return has_blob_ ? hal::LoadResult{hal::StorageStatus::kOk, size_} : hal::LoadResult{hal::StorageStatus::kEmpty, 0};
-  }
-  hal::StorageStatus read(std::size_t offset, std::uint8_t* out, std::size_t size) {
-    if (!has_blob_) return hal::StorageStatus::kEmpty;
-    if (offset > size_ || size > size_ - offset) return hal::StorageStatus::kOutOfRange;
-    for (std::size_t i = 0; i < size; ++i) out[i] = cells_[offset + i];
-    return hal::StorageStatus::kOk;
-  }
-  hal::StorageStatus erase() {
-    has_blob_ = false;
-    size_ = 0;
-    return hal::StorageStatus::kOk;
-  }
-
- private:
-  std::array<std::uint8_t, Capacity> cells_{};
-  std::array<std::uint8_t, Capacity> pending_{};
-  std::size_t size_ = 0;
-  std::size_t written_ = 0;
-  bool has_blob_ = false;
-  bool writing_ = false;
-};
 
 using board::synthetic::kNodeCycles;
 using board::synthetic::kNodeModule;
@@ -86,15 +35,22 @@ using board::synthetic::ScriptedClock;
 using board::synthetic::ScriptedJoint;
 
 using NodePort = board::LoopbackCanPort<64>;
-using NodeStorage = SectorStorage<app::kMaxImageSize<app::Cap>>;
+using NodeStorage = hal::TwoSectorStorage<hal::EmulatedFlash>;
 using ScenarioNode = app::ModuleNode<NodePort, ScriptedJoint, ScriptedClock, NodeStorage>;
 
-// One node and everything around it. Tens of KiB: keep it static.
+inline constexpr std::size_t kFlashSector = 16u * 1024u;  // holds a full image (app::kMaxImageSize)
+static_assert(app::kMaxImageSize<app::Cap> + NodeStorage::kHeaderSize <= kFlashSector);
+
+// One node and everything around it, its storage two sectors of emulated flash in `flash_memory` (erased at
+// construction, as a new part's). Tens of KiB: keep it static.
 struct NodeRig {
+  NodeRig() { (void)storage.erase(); }
   NodePort port{};
   ScriptedJoint joint{};
   ScriptedClock clock{};
-  NodeStorage storage{};
+  std::array<std::uint8_t, 2 * kFlashSector> flash_memory{};
+  hal::EmulatedFlash flash{flash_memory.data(), 2, kFlashSector, 8};
+  NodeStorage storage{flash, 0};
   ScenarioNode node{port, joint, clock, &storage};
 };
 

@@ -1,17 +1,23 @@
 // The node image: the module firmware itself, app::ModuleNode, as module 2 of the 5-joint snake, linked in the
 // node MCU layout (see CMakeLists.txt). The mps2-an386 has no CAN controller, so the node's port is a
 // LoopbackCanPort and the board's scripted plant (synthetic/scripted_plant.hpp) plays the plant and the other
-// four modules through it. Reports on UART 0; ends through semihosting with status 0 when the run was clean
-// (one SAMPLE and one joint command per cycle, nothing malformed, the stack within its reserve) and the node
-// learned the copy laws.
+// four modules through it. Its storage is the board's two flash sectors (board_flash.hpp). After the run the
+// image asks the node to save its rules, restarts it (a new init()) and checks that it resumed with the same
+// table. Reports on UART 0; ends through semihosting with status 0 when the run was clean (one SAMPLE and one
+// joint command per cycle, nothing malformed, the stack within its reserve), the node learned the copy laws,
+// and the restart restored them.
 #include <cstdint>
 
 #include "firmware/app/module_node.hpp"
 #include "firmware/boards/mps2_an386/board.hpp"
+#include "firmware/boards/mps2_an386/board_flash.hpp"
 #include "firmware/boards/mps2_an386/console.hpp"
 #include "firmware/boards/mps2_an386/loopback_can_port.hpp"
 #include "firmware/boards/mps2_an386/synthetic/scripted_plant.hpp"
 #include "firmware/core/format.hpp"
+#include "protocol/codec.hpp"
+#include "protocol/ids.hpp"
+#include "protocol/service.hpp"
 
 namespace {
 
@@ -19,6 +25,7 @@ namespace app = vertebra::app;
 namespace board = vertebra::board;
 namespace console = vertebra::board::console;
 namespace core = vertebra::core;
+namespace protocol = vertebra::protocol;
 namespace synthetic = vertebra::board::synthetic;
 
 constexpr std::uint32_t kCycles = 600;
@@ -27,16 +34,57 @@ constexpr std::uint32_t kReportEvery = 150;
 // Between two polls the script delivers six frames (SYNC, REWARD, four SAMPLEs) and the node sends at most four
 // (SAMPLE, STATUS summary, an error page, a service response).
 using Port = board::LoopbackCanPort<16>;
-using Node = app::ModuleNode<Port, synthetic::ScriptedJoint, synthetic::ScriptedClock>;
+using Node = app::ModuleNode<Port, synthetic::ScriptedJoint, synthetic::ScriptedClock, board::BoardStorage>;
+
+board::StorageFlash flash = board::make_storage_flash();
+board::BoardStorage storage(flash, 0);
 
 struct Rig {
   Port port{};
   synthetic::ScriptedJoint joint{};
   synthetic::ScriptedClock clock{};
-  Node node{port, joint, clock};
+  Node node{port, joint, clock, &storage};
 };
 
 Rig rig;
+
+// FNV-1a over every rule's premise, law flag and exact statistics: equal tables, equal hashes.
+std::uint32_t table_hash(const Node::Learner& learner) {
+  std::uint32_t h = 2166136261u;
+  auto add = [&h](std::uint64_t v, int bytes) {
+    for (int i = 0; i < bytes; ++i) {
+      h ^= static_cast<std::uint8_t>(v >> (8 * i));
+      h *= 16777619u;
+    }
+  };
+  add(learner.rule_count(), 2);
+  for (std::size_t i = 0; i < learner.rule_count(); ++i) {
+    const core::RuleInfo<app::Cap> r = learner.rule(i);
+    add(r.premise.neuron, 1);
+    for (std::uint8_t level : r.premise.levels) add(level, 1);
+    add(r.premise.output, 1);
+    add(r.law ? 1u : 0u, 1);
+    add(r.stats.n, 2);
+    add(static_cast<std::uint32_t>(r.stats.sum), 4);
+    add(static_cast<std::uint64_t>(r.stats.sum_sq), 8);
+    add(r.stats.high, 2);
+  }
+  return h;
+}
+
+// One service request through the port, the node's answer (kMalformedRequest if none came).
+protocol::ServiceResponse ask(const protocol::ServiceRequest& request) {
+  protocol::ServiceResponse response;
+  response.status = protocol::ServiceError::kMalformedRequest;
+  protocol::CanFrame f;
+  if (!protocol::encode(request, f).ok() || !rig.port.deliver(f)) return response;
+  rig.node.poll();
+  while (rig.port.take_sent(f)) {
+    if (protocol::classify(f.id).type != protocol::MessageType::kServiceResponse) continue;
+    if (!protocol::decode(f, response).ok()) response.status = protocol::ServiceError::kMalformedRequest;
+  }
+  return response;
+}
 
 void report_laws(const Node::Learner& learner) {
   char line[96];
@@ -54,6 +102,10 @@ void report_laws(const Node::Learner& learner) {
 
 int main() {
   console::select(console::Sink::kUart0);
+  if (!board::erase_storage_flash(flash)) {
+    console::write("node image: the storage flash did not erase\n");
+    return 1;
+  }
   const app::NodeInitError e = rig.node.init(synthetic::node_profile(), synthetic::kNodeModule, synthetic::kNodeSeed);
   if (e != app::NodeInitError::kOk) {
     console::write("node image: init refused, error ");
@@ -102,6 +154,30 @@ int main() {
                      o.decode_failures == 0u && c.malformed_frames == 0u && c.send_failures == 0u &&
                      c.missing_rewards == 0u && stack_used < board::stack_reserve_bytes();
   const bool learned = rig.node.common_rules() >= 2u;
-  console::write(clean && learned ? "node image: ok\n" : "node image: FAILED\n");
-  return clean && learned ? 0 : 1;
+
+  // Save, restart, resume.
+  const protocol::ServiceResponse saved = ask(protocol::ServiceRequest::save_rules(synthetic::kNodeModule));
+  const std::uint32_t before = table_hash(rig.node.learner());
+  const std::size_t window = rig.node.learner().window_size();
+  const bool restarted =
+      rig.node.init(synthetic::node_profile(), synthetic::kNodeModule, synthetic::kNodeSeed) == app::NodeInitError::kOk;
+  const app::ImageResult& restored = rig.node.restored();
+  const bool resumed = saved.status == protocol::ServiceError::kOk && restarted && restored.ok() &&
+                       restored.samples == window && table_hash(rig.node.learner()) == before;
+  console::write("save-rules: status ");
+  console::write_unsigned(static_cast<std::uint32_t>(saved.status));
+  console::write(", ");
+  console::write_unsigned(saved.rule);
+  console::write(" rules; after a restart: ");
+  console::write(app::to_string(restored.error));
+  console::write(", ");
+  console::write_unsigned(restored.rules);
+  console::write(" rules and ");
+  console::write_unsigned(restored.samples);
+  console::write(" samples restored, table ");
+  console::write(table_hash(rig.node.learner()) == before ? "identical\n" : "DIFFERENT\n");
+
+  const bool ok = clean && learned && resumed;
+  console::write(ok ? "node image: ok\n" : "node image: FAILED\n");
+  return ok ? 0 : 1;
 }
