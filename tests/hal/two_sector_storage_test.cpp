@@ -3,6 +3,7 @@
 // the other one, and the bounds and the device's rules are enforced.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
