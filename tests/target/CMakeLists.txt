@@ -87,35 +87,31 @@ foreach(probe IN ITEMS "uses_malloc|failure|undefined reference to `__wrap_mallo
     TIMEOUT 120 LABELS target RESOURCE_LOCK vertebra_build_tree)
 endforeach()
 
-# The production-style image (firmware/boards/mps2_an386/module_image): no heap symbols, within the module
-# budget, and it runs.
-if(TARGET vertebra_module_image)
-  add_test(NAME target.heap.module_image_has_no_heap_symbols
-    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=$<TARGET_FILE:vertebra_module_image>
+# vertebra_budget_image_tests(<short name> <image target> <RAM budget>): the three checks of a production-style
+# image: target.heap.<name>_has_no_heap_symbols, target.size.<name>_within_budget (RAM as given, the module flash
+# and stack reserve), target.<name>_runs.
+function(vertebra_budget_image_tests name image ram_budget)
+  add_test(NAME target.heap.${name}_has_no_heap_symbols
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=$<TARGET_FILE:${image}>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/heap/check_symbols.cmake)
-  add_test(NAME target.size.module_image_within_budget
-    COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DIMAGE=$<TARGET_FILE:vertebra_module_image>
-            -DRAM_BUDGET=${VERTEBRA_MODULE_RAM_BYTES} -DFLASH_BUDGET=${VERTEBRA_MODULE_FLASH_BYTES}
+  add_test(NAME target.size.${name}_within_budget
+    COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DIMAGE=$<TARGET_FILE:${image}>
+            -DRAM_BUDGET=${ram_budget} -DFLASH_BUDGET=${VERTEBRA_MODULE_FLASH_BYTES}
             -DSTACK_RESERVE=${VERTEBRA_MODULE_STACK_BYTES}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_size.cmake)
-  add_test(NAME target.module_image_runs COMMAND vertebra_module_image)
-  set_tests_properties(target.heap.module_image_has_no_heap_symbols target.size.module_image_within_budget
-                       target.module_image_runs PROPERTIES TIMEOUT 120 LABELS target)
+  add_test(NAME target.${name}_runs COMMAND ${image})
+  set_tests_properties(target.heap.${name}_has_no_heap_symbols target.size.${name}_within_budget
+                       target.${name}_runs PROPERTIES TIMEOUT 120 LABELS target)
+endfunction()
+
+# The module image (firmware/boards/mps2_an386/module_image): the core, in issue 2's module budget.
+if(TARGET vertebra_module_image)
+  vertebra_budget_image_tests(module_image vertebra_module_image ${VERTEBRA_MODULE_RAM_BYTES})
 endif()
 
 # The node image (firmware/boards/mps2_an386/node_image): the module node itself, in the node budget.
 if(TARGET vertebra_node_image)
-  add_test(NAME target.heap.node_image_has_no_heap_symbols
-    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=$<TARGET_FILE:vertebra_node_image>
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/heap/check_symbols.cmake)
-  add_test(NAME target.size.node_image_within_budget
-    COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DIMAGE=$<TARGET_FILE:vertebra_node_image>
-            -DRAM_BUDGET=${VERTEBRA_NODE_RAM_BYTES} -DFLASH_BUDGET=${VERTEBRA_MODULE_FLASH_BYTES}
-            -DSTACK_RESERVE=${VERTEBRA_MODULE_STACK_BYTES}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_size.cmake)
-  add_test(NAME target.node_image_runs COMMAND vertebra_node_image)
-  set_tests_properties(target.heap.node_image_has_no_heap_symbols target.size.node_image_within_budget
-                       target.node_image_runs PROPERTIES TIMEOUT 120 LABELS target)
+  vertebra_budget_image_tests(node_image vertebra_node_image ${VERTEBRA_NODE_RAM_BYTES})
 endif()
 
 # --- Instructions per control cycle (issue 2, part 6) ----------------------------------------------------------------
