@@ -20,7 +20,8 @@
 //   S samples, 5 + K bytes each, oldest first:
 //     [0] neuron, [1] output, [2..3] reward (int16, raw units), [4..3+K] level per input (0xFF: absent),
 //     [4+K] flags: bit 0 the sample is "high" for the Fisher test (Learner::window_high()), other bits 0
-//   trailer, 4 bytes: CRC-32 (hal/crc32.hpp) of every byte before it. A flash sector has no check of its own.
+//   trailer, 4 bytes: CRC-32 (hal/crc32.hpp) of every byte before it, so the image is checked whatever the storage
+//   under it checks itself (MemoryStorage and a raw flash driver check nothing).
 //
 // Saving streams through the Storage in pieces of one record, so it needs no buffer the size of the image.
 // Loading checks the whole image (length, fingerprint, CRC) before it restores anything.

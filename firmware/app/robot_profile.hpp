@@ -139,20 +139,26 @@ struct RobotProfile {
     return false;
   }
 
+  // What neuron `neuron` sees on input slot k: absent outside the slot's scope; for an output source the output
+  // index itself (one level per output); otherwise the slot's quantizer. network() and shape() both read it.
+  constexpr core::Quantizer<Cap::kLevels> input_quantizer(std::uint8_t neuron, std::size_t k) const {
+    if (!input_present(neuron, k)) return core::Quantizer<Cap::kLevels>::absent();
+    if (is_output_source(inputs[k].source)) {
+      return core::Quantizer<Cap::kLevels>::uniform(-0.5f, static_cast<float>(outputs) - 0.5f, outputs);
+    }
+    return inputs[k].quantizer;
+  }
+
+  static constexpr float reward_scale() { return 1.0f / static_cast<float>(protocol::kSpeedUnitsPerMps); }
+
   // The rule engine's view of the robot: every neuron with its inputs (absent where not wired) and outputs.
   constexpr core::NetworkConfig<Cap> network() const {
     core::NetworkConfig<Cap> net{};
     net.neurons = modules;
-    net.reward_scale = 1.0f / static_cast<float>(protocol::kSpeedUnitsPerMps);
+    net.reward_scale = reward_scale();
     for (std::uint8_t j = 0; j < modules && j < Cap::kNeurons; ++j) {
       net.neuron[j].outputs = outputs;
-      for (std::size_t k = 0; k < Cap::kInputs; ++k) {
-        if (!input_present(j, k)) continue;
-        net.neuron[j].inputs[k] = is_output_source(inputs[k].source)
-                                      ? core::Quantizer<Cap::kLevels>::uniform(-0.5f, static_cast<float>(outputs) - 0.5f,
-                                                                               outputs)
-                                      : inputs[k].quantizer;
-      }
+      for (std::size_t k = 0; k < Cap::kInputs; ++k) net.neuron[j].inputs[k] = input_quantizer(j, k);
     }
     return net;
   }
@@ -162,13 +168,10 @@ struct RobotProfile {
   constexpr core::NetworkShape<Cap> shape() const {
     core::NetworkShape<Cap> s{};
     s.neurons = modules;
-    s.reward_scale = 1.0f / static_cast<float>(protocol::kSpeedUnitsPerMps);
+    s.reward_scale = reward_scale();
     for (std::uint8_t j = 0; j < modules && j < Cap::kNeurons; ++j) {
       s.neuron[j].outputs = outputs;
-      for (std::size_t k = 0; k < Cap::kInputs; ++k) {
-        if (!input_present(j, k)) continue;
-        s.neuron[j].levels[k] = is_output_source(inputs[k].source) ? outputs : inputs[k].quantizer.levels();
-      }
+      for (std::size_t k = 0; k < Cap::kInputs; ++k) s.neuron[j].levels[k] = input_quantizer(j, k).levels();
     }
     return s;
   }

@@ -12,6 +12,7 @@
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/hil/supervisor.hpp"
+#include "sim_host/learning/learn_runner.hpp"
 #include "sim_host/learning/profile_config.hpp"
 
 namespace vertebra::sim::cli {
@@ -76,8 +77,7 @@ void run_hil_command(const HilCommand& cmd) {
                          "--cycle-timeout-ms", number(cmd.node_cycle_timeout_ms), "--quiet"}};
     node.argv.insert(node.argv.end(), robot.begin(), robot.end());
     if (!cmd.images.empty()) {
-      node.argv.insert(node.argv.end(),
-                       {"--image", (std::filesystem::path(cmd.images) / ("module_" + std::to_string(j) + ".image")).string()});
+      node.argv.insert(node.argv.end(), {"--image", learning::image_path(cmd.images, j)});
     }
     nodes.push_back(std::move(node));
   }

@@ -28,6 +28,10 @@ std::uint64_t module_seed(std::uint64_t seed, int module) {
   return z ^ (z >> 31);
 }
 
+std::string image_path(const std::string& dir, int module) {
+  return (std::filesystem::path(dir) / ("module_" + std::to_string(module) + ".image")).string();
+}
+
 namespace {
 
 using Port = hal::InProcessPort;
@@ -44,10 +48,6 @@ struct Module {
 };
 
 std::uint64_t to_us(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e6)); }
-
-std::string image_path(const std::string& dir, int module) {
-  return (std::filesystem::path(dir) / ("module_" + std::to_string(module) + ".image")).string();
-}
 
 // What a node made of its image at start, for summary.json (and a warning when it could not use it).
 nlohmann::json restore_summary(const Module& m, int module) {

@@ -39,6 +39,9 @@ struct LearnOptions {
 Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotProfile& profile,
                                  const LearnOptions& options);
 
+// DIR/module_<module>.image: where a run with images keeps that module's learner image (learn, hil).
+std::string image_path(const std::string& dir, int module);
+
 // The seed of module `module`'s node for run seed `seed` (splitmix64 of both; distinct per module).
 std::uint64_t module_seed(std::uint64_t seed, int module);
 

@@ -43,7 +43,7 @@ Result<void> report_run(nlohmann::json& summary, LearningLog& log, const LoadedC
   summary["module_failures"] = failed;
   summary["bus"] = bus_summary(bus, facts.seconds);
 
-  const float scale = profile.network().reward_scale;
+  const float scale = app::RobotProfile::reward_scale();
   nlohmann::json per_module = nlohmann::json::array();
   for (const ModuleReport& m : modules) {
     nlohmann::json entry = {{"module", m.module}};

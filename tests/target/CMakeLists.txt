@@ -9,6 +9,36 @@ vertebra_firmware(vertebra_target_harness)
 string(REPLACE ";" "|" target_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
 set(run_expect ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
 
+# A scenario built with the host compiler, whose report a target image must reproduce (compare_with_host.cmake).
+# vertebra_host_reference(<name> <main.cpp> SOURCE_DIRS <dirs> HEADER_DIRS <dirs>): compiles main.cpp with every .cpp
+# of SOURCE_DIRS (repository-relative), rebuilt when any .cpp/.hpp of SOURCE_DIRS or .hpp of HEADER_DIRS changes,
+# into ${CMAKE_CURRENT_BINARY_DIR}/<name>_host_reference; sets <name>_reference to that path.
+find_program(VERTEBRA_HOST_CXX NAMES g++ c++ clang++ DOC "host C++ compiler for the host reference programs")
+function(vertebra_host_reference name main)
+  cmake_parse_arguments(arg "" "" "SOURCE_DIRS;HEADER_DIRS" ${ARGN})
+  set(sources "")
+  set(depends "")
+  foreach(dir IN LISTS arg_SOURCE_DIRS)
+    file(GLOB dir_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cpp)
+    file(GLOB dir_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.hpp)
+    list(APPEND sources ${dir_sources})
+    list(APPEND depends ${dir_sources} ${dir_headers})
+  endforeach()
+  foreach(dir IN LISTS arg_HEADER_DIRS)
+    file(GLOB dir_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.hpp)
+    list(APPEND depends ${dir_headers})
+  endforeach()
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name}_host_reference)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${VERTEBRA_HOST_CXX} -std=c++20 -O2 -ffp-contract=off -fno-math-errno -Wall -Wextra -Werror
+            -I${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${main} ${sources} -o ${out}
+    DEPENDS ${main} ${depends}
+    COMMENT "Building the ${name} scenario's host reference with ${VERTEBRA_HOST_CXX}"
+    VERBATIM)
+  add_custom_target(vertebra_${name}_host_reference ALL DEPENDS ${out})
+  set(${name}_reference ${out} PARENT_SCOPE)
+endfunction()
+
 # vertebra_target_test(<name> SOURCES <files...> [LIBRARIES <libs...>]): a harness image registered with ctest.
 function(vertebra_target_test name)
   cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
@@ -143,24 +173,12 @@ if(TARGET vertebra_core)
 
   # The planted-rule scenario once more, built with the host compiler: the target must report exactly what the host
   # does (the core's statistics are exact integers and its floating point is IEEE-reproducible by design).
-  find_program(VERTEBRA_HOST_CXX NAMES g++ c++ clang++ DOC "host C++ compiler for the host reference program")
   if(VERTEBRA_HOST_CXX)
-    file(GLOB core_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/core/*.cpp ${PROJECT_SOURCE_DIR}/firmware/core/*.hpp
-         ${PROJECT_SOURCE_DIR}/protocol/*.hpp)
-    set(core_sources ${core_files})
-    list(FILTER core_sources INCLUDE REGEX "\\.cpp$")
-    set(host_reference ${CMAKE_CURRENT_BINARY_DIR}/planted_host_reference)
-    add_custom_command(OUTPUT ${host_reference}
-      COMMAND ${VERTEBRA_HOST_CXX} -std=c++20 -O2 -ffp-contract=off -fno-math-errno -Wall -Wextra -Werror
-              -I${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/host_reference/main.cpp ${core_sources}
-              -o ${host_reference}
-      DEPENDS host_reference/main.cpp scenarios/planted_scenario.hpp ${core_files}
-      COMMENT "Building the planted scenario's host reference with ${VERTEBRA_HOST_CXX}"
-      VERBATIM)
-    add_custom_target(vertebra_host_reference ALL DEPENDS ${host_reference})
+    vertebra_host_reference(planted host_reference/main.cpp
+      SOURCE_DIRS firmware/core HEADER_DIRS protocol tests/target/scenarios)
     add_test(NAME target.learner.planted_rules_match_host
       COMMAND ${CMAKE_COMMAND} -DEMULATOR=${target_emulator} -DIMAGE=$<TARGET_FILE:vertebra_target_core>
-              -DHOST=${host_reference} -DFILTER=Planted "-DBLOCKS=welch|fisher"
+              -DHOST=${planted_reference} -DFILTER=Planted "-DBLOCKS=welch|fisher"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_host.cmake)
     set_tests_properties(target.learner.planted_rules_match_host PROPERTIES TIMEOUT 240 LABELS target)
   endif()
@@ -175,21 +193,9 @@ if(TARGET vertebra_core AND TARGET vertebra_app)
 
   # The node scenario built with the host compiler: the target's report must be the host's, line for line.
   if(VERTEBRA_HOST_CXX)
-    file(GLOB node_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/core/*.cpp ${PROJECT_SOURCE_DIR}/firmware/core/*.hpp
-         ${PROJECT_SOURCE_DIR}/firmware/app/*.hpp ${PROJECT_SOURCE_DIR}/protocol/*.cpp ${PROJECT_SOURCE_DIR}/protocol/*.hpp
-         ${PROJECT_SOURCE_DIR}/hal/*.hpp)
-    set(node_sources ${node_files})
-    list(FILTER node_sources INCLUDE REGEX "\\.cpp$")
-    set(node_reference ${CMAKE_CURRENT_BINARY_DIR}/node_host_reference)
-    add_custom_command(OUTPUT ${node_reference}
-      COMMAND ${VERTEBRA_HOST_CXX} -std=c++20 -O2 -ffp-contract=off -fno-math-errno -Wall -Wextra -Werror
-              -I${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/host_reference/node_main.cpp ${node_sources}
-              -o ${node_reference}
-      DEPENDS host_reference/node_main.cpp scenarios/node_scenario.hpp scenarios/planted_scenario.hpp
-              ${PROJECT_SOURCE_DIR}/firmware/boards/mps2_an386/loopback_can_port.hpp ${node_files}
-      COMMENT "Building the node scenario's host reference with ${VERTEBRA_HOST_CXX}"
-      VERBATIM)
-    add_custom_target(vertebra_node_host_reference ALL DEPENDS ${node_reference})
+    vertebra_host_reference(node host_reference/node_main.cpp
+      SOURCE_DIRS firmware/core protocol
+      HEADER_DIRS firmware/app hal firmware/boards/mps2_an386 firmware/boards/mps2_an386/synthetic tests/target/scenarios)
     add_test(NAME target.node.report_matches_host
       COMMAND ${CMAKE_COMMAND} -DEMULATOR=${target_emulator} -DIMAGE=$<TARGET_FILE:vertebra_target_node>
               -DHOST=${node_reference} -DFILTER=LearnsToCopy -DBLOCKS=run -DSCENARIO=node

@@ -1,9 +1,9 @@
 // The module's storage flash on the mps2-an386. QEMU's board has no flash controller: its "flash" (SSRAM1, 4 MiB
 // at 0) is RAM. Two 16 KiB sectors at 1 MiB, well past any image, stand in for the flash pages a module keeps
 // its learner image in (on an STM32G431: the top pages of its 128 KiB, outside the 64 KiB firmware budget),
-// with NOR rules enforced by hal::EmulatedFlash. QEMU zeroes that memory at start, where a new part's flash is
+// with NOR rules enforced by hal::EmulatedFlash. QEMU zeroes that memory at start, where an unused part's flash is
 // erased: erase_storage_flash() makes it so. The content lasts as long as the emulator runs, so a restart of
-// the node inside one run (a new init()) finds what the previous one saved.
+// the node inside one run (init() once more) finds what the previous one saved.
 #pragma once
 
 #include <cstddef>
@@ -30,7 +30,7 @@ inline StorageFlash make_storage_flash() {
   return StorageFlash(storage_memory(), kStorageSectors, kStorageSectorBytes, kStorageProgramUnit);
 }
 
-// What a new part's flash is: every sector erased.
+// What an unused part's flash is: every sector erased.
 inline bool erase_storage_flash(StorageFlash& flash) {
   for (std::size_t i = 0; i < flash.sector_count(); ++i) {
     if (flash.erase(i) != hal::StorageStatus::kOk) return false;

@@ -71,17 +71,7 @@ inline NodeOutcome run_node(NodeRig& rig, std::uint32_t cycles) {
 
 // A service request to the node and its response (status kOk expected by the caller).
 inline protocol::ServiceResponse ask(NodeRig& rig, const protocol::ServiceRequest& request) {
-  protocol::ServiceResponse response;
-  response.status = protocol::ServiceError::kMalformedRequest;
-  board::synthetic::node_detail::deliver(rig.port, request);
-  rig.node.poll();
-  protocol::CanFrame f;
-  while (rig.port.take_sent(f)) {
-    if (protocol::classify(f.id).type == protocol::MessageType::kServiceResponse) {
-      if (!protocol::decode(f, response).ok()) response.status = protocol::ServiceError::kMalformedRequest;
-    }
-  }
-  return response;
+  return ScriptedPlant::ask(rig, request);
 }
 
 // The report both sides print: the node's rule table and counters (planted_scenario.hpp's dump_table), the

@@ -2,7 +2,7 @@
 // node MCU layout (see CMakeLists.txt). The mps2-an386 has no CAN controller, so the node's port is a
 // LoopbackCanPort and the board's scripted plant (synthetic/scripted_plant.hpp) plays the plant and the other
 // four modules through it. Its storage is the board's two flash sectors (board_flash.hpp). After the run the
-// image asks the node to save its rules, restarts it (a new init()) and checks that it resumed with the same
+// image asks the node to save its rules, restarts it (init() once more) and checks that it resumed with the same
 // table. Reports on UART 0; ends through semihosting with status 0 when the run was clean (one SAMPLE and one
 // joint command per cycle, nothing malformed, the stack within its reserve), the node learned the copy laws,
 // and the restart restored them.
@@ -15,8 +15,6 @@
 #include "firmware/boards/mps2_an386/loopback_can_port.hpp"
 #include "firmware/boards/mps2_an386/synthetic/scripted_plant.hpp"
 #include "firmware/core/format.hpp"
-#include "protocol/codec.hpp"
-#include "protocol/ids.hpp"
 #include "protocol/service.hpp"
 
 namespace {
@@ -70,20 +68,6 @@ std::uint32_t table_hash(const Node::Learner& learner) {
     add(r.stats.high, 2);
   }
   return h;
-}
-
-// One service request through the port, the node's answer (kMalformedRequest if none came).
-protocol::ServiceResponse ask(const protocol::ServiceRequest& request) {
-  protocol::ServiceResponse response;
-  response.status = protocol::ServiceError::kMalformedRequest;
-  protocol::CanFrame f;
-  if (!protocol::encode(request, f).ok() || !rig.port.deliver(f)) return response;
-  rig.node.poll();
-  while (rig.port.take_sent(f)) {
-    if (protocol::classify(f.id).type != protocol::MessageType::kServiceResponse) continue;
-    if (!protocol::decode(f, response).ok()) response.status = protocol::ServiceError::kMalformedRequest;
-  }
-  return response;
 }
 
 void report_laws(const Node::Learner& learner) {
@@ -156,7 +140,8 @@ int main() {
   const bool learned = rig.node.common_rules() >= 2u;
 
   // Save, restart, resume.
-  const protocol::ServiceResponse saved = ask(protocol::ServiceRequest::save_rules(synthetic::kNodeModule));
+  const protocol::ServiceResponse saved =
+      synthetic::ScriptedPlant::ask(rig, protocol::ServiceRequest::save_rules(synthetic::kNodeModule));
   const std::uint32_t before = table_hash(rig.node.learner());
   const std::size_t window = rig.node.learner().window_size();
   const bool restarted =

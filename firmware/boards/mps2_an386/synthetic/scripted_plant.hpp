@@ -22,6 +22,7 @@
 #include "protocol/codec.hpp"
 #include "protocol/ids.hpp"
 #include "protocol/messages.hpp"
+#include "protocol/service.hpp"
 #include "protocol/units.hpp"
 
 namespace vertebra::board::synthetic {
@@ -157,6 +158,22 @@ class ScriptedPlant {
   }
 
   const NodeOutcome& outcome() const { return out_; }
+
+  // A service request to the node between cycles, as a service tool sends it, and the node's answer
+  // (kMalformedRequest when none came or it did not decode).
+  template <class Rig>
+  static protocol::ServiceResponse ask(Rig& rig, const protocol::ServiceRequest& request) {
+    protocol::ServiceResponse response;
+    response.status = protocol::ServiceError::kMalformedRequest;
+    protocol::CanFrame f;
+    if (!protocol::encode(request, f).ok() || !rig.port.deliver(f)) return response;
+    rig.node.poll();
+    while (rig.port.take_sent(f)) {
+      if (protocol::classify(f.id).type != protocol::MessageType::kServiceResponse) continue;
+      if (!protocol::decode(f, response).ok()) response.status = protocol::ServiceError::kMalformedRequest;
+    }
+    return response;
+  }
 
  private:
   std::uint32_t planned_;
