@@ -1,4 +1,4 @@
-// Persistent storage for one blob of bounded size: the module's saved learner state (firmware/app/rule_image.hpp).
+// Persistent storage for one blob of bounded size: the module's saved learner state (firmware/app/learner_image.hpp).
 // A flash sector on a module, a file (or memory) on the host.
 //
 // Writing streams, as flash is programmed: begin_save(), append() the bytes in any number of pieces, commit().

@@ -287,7 +287,7 @@ class Learner {
     return d;
   }
 
-  // Restores one rule of a saved learner (firmware/app/rule_image.hpp): the rule joins the table with its law
+  // Restores one rule of a saved learner (firmware/app/learner_image.hpp): the rule joins the table with its law
   // flag, as if the search had found it. Only while the window is empty, i.e. right after configure(): the saved
   // samples, added afterwards with restore_sample(), then give every rule exact statistics, and the generator re-tests
   // the rules on them as it walks the table. The learner must be configured as the saved one was.
