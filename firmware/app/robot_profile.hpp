@@ -33,7 +33,7 @@
 
 namespace vertebra::app {
 
-using Cap = core::ModuleCapacity;
+using Cap = core::NodeCapacity;
 static_assert(Cap::kInputs <= protocol::kMaxInputs, "SAMPLE carries at most kMaxInputs levels");
 static_assert(Cap::kNeurons <= protocol::kMaxModuleId, "every neuron needs a module id");
 
@@ -238,17 +238,29 @@ struct RobotProfile {
   static constexpr bool angle_ok(float a) { return a == a && a >= -3.1415f && a <= 3.1415f; }
 };
 
-// The learner settings both robots start from (docs/learning.md has the measurements behind them): few samples
-// per rule suffice (min_support 3) because the window is small; exploration is kept low (2%) so that the
-// others' random outputs do not drown the effect of one module's output in the shared reward; root laws
-// "(y=c)" do not decide (min_decision_length 2), since one output briefly better on average would otherwise
-// drive every module to it and freeze the body; and a decision is credited with the mean speed over 3 periods
-// (RobotProfile::reward_horizon) because its effect travels down the body.
+// The learner settings both robots start from (docs/learning.md has the measurements behind them):
+// - decisions are optimistic (DecisionRule::kOptimistic, optimism 1) over the laws and the base rules, with
+//   d0 = 3 so that every "one predicate & (y=c)" rule is a base rule: a neuron compares every output in its
+//   context, including outputs no law speaks for yet, and the bonus tries again the ones it has tried little.
+//   Deciding by laws alone settles on whatever conventions the modules' first laws create;
+// - so no separate exploration rate: the optimistic bound explores, and random outputs would be noise in
+//   everyone's shared reward;
+// - a rule decides only when it reads an input (min_decision_inputs 1, min_decision_length 2): "(y=c)" or
+//   "(i=j) & (y=c)", one output briefly better on average, would otherwise become the neuron's default action
+//   and freeze the body in one pose;
+// - min_support 3: a law needs only a few samples on each side;
+// - a decision is credited with the mean speed over 3 periods (RobotProfile::reward_horizon) because its effect
+//   travels down the body.
 constexpr core::LearnerParams tuned_learner() {
   core::LearnerParams l{};
-  l.exploration = 0.02f;
+  l.decision = core::DecisionRule::kOptimistic;
+  l.optimism = 1.0f;
+  l.d0 = 3;
+  l.exploration = 0.0f;
   l.min_support = 3;
   l.min_decision_length = 2;
+  l.min_decision_inputs = 1;
+  l.slice_budget = 65536;
   return l;
 }
 

@@ -47,6 +47,12 @@ struct Capacity {
 // outputs, 1,024 pooled samples, premises up to length 4, e.g. (i=1)&(x1=a)&(x2=b)&(y=c)).
 using ModuleCapacity = Capacity<24, 4, 12, 8, 160, 1024, 4, 4>;
 
+// The module node (firmware/app): ModuleCapacity with an 8,192-sample window. A neuron's decision is worth
+// learning from only with a few hundred samples in each context and output (docs/learning.md), which 1,024
+// pooled samples do not give; 8,192 is about 270 s of a 6-module robot. About 80 KiB of learner, for a module
+// MCU of 128 KiB of RAM (STM32G474 class; docs/target.md).
+using NodeCapacity = Capacity<24, 4, 12, 8, 160, 8192, 4, 4>;
+
 // The host tool rulemine: large tables, long windows, wide CSVs.
 using MineCapacity = Capacity<64, 8, 32, 32, 8192, 65535, 6, 32>;
 

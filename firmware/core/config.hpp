@@ -87,8 +87,15 @@ enum class TestKind : std::uint8_t {
   kFisher,  // one-sided Fisher exact test on the reward binarised at the window mean
 };
 
+// How decide() picks among the rules that apply (docs/learner.md, "Decision").
+enum class DecisionRule : std::uint8_t {
+  kBestLaw,     // the seed's: the applicable law with the highest estimate
+  kOptimistic,  // the applicable law or base rule with the highest bound estimate + optimism * sd / sqrt(n)
+};
+
 struct LearnerParams {
   static constexpr std::uint32_t kMaxSliceBudget = 1u << 24;
+  static constexpr float kMaxOptimism = 100.0f;
 
   float alpha = 0.05f;                 // significance level of every one-sided comparison
   std::uint16_t min_support = 5;       // samples required in R and in S \ R for every sub-rule S
@@ -100,6 +107,13 @@ struct LearnerParams {
   // nothing more specific applies; 2 makes every decision depend on the neuron's inputs or identity, so a
   // momentary preference for one output cannot freeze every module in the same pose (docs/learner.md).
   std::uint8_t min_decision_length = 1;
+  // Input (X) predicates a rule needs to decide. 0 (the seed) lets "(i=j) & (y=c)" be a neuron's default action;
+  // 1 makes every decision depend on what the neuron sees.
+  std::uint8_t min_decision_inputs = 0;
+  DecisionRule decision = DecisionRule::kBestLaw;
+  // kOptimistic's bonus, in standard deviations of the rule's own rewards over sqrt(n): the fewer samples a rule
+  // has, the more its estimate is allowed to be too low, so outputs a context has rarely tried are tried again.
+  float optimism = 1.0f;
   std::uint32_t slice_budget = 8192;   // work units per control cycle for learning (docs/learner.md)
   // The slice gets slice_budget less what add_sample() spent since the previous slice (at least a quarter).
   bool sample_work_in_budget = true;
@@ -120,6 +134,11 @@ constexpr ConfigStatus validate(const LearnerParams& p) {
   if (p.d0 < 1 || p.d0 > p.d_max || p.d_max > Cap::kPremise) return {ConfigError::kBadDepth};
   if (!(p.exploration >= 0.0f && p.exploration <= 1.0f)) return {ConfigError::kBadExploration};
   if (p.min_decision_length < 1 || p.min_decision_length > p.d_max) return {ConfigError::kBadDepth};
+  if (p.min_decision_inputs > Cap::kInputs || p.min_decision_inputs >= p.d_max) return {ConfigError::kBadDepth};
+  if (p.decision != DecisionRule::kBestLaw && p.decision != DecisionRule::kOptimistic) {
+    return {ConfigError::kBadDecision};
+  }
+  if (!(p.optimism >= 0.0f && p.optimism <= LearnerParams::kMaxOptimism)) return {ConfigError::kBadOptimism};
   if (p.slice_budget == 0 || p.slice_budget > LearnerParams::kMaxSliceBudget) {
     return {ConfigError::kBadSliceBudget};
   }

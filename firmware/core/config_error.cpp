@@ -24,6 +24,8 @@ const char* describe(ConfigError error) {
     case ConfigError::kBadNeuron: return "neuron index outside the network";
     case ConfigError::kBadTest: return "unknown test kind";
     case ConfigError::kTableTooSmall: return "rule table too small for the brute-force rules below d0";
+    case ConfigError::kBadDecision: return "unknown decision rule";
+    case ConfigError::kBadOptimism: return "optimism outside [0, 100]";
   }
   return "unknown error";
 }

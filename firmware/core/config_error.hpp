@@ -27,6 +27,8 @@ enum class ConfigError : std::uint8_t {
   kBadNeuron,              // own neuron index outside the network (and not kAllNeurons)
   kBadTest,                // unknown test kind
   kTableTooSmall,          // the brute-force rules of length < d0 alone would fill the rule table
+  kBadDecision,            // unknown decision rule
+  kBadOptimism,            // optimism not finite or outside [0, LearnerParams::kMaxOptimism]
 };
 
 // Where a configuration error is: neuron and input index (0-based), kNoIndex when not applicable.

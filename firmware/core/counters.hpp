@@ -29,6 +29,7 @@ struct Counters {
   std::uint32_t decisions_explored = 0;    // random output: exploration
   std::uint32_t decisions_common = 0;      // decided by a common rule (no P)
   std::uint32_t decisions_specific = 0;    // decided by a rule specific to the neuron
+  std::uint32_t decisions_base = 0;        // of those two, decided by a base rule that is not a law (kOptimistic)
 };
 
 }  // namespace vertebra::core

@@ -18,6 +18,7 @@ struct Decision {
   bool random = false;            // output drawn uniformly (no applicable law, or exploration)
   bool explored = false;          // random because of the exploration rate
   bool specific = false;          // the deciding rule has a P predicate (specific to this neuron)
+  bool law = false;               // the deciding rule is a law (kOptimistic may also decide by a base rule)
   std::uint16_t rule = kNoRule;   // table index of the deciding rule (until the table next changes)
   Premise<Cap> premise;           // the deciding rule's premise (a copy)
   Stats stats;                    // its statistics when the decision was taken

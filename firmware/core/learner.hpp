@@ -240,10 +240,17 @@ class Learner {
     return units;
   }
 
-  // The output for neuron `neuron` seeing `levels`: the applicable law with the highest estimate (ties: larger
-  // support, then lower output index, then the smaller premise bytes), a uniformly random output when no law
-  // applies, and with probability `exploration` a random output anyway. Draws one number for exploration and
-  // one more when the output is random. Cost: one pass over the table.
+  // The output for neuron `neuron` seeing `levels`, by params.decision:
+  // - kBestLaw (the seed): the applicable law with the highest estimate;
+  // - kOptimistic: the applicable law or base rule with the highest bound estimate + optimism * sd / sqrt(n)
+  //   (upper_bound_raw), a rule with fewer than 2 samples before any other. The base rules of length < d0 are
+  //   every output in every context up to d0 - 1 predicates, so this compares the outputs within the neuron's
+  //   context, including those no law speaks for yet; the bonus shrinks as a rule's support grows, so with a
+  //   large window it tends to the seed's choice.
+  // A rule must also have min_decision_length predicates and min_decision_inputs X predicates. Ties: higher
+  // estimate, larger support, lower output index, smaller premise bytes. With no candidate, or with probability
+  // `exploration`, a uniformly random output. Draws one number for exploration and one more when the output is
+  // random. Cost: one pass over the table.
   Decision<Cap> decide(std::uint8_t neuron, const Levels<Cap>& levels, Rng& rng) {
     Decision<Cap> d;
     if (!configured_ || neuron >= neurons_) return d;
@@ -258,14 +265,29 @@ class Learner {
       ++counters_.decisions_explored;
       return d;
     }
+    const bool optimistic = params_.decision == DecisionRule::kOptimistic;
     std::uint16_t best = kNoRule;
+    float best_bound = 0.0f;
     for (std::uint16_t i = 0; i < size_; ++i) {
       const Entry& e = table_[i];
-      if ((e.flags & Entry::kLaw) == 0 || e.own.n == 0 || e.length() < params_.min_decision_length ||
-          !applies(e, neuron, levels, outputs)) {
+      if (!may_decide(e, optimistic) || !applies(e, neuron, levels, outputs)) continue;
+      if (!optimistic) {
+        if (best == kNoRule || better(e, table_[best])) best = i;
         continue;
       }
-      if (best == kNoRule || better(e, table_[best])) best = i;
+      // Fewer than 2 samples: no spread to bound, so the rule is tried before any rule that has one.
+      const bool untried = e.own.n < 2;
+      const float bound = untried ? 0.0f : upper_bound_raw(e.own, params_.optimism);
+      if (best != kNoRule) {
+        const bool best_untried = table_[best].own.n < 2;
+        if (untried != best_untried) {
+          if (!untried) continue;
+        } else if (untried || !(bound > best_bound)) {
+          continue;  // ties keep the earlier rule in the table
+        }
+      }
+      best = i;
+      best_bound = bound;
     }
     if (best == kNoRule) {
       d.output = static_cast<std::uint8_t>(rng.below(outputs));
@@ -279,11 +301,13 @@ class Learner {
     d.premise = e.premise();
     d.stats = e.own;
     d.specific = e.key[0] != kNone;
+    d.law = e.law();
     if (d.specific) {
       ++counters_.decisions_specific;
     } else {
       ++counters_.decisions_common;
     }
+    if (!d.law) ++counters_.decisions_base;
     return d;
   }
 
@@ -516,6 +540,17 @@ class Learner {
       if (v != kNone && levels[k] != v) return false;
     }
     return true;
+  }
+
+  // May rule e decide at all? kBestLaw: a law with samples; kOptimistic: a law or a base rule. Both: long enough,
+  // with enough input predicates.
+  bool may_decide(const Entry& e, bool optimistic) const {
+    if (e.law()) {
+      if (e.own.n == 0 && !optimistic) return false;
+    } else if (!(optimistic && e.base())) {
+      return false;
+    }
+    return e.length() >= params_.min_decision_length && e.inputs() >= params_.min_decision_inputs;
   }
 
   // Decision order: higher estimate, then larger support, then lower output, then smaller premise bytes.

@@ -44,6 +44,10 @@ struct RuleEntry {
     return count;
   }
   constexpr std::uint8_t length() const { return static_cast<std::uint8_t>(removable() + 1u); }
+  // Input (X) predicates: the removable ones other than P.
+  constexpr std::uint8_t inputs() const {
+    return static_cast<std::uint8_t>(removable() - (key[0] != kNone ? 1u : 0u));
+  }
 
   constexpr bool same_premise(const RuleEntry& other) const {
     return output == other.output && key == other.key;

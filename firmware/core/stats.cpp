@@ -83,6 +83,11 @@ float stddev_raw(const Stats& s) {
   return __builtin_sqrtf(static_cast<float>(scaled_m2(s)) / (n * (n - 1.0f)));
 }
 
+float upper_bound_raw(const Stats& s, float c) {
+  if (s.n < 2) return mean_raw(s);
+  return mean_raw(s) + c * stddev_raw(s) / __builtin_sqrtf(static_cast<float>(s.n));
+}
+
 WelchResult welch(const Stats& a, const Stats& b) {
   WelchResult result;
   if (a.n < 2 || b.n < 2) return result;

@@ -52,6 +52,8 @@ constexpr int compare_means(const Stats& a, const Stats& b) {
 float mean_raw(const Stats& s);
 // Sample standard deviation in raw units (0 for n < 2).
 float stddev_raw(const Stats& s);
+// The optimistic bound mean + c sd / sqrt(n) in raw units (n >= 2; the mean alone for n < 2).
+float upper_bound_raw(const Stats& s, float c);
 
 // Welch's t statistic for "mean of a > mean of b" and the Welch-Satterthwaite degrees of freedom.
 // Both n must be >= 2. When both variances are 0, t is +inf/-inf/0 by the sign of the difference and df is

@@ -33,7 +33,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
   const auto n = static_cast<std::uint8_t>(modules);
   const int max_outputs = static_cast<int>(app::Cap::kOutputs);
   const int max_bins = static_cast<int>(app::Cap::kLevels);
-  std::string alphabet = "levels";
+  std::string alphabet = "cycle";
   t.choice("alphabet", alphabet, {"levels", "cycle"});
   if (robot.kind == RobotKind::kSnake && alphabet == "cycle") {
     int steps = 6;
@@ -115,10 +115,23 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   int decision_length = p.min_decision_length;
   t.integer("min_decision_length", decision_length, 1, static_cast<int>(app::Cap::kPremise));
   p.min_decision_length = static_cast<std::uint8_t>(decision_length);
+  int decision_inputs = p.min_decision_inputs;
+  t.integer("min_decision_inputs", decision_inputs, 0, static_cast<int>(app::Cap::kInputs));
+  p.min_decision_inputs = static_cast<std::uint8_t>(decision_inputs);
+  std::string decision = p.decision == core::DecisionRule::kBestLaw ? "best_law" : "optimistic";
+  t.choice("decision", decision, {"best_law", "optimistic"});
+  p.decision = decision == "best_law" ? core::DecisionRule::kBestLaw : core::DecisionRule::kOptimistic;
+  double optimism = p.optimism;
+  t.number("optimism", optimism, 0.0, static_cast<double>(core::LearnerParams::kMaxOptimism));
+  p.optimism = static_cast<float>(optimism);
   int horizon = profile.reward_horizon;
   t.integer("reward_horizon", horizon, 1, app::kMaxRewardHorizon);
   profile.reward_horizon = static_cast<std::uint8_t>(horizon);
   if (d0 > d_max) errors.add(t.where("d0"), t.dotted("d0"), "d0 must not exceed d_max");
+  if (decision_inputs >= d_max) {
+    errors.add(t.where("min_decision_inputs"), t.dotted("min_decision_inputs"),
+               "min_decision_inputs must be below d_max (a premise also holds Y)");
+  }
   p.alpha = static_cast<float>(alpha);
   p.exploration = static_cast<float>(exploration);
   p.min_support = static_cast<std::uint16_t>(min_support);

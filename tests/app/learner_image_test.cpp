@@ -96,7 +96,7 @@ TEST_F(LearnerImage, Layout) {
   ASSERT_EQ(b.size(), image_size<Cap>(source_->rule_count(), source_->window_size()));
   EXPECT_EQ(kImageRuleSize<Cap>, 7u);
   EXPECT_EQ(kImageSampleSize<Cap>, 9u);
-  EXPECT_EQ(kMaxImageSize<Cap>, 16u + 160u * 7u + 1024u * 9u + 4u);
+  EXPECT_EQ(kMaxImageSize<Cap>, 16u + 160u * 7u + 8192u * 9u + 4u);
   EXPECT_EQ(std::string(b.begin(), b.begin() + 4), "VLRN");
   EXPECT_EQ(b[4], kImageVersion);
   EXPECT_EQ(b[5], kNeuron);

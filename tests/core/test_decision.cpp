@@ -1,8 +1,10 @@
-// The decision procedure: the applicable law with the highest estimate; a uniform random output when no law
-// applies; the exploration rate.
+// The decision procedure: the applicable law with the highest estimate (kBestLaw); the highest optimistic bound
+// over laws and base rules (kOptimistic); the minimum inputs a deciding rule reads; a uniform random output when
+// no rule applies; the exploration rate.
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <memory>
 
 #include "firmware/core/learner.hpp"
@@ -143,6 +145,138 @@ TEST(Decision, SpecificRulesAreReportedAsSuch) {
   EXPECT_TRUE(d.specific);
   EXPECT_EQ(d.premise.neuron, 0);
   EXPECT_EQ(learner->counters().decisions_specific, 1u);
+}
+
+// One neuron, x1 in {0, 1}, three outputs, optimistic decisions over every "(x1=a) & (y=c)" (d0 = 3). With x1 = 0,
+// y=0 was tried 60 times and pays 300 +- 10; y=1 was tried `tries_of_1` times and pays 250 +- 100; y=2 never.
+std::unique_ptr<Learner<Cap>> optimistic(float optimism, int tries_of_1) {
+  auto learner = std::make_unique<Learner<Cap>>();
+  LearnerParams p;
+  p.decision = DecisionRule::kOptimistic;
+  p.optimism = optimism;
+  p.d0 = 3;
+  p.exploration = 0.0f;
+  p.min_decision_length = 2;
+  p.min_decision_inputs = 1;
+  EXPECT_TRUE(learner->configure(test::uniform_network<Cap>(1, 3, {2}), p, 0).ok());
+  Rng noise(8);
+  for (int i = 0; i < 60; ++i) {
+    Sample<Cap> s;
+    s.levels[0] = 0;
+    s.output = 0;
+    s.reward = static_cast<std::int16_t>(300 + static_cast<int>(noise.below(21)) - 10);
+    learner->add_sample(s);
+    if (i < tries_of_1) {
+      s.output = 1;
+      s.reward = static_cast<std::int16_t>(i % 2 == 0 ? 150 : 350);
+      learner->add_sample(s);
+    }
+  }
+  for (int i = 0; i < 5000 && !learner->converged(); ++i) learner->learn_slice();
+  EXPECT_TRUE(learner->converged());
+  return learner;
+}
+
+// The bound decide() ranks by, recomputed in double from a rule's sums.
+double bound_of(const RuleInfo<Cap>& r, double c) {
+  const double n = r.stats.n;
+  const double mean = static_cast<double>(r.stats.sum) / n;
+  const double var = (static_cast<double>(r.stats.sum_sq) - n * mean * mean) / (n - 1.0);
+  return mean + c * std::sqrt(var) / std::sqrt(n);
+}
+
+TEST(Decision, OptimisticTriesAnOutputWithFewerThanTwoSamplesFirst) {
+  auto learner = optimistic(1.0f, 4);
+  Rng rng(9);
+  const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+  ASSERT_TRUE(d.valid);
+  EXPECT_FALSE(d.random);
+  EXPECT_EQ(d.output, 2);  // "(x1=0) & (y=2)": a base rule, not a law, with no sample yet
+  EXPECT_FALSE(d.law);
+  EXPECT_EQ(d.stats.n, 0);
+  EXPECT_EQ(d.premise.levels[0], 0);
+  EXPECT_EQ(learner->counters().decisions_base, 1u);
+  // Unseen x1 = 1: every "(x1=1) & (y=c)" is untried; the earliest in the table decides, never a root.
+  const Decision<Cap> d1 = learner->decide(0, with_x1(1), rng);
+  EXPECT_FALSE(d1.random);
+  EXPECT_EQ(d1.premise.levels[0], 1);
+}
+
+TEST(Decision, OptimisticRanksByEstimatePlusBonus) {
+  // y=1 has 20 samples of mean 250 and sd ~100: its bound passes y=0's (300, sd 6, 60 samples) once
+  // c * 100 / sqrt(20) > 50 + c * 6 / sqrt(60), i.e. c > ~2.3. y=2 stays untried, so x1 = 0 is asked after
+  // giving y=2 two samples of 0.
+  for (const float c : {0.0f, 1.0f, 4.0f, 8.0f}) {
+    auto learner = optimistic(c, 20);
+    for (int i = 0; i < 2; ++i) {
+      Sample<Cap> s;
+      s.levels[0] = 0;
+      s.output = 2;
+      s.reward = static_cast<std::int16_t>(i);
+      learner->add_sample(s);
+    }
+    for (int i = 0; i < 5000 && !learner->converged(); ++i) learner->learn_slice();
+    Rng rng(10);
+    const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+    ASSERT_FALSE(d.random) << c;
+    double best = -1e9;
+    std::uint8_t best_output = 0xFF;
+    for (std::size_t i = 0; i < learner->rule_count(); ++i) {
+      const RuleInfo<Cap> r = learner->rule(i);
+      if (r.length < 2 || r.premise.levels[0] != 0 || r.stats.n < 2) continue;
+      const double b = bound_of(r, c);
+      if (b > best) {
+        best = b;
+        best_output = r.premise.output;
+      }
+    }
+    EXPECT_EQ(d.output, best_output) << c;
+    EXPECT_EQ(d.output, c < 2.0f ? 0 : 1) << c;
+  }
+}
+
+TEST(Decision, RulesWithoutAnInputDoNotDecideWhenInputsAreRequired) {
+  // Neuron 0 alone is paid for y=1 whatever x1 is: "(i=0) & (y=1)" is a law. With min_decision_inputs = 1
+  // it may not decide: a deciding rule reads x1.
+  for (const std::uint8_t inputs : {std::uint8_t{0}, std::uint8_t{1}}) {
+    auto learner = std::make_unique<Learner<Cap>>();
+    LearnerParams p;
+    p.exploration = 0.0f;
+    p.min_decision_length = 2;
+    p.min_decision_inputs = inputs;
+    ASSERT_TRUE(learner->configure(test::uniform_network<Cap>(2, 2, {2}), p, 0).ok());
+    Rng noise(11);
+    for (int round = 0; round < 100; ++round) {
+      for (std::uint8_t j = 0; j < 2; ++j) {
+        for (std::uint8_t y = 0; y < 2; ++y) {
+          Sample<Cap> s;
+          s.neuron = j;
+          s.levels[0] = static_cast<std::uint8_t>(round % 2);
+          s.output = y;
+          s.reward = static_cast<std::int16_t>((j == 0 && y == 1 ? 500 : 0) + static_cast<int>(noise.below(11)));
+          learner->add_sample(s);
+        }
+      }
+    }
+    for (int i = 0; i < 5000 && !learner->converged(); ++i) learner->learn_slice();
+    bool p_only_law = false;
+    for (std::size_t i = 0; i < learner->rule_count(); ++i) {
+      const RuleInfo<Cap> r = learner->rule(i);
+      if (r.law && r.length == 2 && r.premise.neuron == 0 && r.premise.levels[0] == kNone) p_only_law = true;
+    }
+    ASSERT_TRUE(p_only_law) << "the scenario needs the law (i=0) & (y=1)";
+    Rng rng(12);
+    int without_input = 0;
+    for (int i = 0; i < 100; ++i) {
+      const Decision<Cap> d = learner->decide(0, with_x1(static_cast<std::uint8_t>(i % 2)), rng);
+      if (!d.random && d.premise.levels[0] == kNone) ++without_input;
+    }
+    if (inputs == 0) {
+      EXPECT_EQ(without_input, 100);  // (i=0) & (y=1), the best law, decides every time
+    } else {
+      EXPECT_EQ(without_input, 0);
+    }
+  }
 }
 
 TEST(Decision, InvalidRequests) {

@@ -61,6 +61,19 @@ TEST(LearnerConfig, RejectsBadParameters) {
   p = {};
   p.test = static_cast<TestKind>(7);
   expect(p, ConfigError::kBadTest);
+  p = {};
+  p.decision = static_cast<DecisionRule>(9);
+  expect(p, ConfigError::kBadDecision);
+  p = {};
+  p.optimism = -0.5f;
+  expect(p, ConfigError::kBadOptimism);
+  p = {};
+  p.optimism = LearnerParams::kMaxOptimism * 2.0f;
+  expect(p, ConfigError::kBadOptimism);
+  p = {};
+  p.d_max = 3;
+  p.min_decision_inputs = 3;  // a premise of length 3 holds Y and at most 2 inputs
+  expect(p, ConfigError::kBadDepth);
   expect({}, ConfigError::kBadNeuron, 4);
   expect({}, ConfigError::kOk, 3);
 }

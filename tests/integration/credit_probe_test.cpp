@@ -20,13 +20,17 @@ using vertebra::test::mentions;
 using vertebra::test::Outcome;
 using vertebra::test::vertebra;
 
-LoadedConfig cycle_robot(const std::string& name) {
-  const std::string text = read_file(source_path("configs/" + name + ".toml")) + "\n[neurons]\nalphabet = \"cycle\"\n";
-  const std::string path = write_file(scratch_dir(), name + "-cycle.toml", text);
+// A shipped robot file with its [neurons] alphabet set.
+LoadedConfig robot_with_alphabet(const std::string& name, const std::string& alphabet) {
+  const std::string text =
+      read_file(source_path("configs/" + name + ".toml")) + "\n[neurons]\nalphabet = \"" + alphabet + "\"\n";
+  const std::string path = write_file(scratch_dir(), name + "-" + alphabet + ".toml", text);
   auto loaded = load_robot_config(path);
   EXPECT_TRUE(loaded.ok()) << (loaded.ok() ? "" : loaded.error().message);
   return loaded.ok() ? std::move(loaded.value()) : LoadedConfig{};
 }
+LoadedConfig cycle_robot(const std::string& name) { return robot_with_alphabet(name, "cycle"); }
+LoadedConfig levels_robot(const std::string& name) { return robot_with_alphabet(name, "levels"); }
 
 // The probe's z_alpha comes from the core's quantile, the one the law test uses.
 TEST(CreditProbe, NormalQuantile) {
@@ -85,7 +89,7 @@ TEST(CreditProbe, SameSeedSameFigures) {
 }
 
 TEST(CreditProbe, ALevelsAlphabetIsRefused) {
-  const LoadedConfig config = shipped("snake6");
+  const LoadedConfig config = levels_robot("snake6");
   auto r = run_credit_probe(config, profile_of(config), CreditOptions{});
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("cycle alphabet"), std::string::npos) << r.error().message;
@@ -107,6 +111,8 @@ TEST(CliCredit, PrintsJson) {
 TEST(CliCredit, BadInputExitsWithTwoAndSaysWhy) {
   const std::string robot = write_file(scratch_dir(), "snake-cycle2.toml",
                                        read_file(source_path("configs/snake6.toml")) + "\n[neurons]\nalphabet = \"cycle\"\n");
+  const std::string levels = write_file(scratch_dir(), "snake-levels2.toml",
+                                        read_file(source_path("configs/snake6.toml")) + "\n[neurons]\nalphabet = \"levels\"\n");
   const struct {
     std::string args;
     std::string mention;
@@ -115,7 +121,7 @@ TEST(CliCredit, BadInputExitsWithTwoAndSaysWhy) {
       {"credit --robot " + robot + " --follow -0.1", "--follow"},
       {"credit --robot " + robot + " --seconds 0", "--seconds"},
       {"credit --robot " + robot + " --horizon many", "--horizon"},
-      {"credit --robot configs/snake6.toml --seconds 1", "cycle alphabet"},
+      {"credit --robot " + levels + " --seconds 1", "cycle alphabet"},
       {"credit --head 0.5", "--robot"},
   };
   for (const auto& c : cases) {

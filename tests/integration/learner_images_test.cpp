@@ -6,7 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,13 +17,39 @@
 namespace vertebra::sim::learning::test {
 namespace {
 
+// common_rules + specific_rules in the first data row of DIR/learning.csv (-1 when the file cannot be read).
+double laws_in_first_row(const std::string& dir) {
+  std::istringstream in(vertebra::test::read_file(dir + "/learning.csv"));
+  std::string header;
+  std::string row;
+  if (!std::getline(in, header) || !std::getline(in, row)) return -1.0;
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  const std::vector<std::string> names = cells(header);
+  const std::vector<std::string> values = cells(row);
+  double sum = 0.0;
+  int found = 0;
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
+    if (names[i] == "common_rules" || names[i] == "specific_rules") {
+      sum += std::stod(values[i]);
+      ++found;
+    }
+  }
+  return found == 2 ? sum : -1.0;
+}
+
 const nlohmann::json& image_of(const nlohmann::json& summary, int module) {
   return summary.at("module_stats").at(static_cast<std::size_t>(module - 1)).at("image");
 }
 
 TEST(LearnerImages, SavedAfterTheRunAndRestoredByTheNext) {
   const std::string images = scratch_dir("images");
-  const nlohmann::json first = learn("snake6", 30.0, 5, scratch_dir("first"), {}, images);
+  const std::string first_dir = scratch_dir("first");
+  const nlohmann::json first = learn("snake6", 30.0, 5, first_dir, {}, images);
   ASSERT_FALSE(first.empty());
   for (int m = 1; m <= 5; ++m) {
     const nlohmann::json& img = image_of(first, m);
@@ -32,21 +60,20 @@ TEST(LearnerImages, SavedAfterTheRunAndRestoredByTheNext) {
     EXPECT_TRUE(std::filesystem::exists(images + "/module_" + std::to_string(m) + ".image")) << m;
   }
 
-  const nlohmann::json second = learn("snake6", 30.0, 5, scratch_dir("second"), {}, images);
+  const std::string second_dir = scratch_dir("second");
+  const nlohmann::json second = learn("snake6", 30.0, 5, second_dir, {}, images);
   ASSERT_FALSE(second.empty());
   for (int m = 1; m <= 5; ++m) {
     const nlohmann::json& img = image_of(second, m);
     EXPECT_TRUE(img.at("restored").get<bool>()) << img.dump();
     EXPECT_EQ(img.at("restored_rules").get<int>(), image_of(first, m).at("saved_rules").get<int>()) << m;
-    EXPECT_EQ(img.at("restored_samples").get<int>(), 1024) << m;  // 30 s of 5 modules fill the window
+    // 30 s = 300 cycles of 5 modules' samples, less the last 3 cycles still waiting for their reward horizon.
+    EXPECT_EQ(img.at("restored_samples").get<int>(), (300 - 3) * 5) << m;
   }
-  // The restored modules act on their laws from the first cycle: more law-made decisions than the first run.
-  const auto random_of = [](const nlohmann::json& s) {
-    long n = 0;
-    for (const nlohmann::json& m : s.at("module_stats")) n += m.at("random_decisions").get<long>();
-    return n;
-  };
-  EXPECT_LT(random_of(second), random_of(first));
+  // The restored modules hold their laws from the first cycle on: the first row of learning.csv has none in
+  // the first run and the saved ones in the second.
+  EXPECT_EQ(laws_in_first_row(first_dir), 0.0);
+  EXPECT_GT(laws_in_first_row(second_dir), 0.0);
 }
 
 TEST(LearnerImages, ADeadModuleSavesNothingAndABadImageIsNamedAndIgnored) {

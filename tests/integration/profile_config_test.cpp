@@ -81,10 +81,10 @@ void expect_same(const app::RobotProfile& got, const app::RobotProfile& expected
 TEST(ProfileConfig, DefaultsAreTheFirmwaresProfiles) {
   const Loaded snake = load(kSnake);
   ASSERT_TRUE(snake.ok) << snake.error;
-  expect_same(snake.profile, app::snake_profile(5));
+  expect_same(snake.profile, app::snake_cycle_profile(5));
   const Loaded multiped = load(kMultiped);
   ASSERT_TRUE(multiped.ok) << multiped.error;
-  expect_same(multiped.profile, app::multiped_profile(6));
+  expect_same(multiped.profile, app::multiped_cycle_profile(6));
 }
 
 TEST(ProfileConfig, ModuleCountFollowsTheRobot) {
@@ -109,6 +109,9 @@ TEST(ProfileConfig, EveryLearnerKeyIsRead) {
                         "cycle_timeout = 0.03\n"
                         "test = \"fisher\"\n"
                         "min_decision_length = 3\n"
+                        "min_decision_inputs = 2\n"
+                        "decision = \"best_law\"\n"
+                        "optimism = 2.5\n"
                         "reward_horizon = 5\n");
   ASSERT_TRUE(l.ok) << l.error;
   const core::LearnerParams& p = l.profile.learner;
@@ -122,11 +125,14 @@ TEST(ProfileConfig, EveryLearnerKeyIsRead) {
   EXPECT_EQ(p.test, core::TestKind::kFisher);
   EXPECT_EQ(l.profile.cycle_timeout_us, 30000u);
   EXPECT_EQ(p.min_decision_length, 3);
+  EXPECT_EQ(p.min_decision_inputs, 2);
+  EXPECT_EQ(p.decision, core::DecisionRule::kBestLaw);
+  EXPECT_FLOAT_EQ(p.optimism, 2.5f);
   EXPECT_EQ(l.profile.reward_horizon, 5);
 }
 
 TEST(ProfileConfig, SnakeNeuronKeysShapeTheAlphabet) {
-  const Loaded l = load(kSnake + "[neurons]\noutput_levels = 4\noutput_amplitude = 0.6\n");
+  const Loaded l = load(kSnake + "[neurons]\nalphabet = \"levels\"\noutput_levels = 4\noutput_amplitude = 0.6\n");
   ASSERT_TRUE(l.ok) << l.error;
   EXPECT_EQ(l.profile.outputs, 4);
   EXPECT_FLOAT_EQ(l.profile.alphabet[0].horizontal, -0.6f);
@@ -139,7 +145,8 @@ TEST(ProfileConfig, SnakeNeuronKeysShapeTheAlphabet) {
 
 TEST(ProfileConfig, MultipedNeuronKeysShapeTheAlphabet) {
   const Loaded l =
-      load(kMultiped + "[neurons]\nswing_levels = 2\nswing_amplitude = 0.4\nlift_levels = 3\nlift_amplitude = 0.3\n");
+      load(kMultiped + "[neurons]\nalphabet = \"levels\"\nswing_levels = 2\nswing_amplitude = 0.4\nlift_levels = 3\n"
+                       "lift_amplitude = 0.3\n");
   ASSERT_TRUE(l.ok) << l.error;
   EXPECT_EQ(l.profile.outputs, 6);
   EXPECT_FLOAT_EQ(l.profile.alphabet[0].horizontal, -0.4f);
@@ -172,7 +179,8 @@ TEST(ProfileConfig, CycleAlphabetMistakesAreReported) {
   // A levels key with the cycle alphabet, and the other way round.
   expect_error_at(load(kSnake + "[neurons]\nalphabet = \"cycle\"\noutput_levels = 3\n"), 6,
                   "neurons.output_levels", "unknown key");
-  expect_error_at(load(kSnake + "[neurons]\ncycle_steps = 6\n"), 5, "neurons.cycle_steps", "unknown key");
+  expect_error_at(load(kSnake + "[neurons]\nalphabet = \"levels\"\ncycle_steps = 6\n"), 6, "neurons.cycle_steps",
+                  "unknown key");
   expect_error_at(load(kSnake + "[neurons]\nalphabet = \"cycle\"\ncycle_steps = 2\n"), 6, "neurons.cycle_steps",
                   "out of range");
   expect_error_at(load(kSnake + "[neurons]\nalphabet = \"cycle\"\ncycle_steps = 13\n"), 6,
@@ -210,8 +218,9 @@ TEST(ProfileConfig, OutOfRangeValuesAreReportedWithLineAndKey) {
                         "reward_horizon = 99\n"   // 13
                         "min_decision_length = 0\n"  // 14
                         "[neurons]\n"             // 15
-                        "output_levels = 9\n"     // 16
-                        "output_amplitude = 2\n");  // 17 (beyond the 1.2 rad joint limit)
+                        "alphabet = \"levels\"\n"  // 16
+                        "output_levels = 9\n"     // 17
+                        "output_amplitude = 2\n");  // 18 (beyond the 1.2 rad joint limit)
   expect_error_at(l, 5, "learner.alpha", "out of range");
   expect_error_at(l, 6, "learner.exploration", "out of range");
   expect_error_at(l, 7, "learner.min_support", "out of range");
@@ -222,8 +231,16 @@ TEST(ProfileConfig, OutOfRangeValuesAreReportedWithLineAndKey) {
   expect_error_at(l, 12, "learner.test", "chi2");
   expect_error_at(l, 13, "learner.reward_horizon", "out of range");
   expect_error_at(l, 14, "learner.min_decision_length", "out of range");
-  expect_error_at(l, 16, "neurons.output_levels", "out of range");
-  expect_error_at(l, 17, "neurons.output_amplitude", "out of range");
+  expect_error_at(l, 17, "neurons.output_levels", "out of range");
+  expect_error_at(l, 18, "neurons.output_amplitude", "out of range");
+  const Loaded d = load(kSnake +
+                        "[learner]\n"                  // 4
+                        "decision = \"greedy\"\n"      // 5
+                        "optimism = -1\n"              // 6
+                        "min_decision_inputs = 9\n");  // 7
+  expect_error_at(d, 5, "learner.decision", "greedy");
+  expect_error_at(d, 6, "learner.optimism", "out of range");
+  expect_error_at(d, 7, "learner.min_decision_inputs", "out of range");
 }
 
 TEST(ProfileConfig, WrongTypesAreReported) {
@@ -234,9 +251,13 @@ TEST(ProfileConfig, WrongTypesAreReported) {
 
 TEST(ProfileConfig, RelationsBetweenKeysAreReported) {
   expect_error_at(load(kSnake + "[learner]\nd0 = 4\nd_max = 2\n"), 5, "learner.d0", "d_max");
+  expect_error_at(load(kSnake + "[learner]\nd_max = 3\nmin_decision_inputs = 3\n"), 6, "learner.min_decision_inputs",
+                  "d_max");
   // 7 levels would need 13 bending-angle bins; the firmware has 12.
-  expect_error_at(load(kSnake + "[neurons]\noutput_levels = 7\n"), 5, "neurons.output_levels", "levels");
-  expect_error_at(load(kMultiped + "[neurons]\nswing_levels = 3\nlift_levels = 3\n"), 5, "neurons.swing_levels",
+  expect_error_at(load(kSnake + "[neurons]\nalphabet = \"levels\"\noutput_levels = 7\n"), 6, "neurons.output_levels",
+                  "levels");
+  expect_error_at(load(kMultiped + "[neurons]\nalphabet = \"levels\"\nswing_levels = 3\nlift_levels = 3\n"), 6,
+                  "neurons.swing_levels",
                   "at most");
 }
 

@@ -6,9 +6,10 @@
 set(VERTEBRA_MODULE_RAM_BYTES 24576 CACHE INTERNAL "module MCU RAM budget (bytes, stack reserve included)")
 set(VERTEBRA_MODULE_FLASH_BYTES 65536 CACHE INTERNAL "module MCU flash budget (bytes)")
 set(VERTEBRA_MODULE_STACK_BYTES 2048 CACHE INTERNAL "main stack reserve of a module image (bytes)")
-# The node budget: the whole module firmware (app::ModuleNode: the learner, its reward-horizon ring and staged
-# samples, the profile) on a module MCU of the STM32G431 class, 32 KiB RAM, with the same flash and stack reserve.
-set(VERTEBRA_NODE_RAM_BYTES 32768 CACHE INTERNAL "node MCU RAM budget (bytes, stack reserve included)")
+# The node budget: the whole module firmware (app::ModuleNode with core::NodeCapacity: the learner and its
+# 8,192-sample window, the reward-horizon ring and staged samples, the profile) on a module MCU of the STM32G474
+# class, 128 KiB RAM, with the same flash budget and stack reserve (docs/target.md).
+set(VERTEBRA_NODE_RAM_BYTES 131072 CACHE INTERNAL "node MCU RAM budget (bytes, stack reserve included)")
 
 # Any heap use fails the link: these symbols are wrapped and no __wrap_* definition exists anywhere.
 set(VERTEBRA_NO_HEAP_LINK_FLAGS

@@ -1,6 +1,7 @@
 // The module's storage flash on the mps2-an386. QEMU's board has no flash controller: its "flash" (SSRAM1, 4 MiB
-// at 0) is RAM. Two 16 KiB sectors at 1 MiB, well past any image, stand in for the flash pages a module keeps
-// its learner image in (on an STM32G431: the top pages of its 128 KiB, outside the 64 KiB firmware budget),
+// at 0) is RAM. Two 80 KiB sectors at 1 MiB, well past any image, stand in for the flash pages a module keeps
+// its learner image in (at most 74,868 bytes for app::Cap; on an STM32G474: 2 x 40 pages of 2 KiB in the upper
+// part of its 512 KiB, outside the 64 KiB firmware budget),
 // with NOR rules enforced by hal::EmulatedFlash. QEMU zeroes that memory at start, where an unused part's flash is
 // erased: erase_storage_flash() makes it so. The content lasts as long as the emulator runs, so a restart of
 // the node inside one run (init() once more) finds what the previous one saved.
@@ -15,7 +16,7 @@
 namespace vertebra::board {
 
 inline constexpr std::uintptr_t kStorageFlashBase = 0x00100000u;
-inline constexpr std::size_t kStorageSectorBytes = 16u * 1024u;
+inline constexpr std::size_t kStorageSectorBytes = 80u * 1024u;
 inline constexpr std::size_t kStorageSectors = 2;
 inline constexpr std::size_t kStorageProgramUnit = 8;  // an STM32G4 programs double words
 

@@ -38,7 +38,7 @@ using NodePort = board::LoopbackCanPort<64>;
 using NodeStorage = hal::TwoSectorStorage<hal::EmulatedFlash>;
 using ScenarioNode = app::ModuleNode<NodePort, ScriptedJoint, ScriptedClock, NodeStorage>;
 
-inline constexpr std::size_t kFlashSector = 16u * 1024u;  // holds a full image (app::kMaxImageSize)
+inline constexpr std::size_t kFlashSector = 80u * 1024u;  // holds a full image (app::kMaxImageSize)
 static_assert(app::kMaxImageSize<app::Cap> + NodeStorage::kHeaderSize <= kFlashSector);
 
 // One node and everything around it, its storage two sectors of emulated flash in `flash_memory` (erased at

@@ -34,6 +34,10 @@ constexpr std::uint32_t kReportEvery = 150;
 using Port = board::LoopbackCanPort<16>;
 using Node = app::ModuleNode<Port, synthetic::ScriptedJoint, synthetic::ScriptedClock, board::BoardStorage>;
 
+// A full table and a full window must fit one sector after its header, or a save-rules request would fail.
+static_assert(app::kMaxImageSize<app::Cap> + board::BoardStorage::kHeaderSize <= board::kStorageSectorBytes,
+              "the learner image must fit a storage sector");
+
 board::StorageFlash flash = board::make_storage_flash();
 board::BoardStorage storage(flash, 0);
 
