@@ -12,12 +12,13 @@
 namespace vertebra::sim::learning::test {
 namespace {
 
-constexpr std::uint64_t kSeed = 1;
-constexpr double kSeconds = 120.0;
-// When this threshold was set (learner of commit 29b608a) this run ended at 0.0858 m/s; seeds 1-8 at 120 s
-// ended between 0.037 and 0.089 m/s, the best scripted serpenoid reaching 0.57 m/s. The threshold is about
-// half of this seed's speed and is raised as the learner improves.
-constexpr double kMinFinalSpeedMps = 0.043;
+constexpr std::uint64_t kSeed = 8;
+constexpr double kSeconds = 180.0;
+// When this threshold was set (optimistic decisions, commit 48e9632) this run ended at 0.3506 m/s, 61% of the
+// best scripted serpenoid (0.57 m/s): seed 8 finds the travelling wave within its first 100 s. The threshold is
+// about half of that, well above the 0.06 m/s of a run that settles on a convention instead (seed 1), and is
+// raised as the learner improves. The median over seeds is the benchmark's (docs/learning.md).
+constexpr double kMinFinalSpeedMps = 0.175;
 
 TEST(LearnsToMove, Snake6EndsFasterThanTheThreshold) {
   const std::string dir = scratch_dir();

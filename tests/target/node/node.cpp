@@ -88,7 +88,7 @@ VTEST(Node, CycleCost) {
   vertebra::board::paint_stack();
   VREQUIRE(first.node.init(profile, scenario::kNodeModule, scenario::kNodeSeed) == app::NodeInitError::kOk);
   const std::size_t init_stack = vertebra::board::stack_high_water_bytes();
-  constexpr std::uint32_t kWarmup = 300;  // a full window (1,500 samples offered) and the copy laws
+  constexpr std::uint32_t kWarmup = 1700;  // a full window (8,500 samples offered for 8,192) and the copy laws
   constexpr std::uint32_t kMeasured = 100;
   scenario::ScriptedPlant script(kWarmup + kMeasured);
   std::uint32_t worst = 0;
