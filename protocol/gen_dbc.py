@@ -50,6 +50,7 @@ PARAMS = [
     (1, "exploration_rate"), (2, "learning_enabled"), (3, "alpha"), (4, "min_support"), (5, "base_depth"),
     (6, "max_depth"), (7, "slice_budget"), (8, "rule_count"), (9, "common_rule_count"),
     (10, "specific_rule_count"), (11, "window_fill"), (12, "protocol_version"), (13, "node_id"),
+    (14, "decision_rule"), (15, "optimism"),
 ]
 RULE_RECORD_SEGMENTS = 5
 # protocol/messages.hpp

@@ -69,6 +69,8 @@ enum class ParamId : std::uint8_t {
   kWindowFill = 11,       // samples in the experience window (read-only)
   kProtocolVersion = 12,  // kProtocolVersion (read-only)
   kNodeId = 13,           // this module's node id (read-only)
+  kDecisionRule = 14,     // 0 = best law (the seed's), 1 = optimistic (core::DecisionRule)
+  kOptimism = 15,         // 1e-4 standard deviations, the optimistic bound's bonus factor (0..100)
 };
 
 inline constexpr std::int32_t kProtocolVersion = 1;
@@ -82,7 +84,7 @@ struct ParamInfo {
   bool writable;
 };
 
-inline constexpr std::array<ParamInfo, 13> kParams = {{
+inline constexpr std::array<ParamInfo, 15> kParams = {{
     {ParamId::kExplorationRate, "exploration_rate", "1e-4", 0, 10000, true},
     {ParamId::kLearningEnabled, "learning_enabled", "", 0, 1, true},
     {ParamId::kAlpha, "alpha", "1e-4", 1, 5000, true},
@@ -96,6 +98,8 @@ inline constexpr std::array<ParamInfo, 13> kParams = {{
     {ParamId::kWindowFill, "window_fill", "samples", 0, 65535, false},
     {ParamId::kProtocolVersion, "protocol_version", "", 1, 255, false},
     {ParamId::kNodeId, "node_id", "", kFirstModuleId, kMaxModuleId, false},
+    {ParamId::kDecisionRule, "decision_rule", "", 0, 1, true},
+    {ParamId::kOptimism, "optimism", "1e-4", 0, 1000000, true},
 }};
 
 // The description of a parameter id, or nullptr when the id is not a parameter.

@@ -548,6 +548,8 @@ class ModuleNode {
       case protocol::ParamId::kWindowFill: value = static_cast<std::int32_t>(learner_.window_size()); break;
       case protocol::ParamId::kProtocolVersion: value = protocol::kProtocolVersion; break;
       case protocol::ParamId::kNodeId: value = id_; break;
+      case protocol::ParamId::kDecisionRule: value = p.decision == core::DecisionRule::kOptimistic ? 1 : 0; break;
+      case protocol::ParamId::kOptimism: value = ratio_to_raw(p.optimism); break;
       default: return protocol::ServiceError::kUnknownParam;
     }
     return protocol::ServiceError::kOk;
@@ -571,6 +573,10 @@ class ModuleNode {
       case protocol::ParamId::kBaseDepth: p.d0 = static_cast<std::uint8_t>(value); break;
       case protocol::ParamId::kMaxDepth: p.d_max = static_cast<std::uint8_t>(value); break;
       case protocol::ParamId::kSliceBudget: p.slice_budget = static_cast<std::uint32_t>(value); break;
+      case protocol::ParamId::kDecisionRule:
+        p.decision = value != 0 ? core::DecisionRule::kOptimistic : core::DecisionRule::kBestLaw;
+        break;
+      case protocol::ParamId::kOptimism: p.optimism = ratio; break;
       default: return protocol::ServiceError::kReadOnly;
     }
     // The learner keeps its window and rules; a parameter set it rejects (d0 > d_max, ...) changes nothing.

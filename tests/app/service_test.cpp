@@ -76,6 +76,8 @@ TEST(NodeService, ReadsEveryParameter) {
       {ParamId::kWindowFill, static_cast<std::int32_t>(n.learner().window_size())},
       {ParamId::kProtocolVersion, protocol::kProtocolVersion},
       {ParamId::kNodeId, kModule},
+      {ParamId::kDecisionRule, p.decision == core::DecisionRule::kOptimistic ? 1 : 0},
+      {ParamId::kOptimism, ratio_raw(p.optimism)},
   };
   static_assert(std::size(expected) == protocol::kParams.size(), "every parameter is read");
   for (const auto& e : expected) {
@@ -124,6 +126,25 @@ TEST(NodeService, WritesExplorationLearningAndAlpha) {
     ASSERT_EQ(s.samples.size(), 1u);
     EXPECT_TRUE(s.samples[0].exploration);
   }
+  EXPECT_EQ(h.node().counters().service_errors, 0u);
+}
+
+TEST(NodeService, WritesTheDecisionRuleAndItsOptimism) {
+  Harness h(kModule);
+  h.start(test_snake(), kModule);
+  ASSERT_EQ(h.node().learner().params().decision, core::DecisionRule::kOptimistic);
+  ServiceResponse r = ask(h, ServiceRequest::write_param(kModule, ParamId::kOptimism, 25000));
+  EXPECT_EQ(r.status, ServiceError::kOk);
+  EXPECT_EQ(r.value, 25000);
+  EXPECT_FLOAT_EQ(h.node().learner().params().optimism, 2.5f);
+  EXPECT_EQ(ask(h, ServiceRequest::read_param(kModule, ParamId::kOptimism)).value, 25000);
+  r = ask(h, ServiceRequest::write_param(kModule, ParamId::kDecisionRule, 0));
+  EXPECT_EQ(r.status, ServiceError::kOk);
+  EXPECT_EQ(h.node().learner().params().decision, core::DecisionRule::kBestLaw);
+  EXPECT_EQ(ask(h, ServiceRequest::read_param(kModule, ParamId::kDecisionRule)).value, 0);
+  r = ask(h, ServiceRequest::write_param(kModule, ParamId::kDecisionRule, 1));
+  EXPECT_EQ(r.status, ServiceError::kOk);
+  EXPECT_EQ(h.node().learner().params().decision, core::DecisionRule::kOptimistic);
   EXPECT_EQ(h.node().counters().service_errors, 0u);
 }
 

@@ -111,7 +111,7 @@ TEST(ServiceRequest, DecodeErrorsAndTheNodesAnswer) {
        ServiceError::kMalformedRequest},
       {make_frame(kRequestTo2, {1, 0}), CodecResult::failure(CodecStatus::kOutOfRange, 1),
        ServiceError::kUnknownParam},
-      {make_frame(kRequestTo2, {2, 14, 0, 0, 0, 0}), CodecResult::failure(CodecStatus::kOutOfRange, 1),
+      {make_frame(kRequestTo2, {2, 16, 0, 0, 0, 0}), CodecResult::failure(CodecStatus::kOutOfRange, 1),
        ServiceError::kUnknownParam},
       {make_frame(kRequestTo2, {2, 2, 2, 0, 0, 0}), CodecResult::failure(CodecStatus::kOutOfRange, 2),
        ServiceError::kValueOutOfRange},
