@@ -119,13 +119,10 @@ TEST(Decision, ExplorationRate) {
   EXPECT_EQ(learner->counters().decisions_explored, static_cast<std::uint32_t>(explored));
 }
 
-TEST(Decision, SpecificRulesAreReportedAsSuch) {
-  // Two neurons; neuron 1 (0-based 0) alone is paid for y=1.
-  auto learner = std::make_unique<Learner<Cap>>();
-  LearnerParams p;
-  p.exploration = 0.0f;
-  ASSERT_TRUE(learner->configure(test::uniform_network<Cap>(2, 2, {2}), p, 0).ok());
-  Rng noise(5);
+// Two neurons, x1 alternating 0/1; neuron 1 (0-based 0) alone is paid 500 for y=1 (noise 0..10), then the
+// search runs to convergence.
+void train_neuron_one_paid_for_y1(Learner<Cap>& learner, std::uint64_t seed) {
+  Rng noise(seed);
   for (int round = 0; round < 100; ++round) {
     for (std::uint8_t j = 0; j < 2; ++j) {
       for (std::uint8_t y = 0; y < 2; ++y) {
@@ -134,11 +131,20 @@ TEST(Decision, SpecificRulesAreReportedAsSuch) {
         s.levels[0] = static_cast<std::uint8_t>(round % 2);
         s.output = y;
         s.reward = static_cast<std::int16_t>((j == 0 && y == 1 ? 500 : 0) + static_cast<int>(noise.below(11)));
-        learner->add_sample(s);
+        learner.add_sample(s);
       }
     }
   }
-  for (int i = 0; i < 5000 && !learner->converged(); ++i) learner->learn_slice();
+  for (int i = 0; i < 5000 && !learner.converged(); ++i) learner.learn_slice();
+}
+
+TEST(Decision, SpecificRulesAreReportedAsSuch) {
+  // Two neurons; neuron 1 (0-based 0) alone is paid for y=1.
+  auto learner = std::make_unique<Learner<Cap>>();
+  LearnerParams p;
+  p.exploration = 0.0f;
+  ASSERT_TRUE(learner->configure(test::uniform_network<Cap>(2, 2, {2}), p, 0).ok());
+  train_neuron_one_paid_for_y1(*learner, 5);
   Rng rng(6);
   const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
   EXPECT_EQ(d.output, 1);
@@ -245,20 +251,7 @@ TEST(Decision, RulesWithoutAnInputDoNotDecideWhenInputsAreRequired) {
     p.min_decision_length = 2;
     p.min_decision_inputs = inputs;
     ASSERT_TRUE(learner->configure(test::uniform_network<Cap>(2, 2, {2}), p, 0).ok());
-    Rng noise(11);
-    for (int round = 0; round < 100; ++round) {
-      for (std::uint8_t j = 0; j < 2; ++j) {
-        for (std::uint8_t y = 0; y < 2; ++y) {
-          Sample<Cap> s;
-          s.neuron = j;
-          s.levels[0] = static_cast<std::uint8_t>(round % 2);
-          s.output = y;
-          s.reward = static_cast<std::int16_t>((j == 0 && y == 1 ? 500 : 0) + static_cast<int>(noise.below(11)));
-          learner->add_sample(s);
-        }
-      }
-    }
-    for (int i = 0; i < 5000 && !learner->converged(); ++i) learner->learn_slice();
+    train_neuron_one_paid_for_y1(*learner, 11);
     bool p_only_law = false;
     for (std::size_t i = 0; i < learner->rule_count(); ++i) {
       const RuleInfo<Cap> r = learner->rule(i);
