@@ -2,7 +2,8 @@
 // node's CAN port, so that an image can run app::ModuleNode on a board without a CAN controller or a simulator
 // (the node image, and the node tests of tests/target). Freestanding, no heap.
 //
-// The node is module 2 of the shipped 5-joint snake profile (snake_profile(5), tuned learner, reward horizon 3).
+// The node is module 2 of the 5-joint snake with the levels alphabet (snake_profile(5)), the node's tuned learner
+// and reward horizon 3.
 // Each cycle k the script:
 //   - sets the joint's reading for cycle k (a real module's encoder; here a fixed pattern), sends SYNC(k) and, from
 //     k = 1 on, REWARD(k-1); then the caller polls the node, which decides and sends its SAMPLE(k) and STATUS;
