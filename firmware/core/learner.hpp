@@ -247,10 +247,11 @@ class Learner {
   //   every output in every context up to d0 - 1 predicates, so this compares the outputs within the neuron's
   //   context, including those no law speaks for yet; the bonus shrinks as a rule's support grows, so with a
   //   large window it tends to the seed's choice.
-  // A rule must also have min_decision_length predicates and min_decision_inputs X predicates. Ties: higher
-  // estimate, larger support, lower output index, smaller premise bytes. With no candidate, or with probability
-  // `exploration`, a uniformly random output. Draws one number for exploration and one more when the output is
-  // random. Cost: one pass over the table.
+  // A rule must also have min_decision_length predicates and min_decision_inputs X predicates. Ties: kBestLaw,
+  // larger support, lower output index, smaller premise bytes; kOptimistic, the earlier rule in the table (whose
+  // order the search's insertions and removals shuffle, so no output is favoured; docs/learning.md). With no
+  // candidate, or with probability `exploration`, a uniformly random output. Draws one number for exploration
+  // and one more when the output is random. Cost: one pass over the table.
   Decision<Cap> decide(std::uint8_t neuron, const Levels<Cap>& levels, Rng& rng) {
     Decision<Cap> d;
     if (!configured_ || neuron >= neurons_) return d;
@@ -267,6 +268,7 @@ class Learner {
     }
     const bool optimistic = params_.decision == DecisionRule::kOptimistic;
     std::uint16_t best = kNoRule;
+    bool best_untried = false;
     float best_bound = 0.0f;
     for (std::uint16_t i = 0; i < size_; ++i) {
       const Entry& e = table_[i];
@@ -275,18 +277,14 @@ class Learner {
         if (best == kNoRule || better(e, table_[best])) best = i;
         continue;
       }
-      // Fewer than 2 samples: no spread to bound, so the rule is tried before any rule that has one.
+      // Fewer than 2 samples: no spread to bound, so the rule is tried before any rule that has one. Among
+      // equals the earlier rule stays.
       const bool untried = e.own.n < 2;
       const float bound = untried ? 0.0f : upper_bound_raw(e.own, params_.optimism);
-      if (best != kNoRule) {
-        const bool best_untried = table_[best].own.n < 2;
-        if (untried != best_untried) {
-          if (!untried) continue;
-        } else if (untried || !(bound > best_bound)) {
-          continue;  // ties keep the earlier rule in the table
-        }
-      }
+      const bool wins = best == kNoRule || (untried ? !best_untried : (!best_untried && bound > best_bound));
+      if (!wins) continue;
       best = i;
+      best_untried = untried;
       best_bound = bound;
     }
     if (best == kNoRule) {
@@ -545,12 +543,8 @@ class Learner {
   // May rule e decide at all? kBestLaw: a law with samples; kOptimistic: a law or a base rule. Both: long enough,
   // with enough input predicates.
   bool may_decide(const Entry& e, bool optimistic) const {
-    if (e.law()) {
-      if (e.own.n == 0 && !optimistic) return false;
-    } else if (!(optimistic && e.base())) {
-      return false;
-    }
-    return e.length() >= params_.min_decision_length && e.inputs() >= params_.min_decision_inputs;
+    const bool candidate = e.law() ? (optimistic || e.own.n > 0) : (optimistic && e.base());
+    return candidate && e.length() >= params_.min_decision_length && e.inputs() >= params_.min_decision_inputs;
   }
 
   // Decision order: higher estimate, then larger support, then lower output, then smaller premise bytes.

@@ -20,12 +20,15 @@ using vertebra::test::mentions;
 using vertebra::test::Outcome;
 using vertebra::test::vertebra;
 
-// A shipped robot file with its [neurons] alphabet set.
-LoadedConfig robot_with_alphabet(const std::string& name, const std::string& alphabet) {
+// A copy of a shipped robot file with its [neurons] alphabet set, in the test's scratch space: its path.
+std::string robot_file_with_alphabet(const std::string& name, const std::string& alphabet) {
   const std::string text =
       read_file(source_path("configs/" + name + ".toml")) + "\n[neurons]\nalphabet = \"" + alphabet + "\"\n";
-  const std::string path = write_file(scratch_dir(), name + "-" + alphabet + ".toml", text);
-  auto loaded = load_robot_config(path);
+  // A folder of its own: scratch_dir() empties the folder it returns, and a test may need two files.
+  return write_file(scratch_dir(name + "-" + alphabet), name + ".toml", text);
+}
+LoadedConfig robot_with_alphabet(const std::string& name, const std::string& alphabet) {
+  auto loaded = load_robot_config(robot_file_with_alphabet(name, alphabet));
   EXPECT_TRUE(loaded.ok()) << (loaded.ok() ? "" : loaded.error().message);
   return loaded.ok() ? std::move(loaded.value()) : LoadedConfig{};
 }
@@ -96,8 +99,7 @@ TEST(CreditProbe, ALevelsAlphabetIsRefused) {
 }
 
 TEST(CliCredit, PrintsJson) {
-  const std::string robot = write_file(scratch_dir(), "snake-cycle.toml",
-                                       read_file(source_path("configs/snake6.toml")) + "\n[neurons]\nalphabet = \"cycle\"\n");
+  const std::string robot = robot_file_with_alphabet("snake6", "cycle");
   const Outcome o = vertebra("credit --robot " + robot + " --head 0.5 --follow 0.5 --seconds 5 --json");
   ASSERT_EQ(o.status, 0) << o.output;
   const nlohmann::json j = nlohmann::json::parse(o.output);
@@ -109,10 +111,8 @@ TEST(CliCredit, PrintsJson) {
 }
 
 TEST(CliCredit, BadInputExitsWithTwoAndSaysWhy) {
-  const std::string robot = write_file(scratch_dir(), "snake-cycle2.toml",
-                                       read_file(source_path("configs/snake6.toml")) + "\n[neurons]\nalphabet = \"cycle\"\n");
-  const std::string levels = write_file(scratch_dir(), "snake-levels2.toml",
-                                        read_file(source_path("configs/snake6.toml")) + "\n[neurons]\nalphabet = \"levels\"\n");
+  const std::string robot = robot_file_with_alphabet("snake6", "cycle");
+  const std::string levels = robot_file_with_alphabet("snake6", "levels");
   const struct {
     std::string args;
     std::string mention;

@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,25 +16,15 @@
 namespace vertebra::sim::learning::test {
 namespace {
 
-// common_rules + specific_rules in the first data row of DIR/learning.csv (-1 when the file cannot be read).
+// common_rules + specific_rules in the first data row of DIR/learning.csv (-1 when the file has no such row).
 double laws_in_first_row(const std::string& dir) {
-  std::istringstream in(vertebra::test::read_file(dir + "/learning.csv"));
-  std::string header;
-  std::string row;
-  if (!std::getline(in, header) || !std::getline(in, row)) return -1.0;
-  const auto cells = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::istringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
-    return out;
-  };
-  const std::vector<std::string> names = cells(header);
-  const std::vector<std::string> values = cells(row);
+  const std::vector<std::vector<std::string>> rows = read_csv(dir + "/learning.csv");
+  if (rows.size() < 2) return -1.0;
   double sum = 0.0;
   int found = 0;
-  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
-    if (names[i] == "common_rules" || names[i] == "specific_rules") {
-      sum += std::stod(values[i]);
+  for (std::size_t i = 0; i < rows[0].size() && i < rows[1].size(); ++i) {
+    if (rows[0][i] == "common_rules" || rows[0][i] == "specific_rules") {
+      sum += std::stod(rows[1][i]);
       ++found;
     }
   }

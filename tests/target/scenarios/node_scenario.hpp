@@ -14,6 +14,7 @@
 #include "firmware/app/learner_image.hpp"
 #include "firmware/app/module_node.hpp"
 #include "firmware/app/robot_profile.hpp"
+#include "firmware/boards/mps2_an386/board_flash.hpp"
 #include "firmware/boards/mps2_an386/loopback_can_port.hpp"
 #include "firmware/boards/mps2_an386/synthetic/scripted_plant.hpp"
 #include "hal/emulated_flash.hpp"
@@ -38,7 +39,8 @@ using NodePort = board::LoopbackCanPort<64>;
 using NodeStorage = hal::TwoSectorStorage<hal::EmulatedFlash>;
 using ScenarioNode = app::ModuleNode<NodePort, ScriptedJoint, ScriptedClock, NodeStorage>;
 
-inline constexpr std::size_t kFlashSector = 80u * 1024u;  // holds a full image (app::kMaxImageSize)
+// The board's sector size and program unit (board_flash.hpp), so that the rig's storage is the node image's.
+inline constexpr std::size_t kFlashSector = board::kStorageSectorBytes;
 static_assert(app::kMaxImageSize<app::Cap> + NodeStorage::kHeaderSize <= kFlashSector);
 
 // One node and everything around it, its storage two sectors of emulated flash in `flash_memory` (erased at
@@ -48,8 +50,8 @@ struct NodeRig {
   NodePort port{};
   ScriptedJoint joint{};
   ScriptedClock clock{};
-  std::array<std::uint8_t, 2 * kFlashSector> flash_memory{};
-  hal::EmulatedFlash flash{flash_memory.data(), 2, kFlashSector, 8};
+  std::array<std::uint8_t, board::kStorageSectors * kFlashSector> flash_memory{};
+  hal::EmulatedFlash flash{flash_memory.data(), board::kStorageSectors, kFlashSector, board::kStorageProgramUnit};
   NodeStorage storage{flash, 0};
   ScenarioNode node{port, joint, clock, &storage};
 };
