@@ -8,13 +8,17 @@
 
 namespace vertebra::hal {
 
-// Angles in radians: horizontal (yaw) and vertical (pitch) of the module's joint or leg.
+// Angles in radians: horizontal (yaw) and vertical (pitch) of the module's joint or leg, and the goal bearing
+// the module's IMU or compass gives with them (where the robot's goal lies, seen from the body's heading,
+// counterclockwise, in [-pi, pi]; has_bearing false on a module without one).
 struct JointReading {
   float horizontal = 0.0f;
   float vertical = 0.0f;
   std::uint16_t cycle = 0;  // low 16 bits of the control cycle the measurement belongs to
   bool valid = false;       // false until a first measurement arrived; then the angles are the latest one's
   bool fresh = false;       // a new measurement arrived since the previous read()
+  float bearing = 0.0f;     // rad; meaningful when has_bearing
+  bool has_bearing = false;
 };
 
 struct JointTargets {

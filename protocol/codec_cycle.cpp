@@ -9,6 +9,13 @@ using detail::check_frame;
 using detail::out_of_range;
 using detail::start_frame;
 
+namespace {
+
+// A goal bearing is an angle, or "none".
+constexpr bool bearing_raw_valid(std::int16_t raw) { return raw == kNoBearing || angle_raw_in_range(raw); }
+
+}  // namespace
+
 CodecResult encode(const Sync& message, CanFrame& out) {
   CanFrame frame;
   const CodecResult started = start_frame(MessageType::kSync, kPlantNodeId, kSyncLength, frame);
@@ -57,12 +64,14 @@ CodecResult decode(const CanFrame& frame, Reward& out) {
 CodecResult encode(const Sensor& message, CanFrame& out) {
   if (!angle_raw_in_range(message.horizontal)) return out_of_range(2);
   if (!angle_raw_in_range(message.vertical)) return out_of_range(4);
+  if (!bearing_raw_valid(message.bearing)) return out_of_range(6);
   CanFrame frame;
   const CodecResult started = start_frame(MessageType::kSensor, message.node, kSensorLength, frame);
   if (!started.ok()) return started;
   wire::put_u16(frame.data, message.cycle);
   wire::put_i16(frame.data + 2, message.horizontal);
   wire::put_i16(frame.data + 4, message.vertical);
+  wire::put_i16(frame.data + 6, message.bearing);
   out = frame;
   return CodecResult::success();
 }
@@ -74,8 +83,10 @@ CodecResult decode(const CanFrame& frame, Sensor& out) {
   const std::int16_t horizontal = wire::get_i16(frame.data + 2);
   const std::int16_t vertical = wire::get_i16(frame.data + 4);
   if (!angle_raw_in_range(horizontal)) return out_of_range(2);
+  const std::int16_t bearing = wire::get_i16(frame.data + 6);
   if (!angle_raw_in_range(vertical)) return out_of_range(4);
-  out = Sensor{node, wire::get_u16(frame.data), horizontal, vertical};
+  if (!bearing_raw_valid(bearing)) return out_of_range(6);
+  out = Sensor{node, wire::get_u16(frame.data), horizontal, vertical, bearing};
   return CodecResult::success();
 }
 

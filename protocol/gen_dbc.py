@@ -88,8 +88,8 @@ def num(x):
     return ("%.10f" % x).rstrip("0")
 
 
-def angle(name, start, mux="", comment=None):
-    return Signal(name, start, 16, True, ANGLE[0], 0, ANGLE[1], ANGLE[2], ANGLE[3], mux, comment)
+def angle(name, start, mux="", comment=None, values=None):
+    return Signal(name, start, 16, True, ANGLE[0], 0, ANGLE[1], ANGLE[2], ANGLE[3], mux, comment, values)
 
 
 def cycle_signals():
@@ -105,11 +105,13 @@ def cycle_signals():
             Signal("reward", 32, 16, True, SPEED[0], 0, SPEED[1], SPEED[2], SPEED[3],
                    comment="Forward speed of the centre of mass over that period; raw -32768 is invalid."),
         ]),
-        "SENSOR": (6, "Joint angles of module j at cycle k: sent by the plant in simulation, by module j on a "
-                      "real robot.", [
+        "SENSOR": (8, "Joint angles and goal bearing of module j at cycle k: sent by the plant in simulation, by "
+                      "module j on a real robot.", [
             Signal("cycle_low", 0, 16, comment="Low 16 bits of the cycle the measurement belongs to."),
             angle("horizontal", 16, comment="Measured horizontal (yaw) angle."),
             angle("vertical", 32, comment="Measured vertical (pitch) angle."),
+            angle("goal_bearing", 48, comment="Direction of the goal from the body's heading, counterclockwise; "
+                                              "raw -32768 = no bearing.", values=[(-32768, "none")]),
         ]),
         "MOTOR": (7, "Joint targets decided by module j in cycle k.", [
             Signal("cycle_low", 0, 16, comment="Low 16 bits of the cycle."),

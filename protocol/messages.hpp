@@ -39,15 +39,20 @@ struct Reward {
   friend constexpr bool operator==(const Reward&, const Reward&) = default;
 };
 
-// SENSOR about module j, DLC 6: [0..1] cycle low 16 bits, [2..3] horizontal, [4..5] vertical angle
-// (int16, 1e-4 rad, |raw| <= 31416). In simulation the plant sends it; on a real robot module j broadcasts its
-// own. The identifier carries j either way, so a neighbour that needs j's leg position hears it.
-inline constexpr std::uint8_t kSensorLength = 6;
+// SENSOR about module j, DLC 8: [0..1] cycle low 16 bits, [2..3] horizontal, [4..5] vertical angle
+// (int16, 1e-4 rad, |raw| <= 31416), [6..7] goal bearing (int16, 1e-4 rad, |raw| <= 31416, or kNoBearing).
+// In simulation the plant sends it; on a real robot module j broadcasts its own. The identifier carries j either
+// way, so a neighbour that needs j's leg position hears it. The goal bearing is where the robot's goal lies,
+// seen from the body's heading (positive: to the left), as a module with an IMU or compass and the goal's
+// direction (or a position fix, for a goal point) would measure it; kNoBearing where the module has none.
+inline constexpr std::uint8_t kSensorLength = 8;
+inline constexpr std::int16_t kNoBearing = -32768;
 struct Sensor {
   std::uint8_t node = 0;        // module j the angles belong to
   std::uint16_t cycle = 0;      // low 16 bits of the cycle the measurement belongs to
   std::int16_t horizontal = 0;  // 1e-4 rad
   std::int16_t vertical = 0;    // 1e-4 rad
+  std::int16_t bearing = kNoBearing;  // 1e-4 rad, counterclockwise from the body's heading to the goal
   friend constexpr bool operator==(const Sensor&, const Sensor&) = default;
 };
 

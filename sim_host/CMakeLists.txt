@@ -5,7 +5,16 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+# The build's version (cmake/version.cmake), regenerated at every build from `git describe`.
+set(VERTEBRA_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_custom_target(vertebra_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${VERTEBRA_VERSION_CPP}
+          -DBASE=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${VERTEBRA_VERSION_CPP}
+  COMMENT "version.cpp from git describe")
+
 add_library(vertebra_sim STATIC
+  ${VERTEBRA_VERSION_CPP}
   config_error.cpp
   toml_reader.cpp
   robot_config.cpp
@@ -13,6 +22,9 @@ add_library(vertebra_sim STATIC
   robot_model.cpp
   snake.cpp
   multiped.cpp
+  goal.cpp
+  progress.cpp
+  run_dir.cpp
   plant.cpp
   gaits.cpp
   gait_runner.cpp
@@ -22,6 +34,7 @@ add_library(vertebra_sim STATIC
   reference_speeds.cpp
 )
 target_include_directories(vertebra_sim PUBLIC ${PROJECT_SOURCE_DIR})
+add_dependencies(vertebra_sim vertebra_version)
 target_link_libraries(vertebra_sim PUBLIC PkgConfig::ODE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_definitions(vertebra_sim PRIVATE VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vertebra_strict(vertebra_sim)

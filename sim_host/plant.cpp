@@ -20,6 +20,8 @@ struct Plant::Impl {
   // Time is counted in whole steps so it stays exact over long runs (t = steps x step).
   long long steps = 0;
   Vec3 last_heading{1.0, 0.0, 0.0};
+  WorldGoal goal;
+  RewardKind reward = RewardKind::kGoal;
 
   JointAngles actuator_angles(const Actuator& a) const {
     // Both angles from one relative rotation: cheaper than two dJointGetUniversalAngle1/2 calls.
@@ -86,6 +88,7 @@ Result<Plant> Plant::create(const RobotConfig& config, std::uint64_t seed) {
   const int settle_steps = static_cast<int>(std::lround(config.world.settle_time / config.world.step));
   for (int k = 0; k < settle_steps; ++k) plant.physics_step();
   plant.impl_->steps = 0;
+  plant.set_mission(Mission{});
   return plant;
 }
 
@@ -131,6 +134,15 @@ bool Plant::limp(int joint) const {
   return impl_->limp[static_cast<std::size_t>(joint)] != 0;
 }
 
+void Plant::set_mission(const Mission& mission) {
+  impl_->goal = resolve_goal(mission.goal, impl_->com(), impl_->heading());
+  impl_->reward = mission.reward;
+}
+
+const WorldGoal& Plant::goal() const { return impl_->goal; }
+RewardKind Plant::reward_kind() const { return impl_->reward; }
+double Plant::goal_bearing() const { return sim::goal_bearing(impl_->goal, impl_->com(), impl_->heading()); }
+
 void Plant::physics_step() {
   impl_->apply_servos();
   impl_->world->step();
@@ -150,7 +162,11 @@ StepResult Plant::advance(double control_period) {
   result.period = steps * step;
   result.time = time();
   result.com = impl_->com();
-  result.reward_mps = dot(result.com - start, result.heading) / result.period;
+  result.heading_speed_mps = dot(result.com - start, result.heading) / result.period;
+  result.goal_speed_mps = goal_progress(impl_->goal, start, result.com) / result.period;
+  result.reward_mps = impl_->reward == RewardKind::kGoal ? result.goal_speed_mps : result.heading_speed_mps;
+  result.bearing_rad = sim::goal_bearing(impl_->goal, result.com, impl_->heading());
+  result.goal_distance_m = goal_distance(impl_->goal, result.com);
   return result;
 }
 

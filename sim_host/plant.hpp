@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "sim_host/goal.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 #include "sim_host/robot_model.hpp"
@@ -28,11 +29,15 @@ struct JointAngles {
 };
 
 struct StepResult {
-  double time = 0.0;        // s, simulated time at the end of the period
-  double period = 0.0;      // s actually simulated (a whole number of physics steps)
-  double reward_mps = 0.0;  // COM displacement over the period projected on the start heading, / period
-  Vec3 com;                 // at the end of the period
-  Vec3 heading;             // unit, horizontal, tail-to-head, at the start of the period
+  double time = 0.0;               // s, simulated time at the end of the period
+  double period = 0.0;             // s actually simulated (a whole number of physics steps)
+  double reward_mps = 0.0;         // the plant's reward: goal_speed_mps or heading_speed_mps (goal.hpp)
+  double goal_speed_mps = 0.0;     // progress towards the goal over the period, / period
+  double heading_speed_mps = 0.0;  // COM displacement projected on the heading at the period's start, / period
+  double bearing_rad = 0.0;        // the goal's direction from the heading at the period's end, counterclockwise
+  double goal_distance_m = 0.0;    // from the COM to a goal point at the period's end (0 for a direction)
+  Vec3 com;                        // at the end of the period
+  Vec3 heading;                    // unit, horizontal, tail-to-head, at the start of the period
 };
 
 struct BodyInfo {
@@ -43,7 +48,8 @@ struct BodyInfo {
 class Plant {
  public:
   // Builds the world and the robot and lets it settle for world.settle_time with every target at 0; time then
-  // starts at 0. The seed fixes ODE's solver ordering; nothing else in the plant is random.
+  // starts at 0, with the default goal (straight ahead, RewardKind::kGoal). The seed fixes ODE's solver
+  // ordering; nothing else in the plant is random.
   static Result<Plant> create(const RobotConfig& config, std::uint64_t seed);
 
   Plant(Plant&&) noexcept;
@@ -63,6 +69,14 @@ class Plant {
   // A limp joint's motors are off (zero torque); for a multiped both legs of the module.
   void set_limp(int joint, bool limp);
   bool limp(int joint) const;
+
+  // Sends the robot towards the mission's goal (in the frame of the pose it has now: call it at the start) and
+  // pays the mission's reward.
+  void set_mission(const Mission& mission);
+  const WorldGoal& goal() const;
+  RewardKind reward_kind() const;
+  // The goal's direction seen from the body's heading now, counterclockwise, in (-pi, pi].
+  double goal_bearing() const;
 
   // Steps the physics for `control_period` (rounded to whole steps, at least one) and returns the reward.
   StepResult advance(double control_period);

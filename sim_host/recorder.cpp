@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim_host/version.hpp"
+
 namespace vertebra::sim {
 
 void append_csv_number(std::string& line, double value) {
@@ -20,7 +22,10 @@ RunRecorder::RunRecorder(std::string dir, Plant& plant)
       plant_(plant),
       start_time_(plant.time()),
       start_com_(plant.com()),
-      wall_start_(std::chrono::steady_clock::now()) {}
+      wall_start_(std::chrono::steady_clock::now()) {
+  track_.period = plant.config().control.period;
+  track_.points.push_back(start_com_);
+}
 
 Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const std::string& out_dir, Plant& plant,
                                                        RecorderOptions options) {
@@ -32,7 +37,7 @@ Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const std::string& out_di
   const std::string log_path = out_dir + "/log.csv";
   recorder->log_ = std::fopen(log_path.c_str(), "w");
   if (recorder->log_ == nullptr) return Error{log_path + ": cannot create the file: " + std::strerror(errno)};
-  std::string header = "t,com_x,com_y,com_z,speed_mps";
+  std::string header = "t,com_x,com_y,com_z,speed_mps,heading_speed_mps,bearing_rad";
   for (int j = 1; j <= plant.joint_count(); ++j) {
     // Appends one piece at a time: g++ 12 -O3 warns falsely (-Wrestrict) on chained std::string additions.
     const std::string p = std::to_string(j);
@@ -65,11 +70,21 @@ RunRecorder::~RunRecorder() {
 void RunRecorder::record(const StepResult& period) {
   distance_ += period.reward_mps * period.period;
   seconds_ = period.time - start_time_;
+  track_.period = period.period;
+  track_.points.push_back(period.com);
+  if (plant_.goal().kind == Goal::Kind::kPoint) {
+    if (closest_goal_m_ < 0.0 || period.goal_distance_m < closest_goal_m_) {
+      closest_goal_m_ = period.goal_distance_m;
+      closest_goal_time_s_ = period.time;
+    }
+    if (!goal_reached_s_ && period.goal_distance_m <= kGoalReachedRadiusM) goal_reached_s_ = period.time;
+  }
   if (log_ == nullptr) return;
   std::string line;
   line.reserve(64 + 48 * static_cast<std::size_t>(plant_.joint_count()));
   append_csv_number(line, period.time);
-  for (double v : {period.com.x, period.com.y, period.com.z, period.reward_mps}) {
+  for (double v : {period.com.x, period.com.y, period.com.z, period.reward_mps, period.heading_speed_mps,
+                   period.bearing_rad}) {
     line += ',';
     append_csv_number(line, v);
   }
@@ -92,6 +107,20 @@ nlohmann::json RunRecorder::summary_now() const {
   const Vec3 com = plant_.com();
   const Vec3 d = com - start_com_;
   const double speed = seconds_ > 0.0 ? distance_ / seconds_ : 0.0;
+  const NetProgress net = net_progress(track_);
+  const WorldGoal& goal = plant_.goal();
+  nlohmann::json goal_json = {{"kind", goal.kind == Goal::Kind::kDirection ? "direction" : "point"}};
+  if (goal.kind == Goal::Kind::kDirection) {
+    goal_json["direction"] = {goal.direction.x, goal.direction.y};
+  } else {
+    goal_json["point"] = {goal.point.x, goal.point.y};
+    goal_json["final_distance_m"] = goal_distance(goal, com);
+    goal_json["start_distance_m"] = goal_distance(goal, start_com_);
+    goal_json["closest_distance_m"] = closest_goal_m_ < 0.0 ? goal_distance(goal, start_com_) : closest_goal_m_;
+    goal_json["closest_time_s"] = closest_goal_time_s_;
+    goal_json["reached_radius_m"] = kGoalReachedRadiusM;
+    goal_json["reached_s"] = goal_reached_s_ ? nlohmann::json(*goal_reached_s_) : nlohmann::json(nullptr);
+  }
   nlohmann::json s = {
       {"seconds", seconds_},
       {"distance_m", distance_},
@@ -110,8 +139,15 @@ nlohmann::json RunRecorder::summary_now() const {
       {"config", c.source},
       {"start_time_s", start_time_},
       {"displacement_m", std::sqrt(d.x * d.x + d.y * d.y)},
+      {"net_speed_mps", net.net_speed_mps},
+      {"straightness", net.straightness},
+      {"path_speed_mps", net.path_speed_mps},
+      {"net_window_s", net.window_s},
+      {"reward", std::string(to_string(plant_.reward_kind()))},
+      {"goal", goal_json},
       {"final_com", {com.x, com.y, com.z}},
       {"wall_seconds", wall},
+      {"version", kVersion},
       {"real_time_factor", wall > 0.0 ? seconds_ / wall : 0.0},
   };
   s.update(extra_);

@@ -1,10 +1,13 @@
 // RunRecorder: the files every run leaves in its output directory.
 //   DIR/log.csv         one row per control period (record() after each Plant::advance):
-//                       t,com_x,com_y,com_z,speed_mps, then for each joint i from 1: j<i>_h,j<i>_v,j<i>_h_target,
-//                       j<i>_v_target. t is the end of the period (s); com in m; speed_mps the period's reward;
-//                       angles measured at t, targets those held during the period (rad).
-//   DIR/summary.json    written by finish(): seconds, distance_m, speed_mps, speed_body_lengths_per_s,
-//                       body_length_m, seed and more (docs/simulator.md); callers add keys with summary().
+//                       t,com_x,com_y,com_z,speed_mps,heading_speed_mps,bearing_rad, then for each joint i from 1:
+//                       j<i>_h,j<i>_v,j<i>_h_target,j<i>_v_target. t is the end of the period (s); com in m;
+//                       speed_mps the period's reward, heading_speed_mps the speed along the body's heading,
+//                       bearing_rad the goal's direction from the heading at t; angles measured at t, targets
+//                       those held during the period (rad).
+//   DIR/summary.json    written by finish(): seconds, distance_m, speed_mps, the net progress over the last
+//                       minute (net_speed_mps, straightness, path_speed_mps; progress.hpp), the goal, seed and
+//                       more (docs/simulator.md); callers add keys with summary().
 //   DIR/trajectory.bin  every body's pose at `frame_rate` frames per simulated second (trajectory.hpp).
 // Other writers (the learning runner's learning.csv) put their files in directory() themselves.
 #pragma once
@@ -18,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim_host/plant.hpp"
+#include "sim_host/progress.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/trajectory.hpp"
 
@@ -51,6 +55,8 @@ class RunRecorder {
 
   const std::string& directory() const { return dir_; }
   double distance_m() const { return distance_; }
+  // The centre of mass at the start and after every recorded period.
+  const ComTrack& track() const { return track_; }
   double seconds() const { return seconds_; }
 
  private:
@@ -63,6 +69,10 @@ class RunRecorder {
   nlohmann::json extra_ = nlohmann::json::object();
   double start_time_ = 0.0;
   Vec3 start_com_;
+  ComTrack track_;
+  double closest_goal_m_ = -1.0;          // a goal point's closest approach so far (< 0: none yet)
+  double closest_goal_time_s_ = 0.0;
+  std::optional<double> goal_reached_s_;  // first time within kGoalReachedRadiusM
   double distance_ = 0.0;
   double seconds_ = 0.0;
   bool log_failed_ = false;

@@ -24,6 +24,13 @@ Result<std::optional<ReferenceSpeed>> load_reference_speed(const std::string& pa
   } else {
     reference.speed_mps = speed->value<double>().value_or(0.0);
   }
+  if (const toml::node* net = entry->get("net_speed_mps"); net != nullptr) {
+    if (!net->is_number()) {
+      errors.add(position_of(net->source(), path), config.name() + "." + friction + ".net_speed_mps", "not a number");
+    } else {
+      reference.net_speed_mps = net->value<double>();
+    }
+  }
   if (const toml::node* gait = entry->get("gait"); gait != nullptr && gait->is_string()) {
     reference.gait = gait->value<std::string>().value_or("");
   }

@@ -4,6 +4,7 @@
 //   [snake6.anisotropic]
 //   gait = "serpenoid"
 //   speed_mps = 0.35
+//   net_speed_mps = 0.34
 //   ...the best parameters...
 #pragma once
 
@@ -16,7 +17,8 @@
 namespace vertebra::sim {
 
 struct ReferenceSpeed {
-  double speed_mps = 0.0;
+  double speed_mps = 0.0;                // the sweep's score: the mean reward after its warm-up
+  std::optional<double> net_speed_mps;   // net progress over the last 60 s of a longer run (progress.hpp)
   std::string gait;
 };
 

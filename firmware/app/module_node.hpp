@@ -337,17 +337,22 @@ class ModuleNode {
         case InputSource::kOwnAngleV: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.vertical); break;
         case InputSource::kFeederAngleH: if (feeder_ok) levels[k] = in.quantizer.quantize(feeder.horizontal); break;
         case InputSource::kFeederAngleV: if (feeder_ok) levels[k] = in.quantizer.quantize(feeder.vertical); break;
+        case InputSource::kGoalBearing:
+          if (own_ok && own_reading_.has_bearing) levels[k] = in.quantizer.quantize(own_reading_.bearing);
+          break;
       }
     }
     return levels;
   }
 
-  // Neuron `j`'s output of cycle k-1 (from its SAMPLE, or this node's own), or absent if unheard.
+  // What neuron `j` commanded in cycle k-1 (from its SAMPLE, or this node's own): its output index, or with a
+  // step alphabet the phase it stepped to (RobotProfile::target_index); absent if unheard.
   std::uint8_t delayed_output(std::uint8_t j) const {
     // Cycle k-1's samples were moved to the window on REWARD, but the staged copy stays readable until SYNC(k+1).
     const bool consecutive = !episode_start_ && previous_.cycle + 1 == current_.cycle;
-    if (consecutive && previous_.present[j]) return previous_.samples[j].output;
-    return core::kAbsent;
+    if (!consecutive || !previous_.present[j]) return core::kAbsent;
+    const core::Sample<Cap>& s = previous_.samples[j];
+    return profile_.target_index(j, s.output, s.levels);
   }
 
   void act() {
@@ -357,7 +362,8 @@ class ModuleNode {
     const core::Levels<Cap> levels = inputs();
     const core::Decision<Cap> d = learner_.decide(neuron_, levels, rng_);
     const std::uint8_t y = d.valid ? d.output : std::uint8_t{0};
-    const hal::JointStatus js = joint_.set_targets(profile_.alphabet[y], current_.cycle);
+    const hal::JointStatus js =
+        joint_.set_targets(profile_.alphabet[profile_.target_index(neuron_, y, levels)], current_.cycle);
     if (js == hal::JointStatus::kSendFailed) ++counters_.send_failures;
 
     protocol::Sample out;

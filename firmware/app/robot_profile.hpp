@@ -12,7 +12,12 @@
 //   kOwnAngleH/V   : this module's measured joint angle (the snake head's "bending angle between the head and
 //                    the subsequent segment"; the multiped head's own leg position);
 //   kFeederAngleH/V: the feeder module's measured leg angles (the multiped's N_i, i > 1: the previous module's),
-//                    heard in the feeder's SENSOR frame of cycle k.
+//                    heard in the feeder's SENSOR frame of cycle k;
+//   kGoalBearing   : where the robot's goal lies, seen from the body's heading (this module's SENSOR frame, as
+//                    its IMU or compass gives it). Not in the seed: its reward is the speed along the body's own
+//                    heading, which pays a robot going round in circles as much as one going somewhere. With a
+//                    reward for progress towards a goal, the reward depends on the heading, and a rule can only
+//                    predict what it can see: the head needs the bearing to steer (docs/learning.md).
 // Each slot also has a scope: every neuron, the head only, or the followers only. Outside its scope the input is
 // absent, so its X predicates are false there (the seed's rule for neuron-specific inputs). The head's inputs
 // are slots of their own, not the followers' slots: the head's delayed output is not "the output of the neuron
@@ -45,6 +50,7 @@ enum class InputSource : std::uint8_t {
   kOwnAngleV,
   kFeederAngleH,
   kFeederAngleV,
+  kGoalBearing,
 };
 
 enum class InputScope : std::uint8_t { kAll = 0, kHead, kFollowers };
@@ -67,6 +73,7 @@ enum class ProfileError : std::uint8_t {
   kBadLearnerParams,
   kBadTimeout,
   kBadRewardHorizon,
+  kBadPhases,
 };
 
 // Longest reward horizon a module supports (it keeps H-1 rewarded cycles waiting).
@@ -84,18 +91,31 @@ constexpr const char* to_string(ProfileError e) {
     case ProfileError::kBadLearnerParams: return "the learner parameters are invalid";
     case ProfileError::kBadTimeout: return "the cycle timeout must be positive";
     case ProfileError::kBadRewardHorizon: return "the reward horizon must be 1..kMaxRewardHorizon periods";
+    case ProfileError::kBadPhases:
+      return "a step alphabet needs 2 to the output capacity phases, no more outputs than phases, and a phase input "
+             "(an output source) for every neuron";
   }
   return "invalid profile error";
 }
 
 // What an output index stands for: a target angle (kLevels, the seed's quantized outputs), or a phase of one
 // oscillation whose targets the alphabet lists in order (kCycle: index p + 1 is the phase after p, modulo the size).
-enum class AlphabetKind : std::uint8_t { kLevels = 0, kCycle };
+// kStep ("wave steps"): output index d is a deviation from continuing the travelling wave. The alphabet lists
+// the targets of `phases` phases of one oscillation (the cycle alphabet's). Every neuron has a phase input, its
+// output-source slot: a follower hears its feeder's last phase, the head its own. Its new phase is that phase,
+// plus one for the head (its oscillation goes on; a follower's wave goes on by copying), plus
+// step_deviation(d) = 0, +1, -1, +2, -2, ... So "(y=0)" means "continue the wave" for every neuron alike: one
+// rule common to all modules, at every phase, instead of one rule per phase and neuron (docs/learning.md).
+enum class AlphabetKind : std::uint8_t { kLevels = 0, kCycle, kStep };
+
+// kStep: the phase step that output d stands for, besides the wave's own: 0, +1, -1, +2, -2, ...
+constexpr int step_deviation(std::uint8_t d) { return d % 2 == 1 ? (d + 1) / 2 : -(d / 2); }
 
 struct RobotProfile {
   std::uint8_t modules = 0;  // neurons; module ids 1..modules
   std::uint8_t outputs = 0;  // output alphabet size
   AlphabetKind alphabet_kind = AlphabetKind::kLevels;
+  std::uint8_t phases = 0;   // kStep: the phases the alphabet lists (2..kOutputs; outputs <= phases)
   std::array<hal::JointTargets, Cap::kOutputs> alphabet{};
   std::array<InputSpec, Cap::kInputs> inputs{};
   core::LearnerParams learner{};
@@ -144,9 +164,36 @@ struct RobotProfile {
   constexpr core::Quantizer<Cap::kLevels> input_quantizer(std::uint8_t neuron, std::size_t k) const {
     if (!input_present(neuron, k)) return core::Quantizer<Cap::kLevels>::absent();
     if (is_output_source(inputs[k].source)) {
-      return core::Quantizer<Cap::kLevels>::uniform(-0.5f, static_cast<float>(outputs) - 0.5f, outputs);
+      const std::uint8_t levels = target_count();
+      return core::Quantizer<Cap::kLevels>::uniform(-0.5f, static_cast<float>(levels) - 0.5f, levels);
     }
     return inputs[k].quantizer;
+  }
+
+  // Entries of the alphabet: one per output, or with kStep one per phase. An output-source input carries one of
+  // them (the entry the feeder, or the neuron itself, commanded).
+  constexpr std::uint8_t target_count() const { return alphabet_kind == AlphabetKind::kStep ? phases : outputs; }
+
+  // kStep: the input slot that holds neuron `neuron`'s phase input (its output-source slot), or kNoSlot.
+  static constexpr std::size_t kNoSlot = 0xFF;
+  constexpr std::size_t phase_slot(std::uint8_t neuron) const {
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+      if (input_present(neuron, k) && is_output_source(inputs[k].source)) return k;
+    }
+    return kNoSlot;
+  }
+
+  // The alphabet entry neuron `neuron` commands with output y seeing `levels`: y itself, or with kStep its phase
+  // input (phase 0 when unheard), plus one for a neuron whose phase input is its own output (the head), plus
+  // step_deviation(y), modulo the phases.
+  constexpr std::uint8_t target_index(std::uint8_t neuron, std::uint8_t y, const core::Levels<Cap>& levels) const {
+    if (alphabet_kind != AlphabetKind::kStep || phases == 0) return y;
+    const std::size_t k = phase_slot(neuron);
+    const std::uint8_t from = k == kNoSlot || levels[k] == core::kAbsent ? std::uint8_t{0} : levels[k];
+    const int own = k != kNoSlot && inputs[k].source == InputSource::kOwnOutput ? 1 : 0;
+    const int deviation = step_deviation(y);
+    const int p = phases;
+    return static_cast<std::uint8_t>(((from + own + deviation) % p + p) % p);
   }
 
   static constexpr float reward_scale() { return 1.0f / static_cast<float>(protocol::kSpeedUnitsPerMps); }
@@ -181,13 +228,19 @@ struct RobotProfile {
     if (modules > Cap::kNeurons) return ProfileError::kTooManyModules;
     if (outputs == 0) return ProfileError::kNoOutputs;
     if (outputs > Cap::kOutputs) return ProfileError::kTooManyOutputs;
-    for (std::uint8_t y = 0; y < outputs; ++y) {
+    if (alphabet_kind == AlphabetKind::kStep) {
+      if (phases < 2 || phases > Cap::kOutputs || outputs > phases) return ProfileError::kBadPhases;
+      for (std::uint8_t j = 0; j < modules; ++j) {
+        if (phase_slot(j) == kNoSlot) return ProfileError::kBadPhases;
+      }
+    }
+    for (std::uint8_t y = 0; y < target_count(); ++y) {
       if (!angle_ok(alphabet[y].horizontal) || !angle_ok(alphabet[y].vertical)) return ProfileError::kBadTarget;
     }
     for (const InputSpec& in : inputs) {
       if (in.source == InputSource::kNone) continue;
       if (is_output_source(in.source)) {
-        if (outputs > Cap::kLevels) return ProfileError::kBadInput;
+        if (target_count() > Cap::kLevels) return ProfileError::kBadInput;
         continue;
       }
       if (!in.quantizer.present() || in.quantizer.validate() != core::ConfigError::kOk) {
@@ -212,7 +265,8 @@ struct RobotProfile {
     crc.add_u8(modules);
     crc.add_u8(outputs);
     crc.add_u8(static_cast<std::uint8_t>(alphabet_kind));
-    for (std::uint8_t y = 0; y < outputs && y < Cap::kOutputs; ++y) {
+    crc.add_u8(phases);
+    for (std::uint8_t y = 0; y < target_count() && y < Cap::kOutputs; ++y) {
       crc.add_f32(alphabet[y].horizontal);
       crc.add_f32(alphabet[y].vertical);
     }
@@ -262,6 +316,36 @@ constexpr core::LearnerParams tuned_learner() {
   l.min_decision_inputs = 1;
   l.slice_budget = 65536;
   return l;
+}
+
+// The learner settings of the step alphabet (docs/learning.md, "Settings and why", has the measurements):
+// - a rule decides with no input predicate (min_decision_inputs 0, min_decision_length 1): "(y=0)", continue
+//   the wave, is the whole gait, and a root;
+// - d0 = 2: only the roots "(y=d)" are base rules; a rule with premises decides once it is a law, i.e. once it
+//   predicts a higher reward than its generalisations (the seed's semantics);
+// - optimistic decisions with c = 2: a neuron compares the deviations by estimate + 2 sd / sqrt(n);
+// - a 2,048-sample window (about 40 s of snake6): the estimates forget a policy the modules have left;
+// - reward horizon 6 (kStepRewardHorizon): one period of the wave's oscillation, so the credit does not depend
+//   on the phase a decision was taken at.
+constexpr core::LearnerParams step_learner() {
+  core::LearnerParams l = tuned_learner();
+  l.d0 = 2;
+  l.optimism = 2.0f;
+  l.min_decision_inputs = 0;
+  l.min_decision_length = 1;
+  l.window = 2048;
+  return l;
+}
+inline constexpr std::uint8_t kStepRewardHorizon = 6;
+
+// The goal bearing on input slot `slot`, head only, in `bins` equal sectors of the circle centred on "straight
+// ahead" (an odd count has a middle bin for "on course"); bins = 0 leaves the slot empty.
+constexpr void wire_goal_bearing(RobotProfile& p, std::size_t slot, std::uint8_t bins) {
+  if (bins == 0 || slot >= Cap::kInputs) return;
+  constexpr float kPi = 3.14159265358979f;
+  p.inputs[slot].source = InputSource::kGoalBearing;
+  p.inputs[slot].scope = InputScope::kHead;
+  p.inputs[slot].quantizer = core::Quantizer<Cap::kLevels>::uniform(-kPi, kPi, bins);
 }
 
 // The seed's snake wiring (Fig. 3): x1 = the previous neuron's delayed output (followers), x2 = the head's own
@@ -342,9 +426,10 @@ constexpr float cycle_phase(std::uint8_t p, std::uint8_t steps) {
 // "(x2=a) & (y=b)" can make a full oscillation out of it. With the phase as the symbol, "advance by one" is a
 // single consistent rule at every phase (the head's oscillator), and "(x1=a) & (y=a)", copying the previous
 // neuron's last phase, makes a travelling wave with a lag of 2 pi / P per joint (docs/learning.md has the
-// measured speeds). The head keeps the seed's bending-angle input, in `angle_bins` bins over [-A, A] (0: none).
+// measured speeds). The head keeps the seed's bending-angle input, in `angle_bins` bins over [-A, A] (0: none),
+// and x4 = the goal bearing in `bearing_bins` bins (0: none; wire_goal_bearing).
 constexpr RobotProfile snake_cycle_profile(std::uint8_t joints, std::uint8_t steps = 6, float amplitude = 1.0f,
-                                           std::uint8_t angle_bins = 3) {
+                                           std::uint8_t angle_bins = 3, std::uint8_t bearing_bins = 0) {
   RobotProfile p{};
   p.learner = tuned_learner();
   p.modules = joints;
@@ -359,6 +444,23 @@ constexpr RobotProfile snake_cycle_profile(std::uint8_t joints, std::uint8_t ste
     p.inputs[2].scope = InputScope::kHead;
     p.inputs[2].quantizer = core::Quantizer<Cap::kLevels>::uniform(-amplitude, amplitude, angle_bins);
   }
+  wire_goal_bearing(p, 3, bearing_bins);
+  return p;
+}
+
+// The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs
+// (AlphabetKind::kStep), and the seed's wiring read as phases: a follower's x1 is its feeder's last phase, the
+// head's x2 its own. The head keeps x3, its bending angle, in `angle_bins` bins over [-A, A] (0: none), and x4,
+// the goal bearing, in `bearing_bins` sectors (0: none).
+constexpr RobotProfile snake_step_profile(std::uint8_t joints, std::uint8_t steps = 6, std::uint8_t deviations = 5,
+                                          float amplitude = 1.0f, std::uint8_t angle_bins = 0,
+                                          std::uint8_t bearing_bins = 3) {
+  RobotProfile p = snake_cycle_profile(joints, steps, amplitude, angle_bins, bearing_bins);
+  p.learner = step_learner();
+  p.reward_horizon = kStepRewardHorizon;
+  p.alphabet_kind = AlphabetKind::kStep;
+  p.phases = steps;
+  p.outputs = deviations <= steps ? deviations : steps;
   return p;
 }
 
@@ -411,6 +513,26 @@ constexpr RobotProfile multiped_cycle_profile(std::uint8_t modules, std::uint8_t
   const auto swing_q = core::Quantizer<Cap::kLevels>::uniform(-swing, swing, swing_bins);
   const auto lift_q = core::Quantizer<Cap::kLevels>::uniform(-lift, lift, lift_bins);
   wire_multiped(p, swing_q, lift_q);
+  return p;
+}
+
+// The multiped with the step alphabet (the default): the cycle alphabet's leg path in `steps` phases,
+// `deviations` outputs, and the snake's phase wiring: a follower's x1 is the previous module's last phase (heard
+// in its SAMPLE), the head's x2 its own; x4 the head's goal bearing in `bearing_bins` sectors. The seed's
+// multiped reads the previous module's leg angles instead: a step needs the phase it steps from, and with the
+// cycle alphabet the leg's cell is only a delayed, quantized image of that phase.
+constexpr RobotProfile multiped_step_profile(std::uint8_t modules, std::uint8_t steps = 6, std::uint8_t deviations = 5,
+                                             float swing = 1.2f, float lift = 0.2f, float lift_phase = 1.0472f,
+                                             std::uint8_t bearing_bins = 3) {
+  RobotProfile p = multiped_cycle_profile(modules, steps, swing, lift, lift_phase);
+  p.inputs = {};
+  wire_snake(p);
+  wire_goal_bearing(p, 3, bearing_bins);
+  p.learner = step_learner();
+  p.reward_horizon = kStepRewardHorizon;
+  p.alphabet_kind = AlphabetKind::kStep;
+  p.phases = steps;
+  p.outputs = deviations <= steps ? deviations : steps;
   return p;
 }
 

@@ -63,6 +63,8 @@ class SimulatedJointIo {
     if (valid_) {
       reading.horizontal = protocol::raw_to_angle(latest_.horizontal);
       reading.vertical = protocol::raw_to_angle(latest_.vertical);
+      reading.has_bearing = latest_.bearing != protocol::kNoBearing;
+      if (reading.has_bearing) reading.bearing = protocol::raw_to_angle(latest_.bearing);
       reading.cycle = latest_.cycle;
     }
     return reading;

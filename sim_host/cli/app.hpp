@@ -23,8 +23,12 @@ struct ExitStatus {
   int status = 1;
 };
 
-// Parses argv and runs the chosen subcommand; returns the process exit status.
+// Parses argv and runs the chosen subcommand; returns the process exit status. `vertebra --version` prints
+// the build's version (sim_host/version.hpp).
 int run_app(CLI::App& app, int argc, const char* const* argv);
+
+// The command line run_app() was given, as one shell-quoted string (for summary.json).
+const std::string& command_line();
 
 void add_gait_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);

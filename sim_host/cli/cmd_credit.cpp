@@ -16,6 +16,7 @@ namespace {
 struct CreditCommand {
   RobotFlags robot;
   learning::CreditOptions options;
+  MissionFlags mission;
   bool json = false;
 };
 
@@ -36,7 +37,9 @@ void run_credit_command(const CreditCommand& cmd) {
   const LoadedConfig loaded = load_robot(cmd.robot);
   auto profile = learning::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
-  auto result = learning::run_credit_probe(loaded, *profile, cmd.options);
+  learning::CreditOptions options = cmd.options;
+  options.mission = mission_from_flags(cmd.mission);
+  auto result = learning::run_credit_probe(loaded, *profile, options);
   if (!result) throw CommandError(result.error().message);
   if (cmd.json) {
     std::printf("%s\n", learning::to_json(*result).dump(2).c_str());
@@ -58,6 +61,7 @@ void add_credit_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "credit", "How far one module's decision moves its credited reward under a scripted wave (cycle alphabet)");
   add_robot_flags(*cmd, state->robot);
+  add_mission_flags(*cmd, state->mission);
   cmd->add_option("--head", state->options.head, "Probability the head follows the wave (else random)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();

@@ -21,20 +21,25 @@ struct GaitCommand {
   int levels = 0;
   double frame_rate = 30.0;
   bool no_trajectory = false;
+  MissionFlags mission;
 };
 
 void run_gait_command(const GaitCommand& cmd) {
   const LoadedConfig loaded = load_robot(cmd.robot);
   const Gait gait = make_gait(cmd.gait, loaded.robot.kind);
   if (cmd.warmup >= cmd.run.seconds) throw CommandError("--warmup must be shorter than --seconds");
+  const Mission mission = mission_from_flags(cmd.mission);
+  prepare_out(cmd.run);
 
   auto plant = Plant::create(loaded.robot, cmd.run.seed);
   if (!plant) throw CommandError(plant.error().message);
+  plant->set_mission(mission);
   RecorderOptions options;
   options.frame_rate = cmd.frame_rate;
   options.trajectory = !cmd.no_trajectory;
   auto recorder = RunRecorder::open(cmd.run.out, *plant, options);
   if (!recorder) throw CommandError(recorder.error().message);
+  recorder.value()->summary()["command_line"] = command_line();
 
   GaitRunOptions run;
   run.seconds = cmd.run.seconds;
@@ -71,6 +76,7 @@ void add_gait_command(CLI::App& app) {
   add_robot_flags(*cmd, state->robot);
   add_gait_flags(*cmd, state->gait, false);
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds");
+  add_mission_flags(*cmd, state->mission);
   cmd->add_option("--warmup", state->warmup, "Seconds at the start left out of speed_after_warmup_mps")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -23,6 +23,7 @@ inline constexpr const char* kSelf = "/proc/self/exe";
 struct HilCommand {
   RobotFlags robot;
   RunFlags run;
+  MissionFlags mission;
   std::string iface;
   bool realtime = false;
   double timeout_ms = 1000.0;
@@ -85,6 +86,10 @@ void run_hil_command(const HilCommand& cmd) {
                      {kSelf, "sim", "--iface", cmd.iface, "--seconds", number(cmd.run.seconds), "--seed", seed, "--out",
                       cmd.run.out, "--timeout-ms", number(cmd.timeout_ms)}};
   sim.argv.insert(sim.argv.end(), robot.begin(), robot.end());
+  (void)mission_from_flags(cmd.mission);  // refused here, before any process starts
+  const std::vector<std::string> mission = mission_args(cmd.mission);
+  prepare_out(cmd.run);  // the simulator then finds --out clear
+  sim.argv.insert(sim.argv.end(), mission.begin(), mission.end());
   if (cmd.realtime) sim.argv.emplace_back("--realtime");
   if (cmd.no_trajectory) sim.argv.emplace_back("--no-trajectory");
   if (cmd.progress) sim.argv.emplace_back("--progress");
@@ -123,6 +128,7 @@ void add_hil_command(CLI::App& app) {
   cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
   add_robot_flags(*cmd, state->robot);
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds of learning");
+  add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--realtime", state->realtime, "Pace the simulator at wall-clock speed");
   cmd->add_option("--timeout-ms", state->timeout_ms, "Simulator: wall time a cycle waits for the modules")
       ->check(CLI::Range(1.0, 600000.0))

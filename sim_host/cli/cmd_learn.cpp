@@ -17,6 +17,7 @@ namespace {
 struct LearnCommand {
   RobotFlags robot;
   RunFlags run;
+  MissionFlags mission;
   bool no_trajectory = false;
   bool progress = false;
   std::vector<std::string> kills;
@@ -52,6 +53,9 @@ void run_learn_command(const LearnCommand& cmd) {
   options.trajectory = !cmd.no_trajectory;
   options.progress = cmd.progress;
   options.images = cmd.images;
+  options.mission = mission_from_flags(cmd.mission);
+  options.command_line = command_line();
+  prepare_out(cmd.run);
   for (const std::string& k : cmd.kills) options.kills.push_back(parse_kill(k));
   const auto start = std::chrono::steady_clock::now();
   auto summary = learning::run_learn(loaded, *profile, options);
@@ -70,6 +74,7 @@ void add_learn_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("learn", "The robot learns to move: simulator and module nodes in one process");
   add_robot_flags(*cmd, state->robot);
   add_run_flags(*cmd, state->run, 300.0, "Simulated seconds of learning");
+  add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
   cmd->add_flag("--progress", state->progress, "Print a progress line every 10 simulated seconds");
   cmd->add_option("--kill", state->kills, "Stop a module's node at a simulated time, MODULE@SECONDS (repeatable)");

@@ -19,6 +19,7 @@ inline constexpr int kExitInterrupted = 130;
 struct SimCommand {
   RobotFlags robot;
   RunFlags run;
+  MissionFlags mission;
   std::string iface;
   bool realtime = false;
   double timeout_ms = 1000.0;
@@ -44,6 +45,9 @@ int run_sim_command(const SimCommand& cmd) {
   options.startup_timeout_s = cmd.startup_timeout_s;
   options.progress = cmd.progress;
   options.save_images = cmd.save_images;
+  options.mission = mission_from_flags(cmd.mission);
+  options.command_line = command_line();
+  prepare_out(cmd.run);
   const auto start = std::chrono::steady_clock::now();
   auto summary = hil::run_sim(loaded, *profile, options, stop);
   if (!summary) throw CommandError(summary.error().message);
@@ -68,6 +72,7 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
   add_robot_flags(*cmd, state->robot);
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds of learning");
+  add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--realtime", state->realtime, "Pace the cycles at wall-clock speed (to watch the bus with candump)");
   cmd->add_option("--timeout-ms", state->timeout_ms,
                   "Wall time a cycle waits for the modules; a module silent that long is failed and left limp")

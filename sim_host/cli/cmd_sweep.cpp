@@ -27,6 +27,7 @@ void run_sweep_command(const SweepCommand& cmd) {
   const LoadedConfig loaded = load_robot(cmd.robot);
   const SweepGrid grid = make_grid(cmd.gait, loaded.robot.kind);
   if (cmd.warmup >= cmd.run.seconds) throw CommandError("--warmup must be shorter than --seconds");
+  prepare_out(cmd.run);
 
   SweepOptions options;
   options.seconds = cmd.run.seconds;

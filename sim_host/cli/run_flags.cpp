@@ -1,6 +1,9 @@
 #include "sim_host/cli/run_flags.hpp"
 
+#include <cstdio>
+
 #include "sim_host/cli/app.hpp"
+#include "sim_host/run_dir.hpp"
 
 namespace vertebra::sim::cli {
 
@@ -44,6 +47,59 @@ void add_run_flags(CLI::App& command, RunFlags& flags, double default_seconds, c
       ->capture_default_str()
       ->type_name("S");
   command.add_option("--out", flags.out, "Output directory (created if missing)")->required()->type_name("DIR");
+  command.add_flag("--overwrite", flags.overwrite,
+                   "Replace the files of an earlier run in --out (without it such a directory is refused)");
+}
+
+void prepare_out(const RunFlags& flags) {
+  if (auto ready = prepare_run_dir(flags.out, flags.overwrite); !ready) throw CommandError(ready.error().message);
+}
+
+void add_mission_flags(CLI::App& command, MissionFlags& flags) {
+  flags.heading_option =
+      command.add_option("--heading", flags.heading_deg,
+                         "Goal direction: degrees counterclockwise from the initial heading (default 0: straight ahead)")
+          ->check(CLI::Range(-360.0, 360.0))
+          ->type_name("DEG");
+  flags.goal_option =
+      command.add_option("--goal", flags.goal,
+                         "Goal point X,Y in metres: X ahead of the starting centre of mass along the initial heading, "
+                         "Y to its left; the reward is then the speed of approach")
+          ->type_name("X,Y");
+  flags.goal_option->excludes(flags.heading_option);
+  flags.reward_option = command.add_option("--reward", flags.reward,
+                                           "goal: progress towards the goal (default); heading: speed along the "
+                                           "body's own heading (the seed's, which pays circling)")
+                            ->check(CLI::IsMember({"goal", "heading"}))
+                            ->capture_default_str()
+                            ->type_name("KIND");
+}
+
+Mission mission_from_flags(const MissionFlags& flags) {
+  Mission m;
+  if (flags.goal_option->count() > 0) {
+    auto g = parse_goal_point(flags.goal);
+    if (!g) throw CommandError(g.error().message);
+    m.goal = *g;
+  } else if (flags.heading_option->count() > 0) {
+    auto g = goal_from_heading_deg(flags.heading_deg);
+    if (!g) throw CommandError(g.error().message);
+    m.goal = *g;
+  }
+  m.reward = parse_reward_kind(flags.reward).value_or(RewardKind::kGoal);
+  return m;
+}
+
+std::vector<std::string> mission_args(const MissionFlags& flags) {
+  std::vector<std::string> args;
+  if (flags.goal_option->count() > 0) args.insert(args.end(), {"--goal", flags.goal});
+  if (flags.heading_option->count() > 0) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", flags.heading_deg);
+    args.insert(args.end(), {"--heading", text});
+  }
+  if (flags.reward_option->count() > 0) args.insert(args.end(), {"--reward", flags.reward});
+  return args;
 }
 
 LoadedConfig load_robot(const RobotFlags& flags) {

@@ -106,6 +106,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   Result<Plant> created = learning::create_plant(config.robot, profile, options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
+  plant.set_mission(options.mission);
   hal::SocketCanOptions port_options;
   port_options.receive_buffer_bytes = kPlantReceiveBuffer;
   auto opened = Port::open(options.iface, port_options);
@@ -219,6 +220,8 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   facts.seconds = static_cast<double>(cycles_run) * period;
   facts.period = period;
   facts.body_length = plant.body_length();
+  facts.track = recorder.value()->track();
+  facts.command_line = options.command_line;
   nlohmann::json& summary = recorder.value()->summary();
   Result<void> reported = learning::report_run(summary, *log, config, profile, facts, plant_node.failures(),
                                                cycle_stats, reports, options.out);

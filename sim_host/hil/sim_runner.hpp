@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "firmware/app/robot_profile.hpp"
+#include "sim_host/goal.hpp"
 #include "sim_host/hil/io_wait.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
@@ -37,6 +38,8 @@ struct SimOptions {
   // After the rule readout, ask every module to save its learner image (the service save-rules): for nodes
   // started with --image. summary.json's module_stats then say what each saved.
   bool save_images = false;
+  Mission mission;                 // the goal and the reward (goal.hpp)
+  std::string command_line;        // recorded in summary.json
 };
 
 // Runs and writes DIR/{log.csv,learning.csv,summary.json,trajectory.bin,rules/}. Returns the summary, whose

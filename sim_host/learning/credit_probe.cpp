@@ -59,6 +59,7 @@ Result<CreditResult> run_credit_probe(const LoadedConfig& config, const app::Rob
   const int horizon = options.horizon > 0 ? options.horizon : profile.reward_horizon;
   auto plant = create_plant(config.robot, profile, options.seed);
   if (!plant) return plant.error();
+  plant->set_mission(options.mission);
   const double period = config.robot.control.period;
   const int warmup = static_cast<int>(std::lround(options.warmup / period));
   const int measured = static_cast<int>(std::lround(options.seconds / period));

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "firmware/app/robot_profile.hpp"
+#include "sim_host/goal.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
@@ -31,6 +32,7 @@ struct CreditOptions {
   double seconds = 300.0;     // simulated, after the warm-up
   double warmup = 10.0;       // simulated seconds left out of every figure
   std::uint64_t seed = 1;     // the plant's and the policy's
+  Mission mission;            // what the reward pays for (goal.hpp)
 };
 
 struct CreditGroup {

@@ -80,6 +80,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   Result<Plant> created = create_plant(config.robot, profile, options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
+  plant.set_mission(options.mission);
   RecorderOptions rec_options;
   rec_options.trajectory = options.trajectory;
   auto recorder = RunRecorder::open(options.out, plant, rec_options);
@@ -199,6 +200,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   facts.seconds = static_cast<double>(cycles) * period;
   facts.period = period;
   facts.body_length = plant.body_length();
+  facts.track = recorder.value()->track();
+  facts.command_line = options.command_line;
   Result<void> reported = report_run(recorder.value()->summary(), *log, config, profile, facts, plant_node.failures(),
                                      cycle_stats, reports, options.out);
   if (!reported) return reported.error();

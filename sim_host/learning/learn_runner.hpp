@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "firmware/app/robot_profile.hpp"
+#include "sim_host/goal.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
@@ -32,6 +33,8 @@ struct LearnOptions {
   // Directory of the modules' learner images (firmware/app/learner_image.hpp), "" for none. Each node restores
   // DIR/module_<i>.image at start when it is there, and is asked over the bus to save it after the last cycle.
   std::string images;
+  Mission mission;                 // the goal and the reward (goal.hpp)
+  std::string command_line;        // recorded in summary.json
 };
 
 // Runs and writes DIR/{log.csv,summary.json,trajectory.bin,learning.csv,rules/module_<i>.txt}. Returns the summary.

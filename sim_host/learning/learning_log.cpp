@@ -42,7 +42,7 @@ Result<LearningLog> LearningLog::open(const std::string& dir, int modules) {
   std::string header = "t,speed_mps,reward,common_rules,specific_rules,random_share";
   for (int i = 1; i <= modules; ++i) {
     const std::string m = std::to_string(i);
-    for (const char* column : {"_common", "_specific", "_random"}) {
+    for (const char* column : {"_common", "_specific", "_random", "_output"}) {
       header.append(",m").append(m).append(column);
     }
   }
@@ -60,6 +60,7 @@ LearningLog::LearningLog(LearningLog&& o) noexcept
       modules_(o.modules_),
       failed_(o.failed_),
       speeds_(std::move(o.speeds_)),
+      heading_speeds_(std::move(o.heading_speeds_)),
       random_share_(std::move(o.random_share_)),
       first_common_(o.first_common_),
       first_specific_(o.first_specific_),
@@ -74,6 +75,7 @@ LearningLog& LearningLog::operator=(LearningLog&& o) noexcept {
     modules_ = o.modules_;
     failed_ = o.failed_;
     speeds_ = std::move(o.speeds_);
+    heading_speeds_ = std::move(o.heading_speeds_);
     random_share_ = std::move(o.random_share_);
     first_common_ = o.first_common_;
     first_specific_ = o.first_specific_;
@@ -104,6 +106,7 @@ void LearningLog::row(double t, const CycleResult& cycle, const std::vector<Modu
   common_final_ = common;
   specific_final_ = specific_sum;
   speeds_.push_back(cycle.step.reward_mps);
+  heading_speeds_.push_back(cycle.step.heading_speed_mps);
   random_share_.push_back(random_share);
   if (file_ == nullptr) return;
   std::string line;
@@ -120,30 +123,52 @@ void LearningLog::row(double t, const CycleResult& cycle, const std::vector<Modu
     line.append(",").append(std::to_string(v.common_rules));
     line.append(",").append(std::to_string(v.specific_rules));
     line.append(v.random_output ? ",1" : ",0");
+    line.append(",").append(std::to_string(v.output));
   }
   line += '\n';
   if (std::fputs(line.c_str(), file_) < 0) failed_ = true;
 }
 
-Result<void> LearningLog::finish(nlohmann::json& summary, double period, double body_length,
-                                 std::optional<double> reference_speed_mps) {
+Result<void> LearningLog::finish(nlohmann::json& summary, double period, double body_length, const ComTrack& track,
+                                 const std::optional<ReferenceSpeed>& reference) {
   if (file_ != nullptr) {
     if (std::fclose(file_) != 0) failed_ = true;
     file_ = nullptr;
   }
-  const LearningMetrics m = compute_metrics(speeds_, period);
-  summary["final_speed_mps"] = m.final_speed_mps;
-  summary["final_speed_window_s"] = m.final_window_s;
-  summary["final_speed_body_lengths_per_s"] = body_length > 0.0 ? m.final_speed_mps / body_length : 0.0;
-  summary["time_to_80pct_s"] = m.time_to_80pct_s ? nlohmann::json(*m.time_to_80pct_s) : nlohmann::json(nullptr);
-  summary["reference_speed_mps"] = reference_speed_mps ? nlohmann::json(*reference_speed_mps) : nlohmann::json(nullptr);
-  if (reference_speed_mps && *reference_speed_mps > 0.0) {
-    summary["fraction_of_reference"] = m.final_speed_mps / *reference_speed_mps;
+  const auto json_or_null = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  const NetProgress net = net_progress(track);
+  nlohmann::json ref = nullptr;
+  std::optional<double> ref_net;
+  if (reference) {
+    ref_net = reference->net_speed_mps;
+    ref = {{"gait", reference->gait}, {"speed_mps", reference->speed_mps}, {"net_speed_mps", json_or_null(ref_net)}};
   }
+  summary["reference"] = ref;
+  summary["reference_net_speed_mps"] = json_or_null(ref_net);
+  if (ref_net && *ref_net > 0.0) {
+    summary["fraction_of_reference"] = net.net_speed_mps / *ref_net;
+    summary["time_to_half_reference_s"] = json_or_null(time_to_net_speed(track, 0.5 * *ref_net));
+    summary["time_to_80pct_reference_s"] = json_or_null(time_to_net_speed(track, 0.8 * *ref_net));
+  } else {
+    const std::string why = reference ? "the reference gait has no net speed (regenerate it: tools/sweep-reference)"
+                                      : "no reference gait for this body (configs/reference_speeds.toml)";
+    summary["fraction_of_reference"] = nullptr;
+    summary["time_to_half_reference_s"] = nullptr;
+    summary["time_to_80pct_reference_s"] = nullptr;
+    summary["no_fraction_because"] = why;
+  }
+  summary["net_speed_body_lengths_per_s"] = body_length > 0.0 ? net.net_speed_mps / body_length : 0.0;
+
+  const LearningMetrics reward = compute_metrics(speeds_, period);
+  const LearningMetrics heading = compute_metrics(heading_speeds_, period);
+  summary["reward_speed_mps"] = reward.final_speed_mps;
+  summary["heading_speed_mps"] = heading.final_speed_mps;
+  summary["heading_time_to_80pct_own_s"] = json_or_null(heading.time_to_80pct_s);
+  summary["final_window_s"] = reward.final_window_s;
   summary["common_rules"] = common_final_;
   summary["specific_rules"] = specific_final_;
-  summary["first_common_rule_s"] = first_common_ ? nlohmann::json(*first_common_) : nlohmann::json(nullptr);
-  summary["first_specific_rule_s"] = first_specific_ ? nlohmann::json(*first_specific_) : nlohmann::json(nullptr);
+  summary["first_common_rule_s"] = json_or_null(first_common_);
+  summary["first_specific_rule_s"] = json_or_null(first_specific_);
   double rs = 0.0;
   const auto last = std::min<std::size_t>(random_share_.size(), static_cast<std::size_t>(std::llround(60.0 / period)));
   for (std::size_t i = random_share_.size() - last; i < random_share_.size(); ++i) rs += random_share_[i];

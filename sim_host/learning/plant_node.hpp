@@ -1,5 +1,6 @@
 // The simulator as the bus's plant node, lockstep as PX4's SITL does it. One control cycle k:
-//   begin_cycle(k): send SYNC(k), then every module's SENSOR(k) (its joint's measured angles), then REWARD(k-1);
+//   begin_cycle(k): send SYNC(k), then every module's SENSOR(k) (its joint's measured angles and the goal
+//                   bearing), then REWARD(k-1);
 //   absorb():       drain the port: MOTOR(k) of each module (its targets), SAMPLE(k) (whether its output was
 //                   random) and STATUS (its rule counts); true once every live module's MOTOR(k) is in;
 //                   all_reported() says whether its SAMPLE(k) and STATUS(k) summary are in too (a runner whose
@@ -35,6 +36,7 @@ struct ModuleView {
   bool status_in = false;      // STATUS summary of the current cycle received
   bool random_output = false;  // the SAMPLE said the output was random (no law, or exploration)
   bool specific_rule = false;  // the SAMPLE said a specific rule decided
+  std::uint8_t output = 0;     // the SAMPLE's output index
   std::uint16_t common_rules = 0;    // from the latest STATUS summary
   std::uint16_t specific_rules = 0;
   protocol::NodeState state = protocol::NodeState::kBooting;
@@ -90,6 +92,9 @@ class PlantNode {
     }
     protocol::Sync sync{k, episode_start, learning};
     send(sync);
+    // Every module's SENSOR carries the goal bearing, as each module's IMU would give it; the wiring decides who
+    // reads it (the head).
+    const std::int16_t bearing = protocol::angle_to_raw(plant_.goal_bearing()).raw;
     for (int j = 0; j < modules_; ++j) {
       const JointAngles a = plant_.angles(j);
       protocol::Sensor s;
@@ -97,6 +102,7 @@ class PlantNode {
       s.cycle = protocol::cycle_low(k);
       s.horizontal = protocol::angle_to_raw(a.h).raw;
       s.vertical = protocol::angle_to_raw(a.v).raw;
+      s.bearing = bearing;
       send(s);
     }
     if (!episode_start && has_reward_) send(protocol::Reward{k - 1, last_reward_raw_});
@@ -216,6 +222,7 @@ class PlantNode {
         }
         v->sample_in = true;
         v->random_output = s.no_rule || s.exploration;
+        v->output = s.output;
         v->specific_rule = s.specific_rule;
         break;
       }

@@ -33,17 +33,31 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
   const auto n = static_cast<std::uint8_t>(modules);
   const int max_outputs = static_cast<int>(app::Cap::kOutputs);
   const int max_bins = static_cast<int>(app::Cap::kLevels);
-  std::string alphabet = "cycle";
-  t.choice("alphabet", alphabet, {"levels", "cycle"});
-  if (robot.kind == RobotKind::kSnake && alphabet == "cycle") {
+  std::string alphabet = "step";
+  t.choice("alphabet", alphabet, {"levels", "cycle", "step"});
+  const bool phased = alphabet == "cycle" || alphabet == "step";
+  // The step alphabet's outputs: deviations from continuing the wave (0, +1, -1, +2, ...), at most the phases.
+  const auto read_deviations = [&t](int steps) {
+    int deviations = std::min(5, steps);
+    t.integer("deviations", deviations, 1, steps);
+    return static_cast<std::uint8_t>(deviations);
+  };
+  if (robot.kind == RobotKind::kSnake && phased) {
+    const bool step = alphabet == "step";
     int steps = 6;
-    int bins = 3;
+    int bins = step ? 0 : 3;
+    int bearing_bins = step ? 3 : 0;
     double amplitude = 1.0;
     t.integer("cycle_steps", steps, 3, std::min(max_outputs, max_bins));
     t.number("output_amplitude", amplitude, 0.0, robot.limits.horizontal, true);
     t.integer("angle_bins", bins, 0, max_bins);
-    profile = app::snake_cycle_profile(n, static_cast<std::uint8_t>(steps), static_cast<float>(amplitude),
-                                       static_cast<std::uint8_t>(bins));
+    t.integer("bearing_bins", bearing_bins, 0, max_bins);
+    const auto s = static_cast<std::uint8_t>(steps);
+    const auto a = static_cast<float>(amplitude);
+    const auto ab = static_cast<std::uint8_t>(bins);
+    const auto bb = static_cast<std::uint8_t>(bearing_bins);
+    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb)
+                   : app::snake_cycle_profile(n, s, a, ab, bb);
   } else if (robot.kind == RobotKind::kSnake) {
     int levels = 3;
     double amplitude = 0.8;
@@ -57,10 +71,9 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
       levels = 3;
     }
     profile = app::snake_profile(n, static_cast<std::uint8_t>(levels), static_cast<float>(amplitude));
-  } else if (alphabet == "cycle") {
+  } else if (phased) {
+    const bool step = alphabet == "step";
     int steps = 6;
-    int swing_bins = 3;
-    int lift_bins = 3;
     double swing = 1.2;
     double lift = 0.2;
     double lift_phase = 1.0472;
@@ -68,11 +81,22 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     t.number("swing_amplitude", swing, 0.0, robot.limits.horizontal, true);
     t.number("lift_amplitude", lift, 0.0, robot.limits.vertical, true);
     t.number("lift_phase", lift_phase, -3.1416, 3.1416);
-    t.integer("swing_bins", swing_bins, 1, max_bins);
-    t.integer("lift_bins", lift_bins, 1, max_bins);
-    profile = app::multiped_cycle_profile(n, static_cast<std::uint8_t>(steps), static_cast<float>(swing),
-                                          static_cast<float>(lift), static_cast<float>(lift_phase),
-                                          static_cast<std::uint8_t>(swing_bins), static_cast<std::uint8_t>(lift_bins));
+    const auto s = static_cast<std::uint8_t>(steps);
+    if (step) {
+      int bearing_bins = 3;
+      t.integer("bearing_bins", bearing_bins, 0, max_bins);
+      profile = app::multiped_step_profile(n, s, read_deviations(steps), static_cast<float>(swing),
+                                           static_cast<float>(lift), static_cast<float>(lift_phase),
+                                           static_cast<std::uint8_t>(bearing_bins));
+    } else {
+      int swing_bins = 3;
+      int lift_bins = 3;
+      t.integer("swing_bins", swing_bins, 1, max_bins);
+      t.integer("lift_bins", lift_bins, 1, max_bins);
+      profile = app::multiped_cycle_profile(n, s, static_cast<float>(swing), static_cast<float>(lift),
+                                            static_cast<float>(lift_phase), static_cast<std::uint8_t>(swing_bins),
+                                            static_cast<std::uint8_t>(lift_bins));
+    }
   } else {
     int swings = 3;
     int lifts = 2;
@@ -100,7 +124,7 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   int d0 = p.d0;
   int d_max = p.d_max;
   int slice = static_cast<int>(p.slice_budget);
-  int window = static_cast<int>(app::Cap::kWindow);
+  int window = static_cast<int>(p.window == 0 ? app::Cap::kWindow : p.window);
   double timeout = static_cast<double>(profile.cycle_timeout_us) * 1e-6;
   std::string test = p.test == core::TestKind::kWelch ? "welch" : "fisher";
   t.number("alpha", alpha, 0.0, 0.5, true);
@@ -138,12 +162,70 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   p.d0 = static_cast<std::uint8_t>(d0);
   p.d_max = static_cast<std::uint8_t>(d_max);
   p.slice_budget = static_cast<std::uint32_t>(slice);
-  p.window = static_cast<std::uint32_t>(window);
+  // 0 stands for the capacity (LearnerParams::window).
+  p.window = static_cast<std::uint32_t>(window) == app::Cap::kWindow ? 0u : static_cast<std::uint32_t>(window);
   p.test = test == "welch" ? core::TestKind::kWelch : core::TestKind::kFisher;
   profile.cycle_timeout_us = static_cast<std::uint32_t>(timeout * 1e6 + 0.5);
 }
 
 }  // namespace
+
+nlohmann::json profile_summary(const app::RobotProfile& profile) {
+  const core::LearnerParams& l = profile.learner;
+  const auto kind = [](app::AlphabetKind k) {
+    switch (k) {
+      case app::AlphabetKind::kLevels: return "levels";
+      case app::AlphabetKind::kCycle: return "cycle";
+      case app::AlphabetKind::kStep: return "step";
+    }
+    return "?";
+  };
+  const auto source = [](app::InputSource s) {
+    switch (s) {
+      case app::InputSource::kNone: return "none";
+      case app::InputSource::kFeederOutput: return "feeder_output";
+      case app::InputSource::kOwnOutput: return "own_output";
+      case app::InputSource::kOwnAngleH: return "own_angle_h";
+      case app::InputSource::kOwnAngleV: return "own_angle_v";
+      case app::InputSource::kFeederAngleH: return "feeder_angle_h";
+      case app::InputSource::kFeederAngleV: return "feeder_angle_v";
+      case app::InputSource::kGoalBearing: return "goal_bearing";
+    }
+    return "?";
+  };
+  const auto scope = [](app::InputScope s) {
+    return s == app::InputScope::kAll ? "all" : s == app::InputScope::kHead ? "head" : "followers";
+  };
+  nlohmann::json inputs = nlohmann::json::array();
+  for (std::size_t k = 0; k < app::Cap::kInputs; ++k) {
+    const app::InputSpec& in = profile.inputs[k];
+    if (in.source == app::InputSource::kNone) continue;
+    inputs.push_back({{"input", "x" + std::to_string(k + 1)},
+                      {"source", source(in.source)},
+                      {"scope", scope(in.scope)},
+                      {"levels", profile.input_quantizer(in.scope == app::InputScope::kFollowers ? 1 : 0, k).levels()}});
+  }
+  return {{"learner",
+           {{"decision", l.decision == core::DecisionRule::kOptimistic ? "optimistic" : "best_law"},
+            {"optimism", l.optimism},
+            {"alpha", l.alpha},
+            {"min_support", l.min_support},
+            {"d0", l.d0},
+            {"d_max", l.d_max},
+            {"test", l.test == core::TestKind::kWelch ? "welch" : "fisher"},
+            {"exploration", l.exploration},
+            {"min_decision_length", l.min_decision_length},
+            {"min_decision_inputs", l.min_decision_inputs},
+            {"slice_budget", l.slice_budget},
+            {"window", l.window == 0 ? static_cast<std::uint32_t>(app::Cap::kWindow) : l.window},
+            {"reward_horizon", profile.reward_horizon},
+            {"cycle_timeout", static_cast<double>(profile.cycle_timeout_us) * 1e-6}}},
+          {"neurons",
+           {{"alphabet", kind(profile.alphabet_kind)},
+            {"outputs", profile.outputs},
+            {"phases", profile.phases},
+            {"inputs", inputs}}}};
+}
 
 Result<app::RobotProfile> load_profile(const LoadedConfig& loaded) {
   const int modules = module_count(loaded.robot);

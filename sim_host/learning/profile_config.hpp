@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "firmware/app/robot_profile.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/result.hpp"
@@ -17,6 +19,10 @@ namespace vertebra::sim::learning {
 // The module profile for `loaded.robot` (its kind and module count, after command-line overrides), with the
 // file's [neurons] and [learner] tables applied. An Error lists every mistake with file, line and key.
 Result<app::RobotProfile> load_profile(const LoadedConfig& loaded);
+
+// The values a run actually used, for summary.json: the [learner] keys and the [neurons] wiring (alphabet,
+// outputs, phases, every input's source, scope and levels) with the reward horizon.
+nlohmann::json profile_summary(const app::RobotProfile& profile);
 
 // Modules (neurons) the robot has: a snake's joints, a multiped's modules.
 int module_count(const RobotConfig& robot);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/rule_text.hpp"
 #include "sim_host/reference_speeds.hpp"
 
@@ -30,10 +31,16 @@ Result<void> report_run(nlohmann::json& summary, LearningLog& log, const LoadedC
   summary["robot"] = config.robot.name();
   summary["modules"] = profile.modules;
   summary["control_period_s"] = facts.period;
-  std::optional<double> reference;
+  summary["command_line"] = facts.command_line;
+  summary["profile"] = profile_summary(profile);
+  std::optional<ReferenceSpeed> reference;
   auto ref = load_reference_speed(default_reference_speeds_path(config.robot), config.robot);
-  if (ref && ref.value()) reference = ref.value()->speed_mps;
-  Result<void> finished = log.finish(summary, facts.period, facts.body_length, reference);
+  if (ref) {
+    reference = ref.value();
+  } else {
+    std::fprintf(stderr, "no reference speed: %s\n", ref.error().message.c_str());
+  }
+  Result<void> finished = log.finish(summary, facts.period, facts.body_length, facts.track, reference);
   if (!finished) return finished.error();
 
   nlohmann::json failed = nlohmann::json::array();

@@ -34,6 +34,8 @@ struct RunFacts {
   double seconds = 0.0;    // simulated seconds of the cycles run
   double period = 0.0;     // control period, s
   double body_length = 0.0;
+  ComTrack track;          // the centre of mass over the run (the recorder's)
+  std::string command_line;
 };
 
 // `seconds` of bus traffic: frames (in all and per message type), frames/s, worst-case bits (with stuffing) and

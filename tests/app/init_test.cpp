@@ -82,6 +82,24 @@ std::vector<BadProfile> bad_profiles() {
   add("zero reward horizon", ProfileError::kBadRewardHorizon, [](RobotProfile& p) { p.reward_horizon = 0; });
   add("reward horizon beyond the capacity", ProfileError::kBadRewardHorizon,
       [](RobotProfile& p) { p.reward_horizon = static_cast<std::uint8_t>(kMaxRewardHorizon + 1); });
+  const auto step = [](RobotProfile& p) {
+    p.alphabet_kind = AlphabetKind::kStep;
+    p.phases = 3;
+    p.outputs = 3;
+  };
+  add("a step alphabet with more outputs than phases", ProfileError::kBadPhases, [step](RobotProfile& p) {
+    step(p);
+    p.outputs = 4;
+  });
+  add("a step alphabet with one phase", ProfileError::kBadPhases, [step](RobotProfile& p) {
+    step(p);
+    p.phases = 1;
+    p.outputs = 1;
+  });
+  add("a step alphabet where a neuron has no phase input", ProfileError::kBadPhases, [step](RobotProfile& p) {
+    step(p);
+    p.inputs[1] = InputSpec{};  // the head's own output
+  });
   return cases;
 }
 

@@ -146,7 +146,7 @@ TEST(InProcessBus, CountsFramesPerTypeAndBits) {
   ASSERT_TRUE(protocol::encode(protocol::Sync{1, false, true}, frame).ok());
   plant.send(frame);  // 5 bytes: 105 bits worst case, 87 unstuffed
   ASSERT_TRUE(protocol::encode(protocol::Sensor{1, 1, 0, 0}, frame).ok());
-  plant.send(frame);  // 6 bytes: 115, 95
+  plant.send(frame);  // 8 bytes: 135, 111
   EXPECT_FALSE(protocol::encode(protocol::Sample{}, frame).ok());  // node 0 is refused
   protocol::Sample sample;
   sample.node = 1;
@@ -160,9 +160,9 @@ TEST(InProcessBus, CountsFramesPerTypeAndBits) {
   EXPECT_EQ(stats.frames_of(protocol::MessageType::kSample), 1u);
   EXPECT_EQ(stats.frames_of(protocol::MessageType::kUnknown), 1u);
   EXPECT_EQ(stats.frames_of(protocol::MessageType::kMotor), 0u);
-  EXPECT_EQ(stats.bits, 105u + 115u + 135u + 55u);
-  EXPECT_EQ(stats.unstuffed_bits, 87u + 95u + 111u + 47u);
-  EXPECT_DOUBLE_EQ(stats.load(0.001, 1'000'000), 410.0 / 1000.0);
+  EXPECT_EQ(stats.bits, 105u + 135u + 135u + 55u);
+  EXPECT_EQ(stats.unstuffed_bits, 87u + 111u + 111u + 47u);
+  EXPECT_DOUBLE_EQ(stats.load(0.001, 1'000'000), 430.0 / 1000.0);
   bus.reset_stats();
   EXPECT_EQ(bus.stats().frames, 0u);
 }

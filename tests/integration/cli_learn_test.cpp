@@ -83,7 +83,9 @@ void expect_run_files(const std::string& out, int modules, double seconds, doubl
   ASSERT_FALSE(learning.empty());
   std::vector<std::string> header = {"t", "speed_mps", "reward", "common_rules", "specific_rules", "random_share"};
   for (int i = 1; i <= modules; ++i) {
-    for (const char* col : {"_common", "_specific", "_random"}) header.push_back("m" + std::to_string(i) + col);
+    for (const char* col : {"_common", "_specific", "_random", "_output"}) {
+      header.push_back("m" + std::to_string(i) + col);
+    }
   }
   EXPECT_EQ(learning[0], header);
   const auto rows = static_cast<std::size_t>(std::lround(seconds / period));
@@ -92,15 +94,22 @@ void expect_run_files(const std::string& out, int modules, double seconds, doubl
   for (std::size_t r = 1; r < learning.size(); ++r) ASSERT_EQ(learning[r].size(), header.size()) << "row " << r;
 
   const nlohmann::json s = nlohmann::json::parse(read_file(out + "/summary.json"));
-  for (const char* key : {"final_speed_mps", "final_speed_body_lengths_per_s", "time_to_80pct_s",
-                          "reference_speed_mps", "common_rules", "specific_rules", "first_common_rule_s",
-                          "first_specific_rule_s", "random_share_last_60s", "module_failures", "module_stats", "bus",
-                          "seconds", "seed", "distance_m"}) {
+  for (const char* key : {"net_speed_mps", "straightness", "path_speed_mps", "fraction_of_reference",
+                          "reference_net_speed_mps", "time_to_half_reference_s", "time_to_80pct_reference_s",
+                          "reward_speed_mps", "heading_speed_mps", "heading_time_to_80pct_own_s", "goal", "reward",
+                          "common_rules", "specific_rules", "first_common_rule_s", "first_specific_rule_s",
+                          "random_share_last_60s", "module_failures", "module_stats", "bus", "seconds", "seed",
+                          "distance_m", "command_line", "version", "profile"}) {
     EXPECT_TRUE(s.contains(key)) << "summary.json lacks " << key;
   }
   EXPECT_TRUE(s["module_failures"].empty());
   EXPECT_EQ(s["module_stats"].size(), static_cast<std::size_t>(modules));
-  EXPECT_TRUE(s["final_speed_mps"].is_number());
+  EXPECT_TRUE(s["net_speed_mps"].is_number());
+  EXPECT_TRUE(s["fraction_of_reference"].is_number());
+  EXPECT_EQ(s["reward"], "goal");  // the heading-projected speed decides nothing by default
+  EXPECT_NE(s["command_line"].get<std::string>().find("learn --robot"), std::string::npos);
+  EXPECT_EQ(s["profile"]["neurons"]["alphabet"], "step");
+  EXPECT_TRUE(s["profile"]["learner"].contains("optimism"));
 
   for (int i = 1; i <= modules; ++i) {
     const std::string rules = out + "/rules/module_" + std::to_string(i) + ".txt";
@@ -116,7 +125,7 @@ TEST(CliLearn, AShortSnakeRunWritesEveryFile) {
   const std::string out = scratch_dir() + "/run";
   const Outcome o = vertebra("learn --robot configs/snake6.toml --seconds 6 --seed 2 --out " + out);
   ASSERT_EQ(o.status, 0) << o.output;
-  EXPECT_TRUE(mentions(o, "final speed")) << o.output;
+  EXPECT_TRUE(mentions(o, "net progress")) << o.output;
   expect_run_files(out, 5, 6.0, 0.1);
 }
 

@@ -65,6 +65,7 @@ TEST(CreditProbe, CopyingIsRewardedWhenTheBodyMostlyCopies) {
   options.head = 0.9;
   options.follow = 0.9;
   options.seconds = 120.0;
+  options.mission.reward = RewardKind::kHeading;  // the reward docs/learning.md's probe tables were measured with
   auto r = run_credit_probe(config, profile_of(config), options);
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_GT(r->followers.d, 0.1);

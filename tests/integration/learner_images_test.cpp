@@ -57,7 +57,7 @@ TEST(LearnerImages, SavedAfterTheRunAndRestoredByTheNext) {
     EXPECT_TRUE(img.at("restored").get<bool>()) << img.dump();
     EXPECT_EQ(img.at("restored_rules").get<int>(), image_of(first, m).at("saved_rules").get<int>()) << m;
     // 30 s = 300 cycles of 5 modules' samples, less the last 3 cycles still waiting for their reward horizon.
-    EXPECT_EQ(img.at("restored_samples").get<int>(), (300 - 3) * 5) << m;
+    EXPECT_EQ(img.at("restored_samples").get<int>(), (300 - app::kStepRewardHorizon) * 5) << m;
   }
   // The restored modules hold their laws from the first cycle on: the first row of learning.csv has none in
   // the first run and the saved ones in the second.

@@ -83,17 +83,28 @@ TEST(LearningMetrics, NullCases) {
   EXPECT_FALSE(no_period.time_to_80pct_s.has_value());
 }
 
-ModuleView view(std::uint16_t common, std::uint16_t specific, bool random) {
+ModuleView view(std::uint16_t common, std::uint16_t specific, bool random, std::uint8_t output = 0) {
   ModuleView v;
   v.common_rules = common;
   v.specific_rules = specific;
   v.random_output = random;
+  v.output = output;
   return v;
+}
+
+// A straight track along x at `speed` m/s for `seconds`, sampled every 0.1 s.
+ComTrack straight_track(double speed, double seconds) {
+  ComTrack t;
+  t.period = 0.1;
+  const auto n = static_cast<int>(std::lround(seconds / t.period));
+  for (int i = 0; i <= n; ++i) t.points.push_back({speed * t.period * i, 0.0, 0.02});
+  return t;
 }
 
 CycleResult cycle(double speed) {
   CycleResult c;
   c.step.reward_mps = speed;
+  c.step.heading_speed_mps = 2.0 * speed;
   c.reward_raw = static_cast<std::int16_t>(std::lround(speed * 10000.0));
   return c;
 }
@@ -104,16 +115,21 @@ TEST(LearningLog, WritesTheDocumentedColumnsAndSummaryKeys) {
   ASSERT_TRUE(log.ok()) << log.error().message;
   log->row(0.1, cycle(0.01), {view(0, 0, true), view(0, 0, true)});
   log->row(0.2, cycle(0.02), {view(2, 0, false), view(1, 0, true)});
-  log->row(0.3, cycle(0.03), {view(3, 1, false), view(3, 2, false)});
+  log->row(0.3, cycle(0.03), {view(3, 1, false, 4), view(3, 2, false, 2)});
   nlohmann::json summary;
-  ASSERT_TRUE(log->finish(summary, 0.1, 0.5, 0.3).ok());
+  ReferenceSpeed reference;
+  reference.gait = "serpenoid";
+  reference.speed_mps = 0.3;
+  reference.net_speed_mps = 0.4;
+  // The run's track: 0.1 m/s along x for 30 s, so 25% of the reference's net speed.
+  ASSERT_TRUE(log->finish(summary, 0.1, 0.5, straight_track(0.1, 30.0), reference).ok());
 
   const auto rows = read_csv(dir + "/learning.csv");
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"t", "speed_mps", "reward", "common_rules", "specific_rules",
-                                               "random_share", "m1_common", "m1_specific", "m1_random", "m2_common",
-                                               "m2_specific", "m2_random"}));
-  ASSERT_EQ(rows[2].size(), 12u);
+                                               "random_share", "m1_common", "m1_specific", "m1_random", "m1_output",
+                                               "m2_common", "m2_specific", "m2_random", "m2_output"}));
+  ASSERT_EQ(rows[2].size(), 14u);
   EXPECT_DOUBLE_EQ(std::stod(rows[2][0]), 0.2);
   EXPECT_DOUBLE_EQ(std::stod(rows[2][1]), 0.02);
   EXPECT_DOUBLE_EQ(std::stod(rows[2][3]), 1.5);  // mean of the modules' common laws
@@ -121,17 +137,52 @@ TEST(LearningLog, WritesTheDocumentedColumnsAndSummaryKeys) {
   EXPECT_DOUBLE_EQ(std::stod(rows[2][5]), 0.5);
   EXPECT_EQ(rows[3][4], "3");  // specific laws summed
   EXPECT_EQ((std::vector<std::string>(rows[3].begin() + 6, rows[3].end())),
-            (std::vector<std::string>{"3", "1", "0", "3", "2", "0"}));
+            (std::vector<std::string>{"3", "1", "0", "4", "3", "2", "0", "2"}));
 
-  EXPECT_NEAR(summary["final_speed_mps"].get<double>(), 0.02, 1e-12);
-  EXPECT_NEAR(summary["final_speed_body_lengths_per_s"].get<double>(), 0.04, 1e-12);
-  EXPECT_TRUE(summary["time_to_80pct_s"].is_null());  // 0.3 s of data: no 10 s window
-  EXPECT_DOUBLE_EQ(summary["reference_speed_mps"].get<double>(), 0.3);
+  // From the track: net speed 0.1 of the reference's 0.4, reached half of it never (10 s windows at 0.1 m/s).
+  EXPECT_NEAR(summary["fraction_of_reference"].get<double>(), 0.25, 1e-9);
+  EXPECT_DOUBLE_EQ(summary["reference_net_speed_mps"].get<double>(), 0.4);
+  EXPECT_EQ(summary["reference"]["gait"], "serpenoid");
+  EXPECT_TRUE(summary["time_to_half_reference_s"].is_null());
+  EXPECT_TRUE(summary["time_to_80pct_reference_s"].is_null());
+  // From the per-period speeds: the reward and, under its own name, the speed along the heading.
+  EXPECT_NEAR(summary["reward_speed_mps"].get<double>(), 0.02, 1e-12);
+  EXPECT_NEAR(summary["heading_speed_mps"].get<double>(), 0.04, 1e-12);
+  EXPECT_TRUE(summary["heading_time_to_80pct_own_s"].is_null());  // 0.3 s of data: no 10 s window
   EXPECT_NEAR(summary["first_common_rule_s"].get<double>(), 0.2, 1e-12);
   EXPECT_NEAR(summary["first_specific_rule_s"].get<double>(), 0.3, 1e-12);
   EXPECT_NEAR(summary["random_share_last_60s"].get<double>(), (1.0 + 0.5 + 0.0) / 3.0, 1e-12);
   EXPECT_TRUE(summary.contains("common_rules"));
   EXPECT_TRUE(summary.contains("specific_rules"));
+}
+
+TEST(LearningLog, TimesToTheReferenceComeFromTheTenSecondNetSpeed) {
+  const std::string dir = scratch_dir();
+  auto log = LearningLog::open(dir, 1);
+  ASSERT_TRUE(log.ok()) << log.error().message;
+  // Standing still for 20 s, then 0.45 m/s straight for 40 s.
+  ComTrack track = straight_track(0.0, 20.0);
+  for (int i = 1; i <= 400; ++i) track.points.push_back({0.045 * i, 0.0, 0.02});
+  ReferenceSpeed reference;
+  reference.net_speed_mps = 0.5;
+  nlohmann::json summary;
+  ASSERT_TRUE(log->finish(summary, 0.1, 0.5, track, reference).ok());
+  // 50% of 0.5 m/s over the preceding 10 s needs 2.5 m: 5.6 s of motion, t = 25.6; 80% needs 4 m: t = 28.9.
+  EXPECT_NEAR(summary["time_to_half_reference_s"].get<double>(), 25.6, 1e-9);
+  EXPECT_NEAR(summary["time_to_80pct_reference_s"].get<double>(), 28.9, 1e-9);
+  // Over the last 60 s: 18 m, 0.3 m/s, 60% of the reference.
+  EXPECT_NEAR(summary["fraction_of_reference"].get<double>(), 0.6, 1e-9);
+}
+
+TEST(LearningLog, NoReferenceMeansNoFractionAndSaysWhy) {
+  const std::string dir = scratch_dir();
+  auto log = LearningLog::open(dir, 1);
+  ASSERT_TRUE(log.ok()) << log.error().message;
+  nlohmann::json summary;
+  ASSERT_TRUE(log->finish(summary, 0.1, 0.5, straight_track(0.2, 20.0), std::nullopt).ok());
+  EXPECT_TRUE(summary["fraction_of_reference"].is_null());
+  EXPECT_TRUE(summary["time_to_half_reference_s"].is_null());
+  EXPECT_NE(summary["no_fraction_because"].get<std::string>().find("no reference gait"), std::string::npos);
 }
 
 TEST(LearningLog, AnUnwritableDirectoryIsAnError) {

@@ -1,9 +1,12 @@
-// snake6 learns to move: a short, fixed-seed learning run on anisotropic friction must end with a forward speed
-// above a stated threshold. The run is deterministic (same seed, same bytes), so the test is not flaky; the
-// threshold is set from the learner's measured behaviour and is raised as the learner improves (docs report the
-// figures of the full 600 s benchmark).
+// The robots learn gaits that get somewhere: short, fixed-seed learning runs must end with net progress (the
+// centre of mass's straight-line displacement over the last 60 s, divided by 60 s) and straightness above stated
+// thresholds, a goal run must end closer to its goal than it started, and what the modules were paid for must be
+// progress towards the goal, not the speed along the body's own heading. The runs are deterministic (same seed,
+// same bytes), so the tests are not flaky; the thresholds come from the learner's measured behaviour and are
+// raised as it improves (docs/learning.md reports the 20-seed benchmark).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -12,26 +15,87 @@
 namespace vertebra::sim::learning::test {
 namespace {
 
-constexpr std::uint64_t kSeed = 8;
-constexpr double kSeconds = 180.0;
-// When this threshold was set (optimistic decisions, commit 48e9632) this run ended at 0.3506 m/s, 61% of the
-// best scripted serpenoid (0.57 m/s): seed 8 finds the travelling wave within its first 100 s. The threshold is
-// about half of that, well above the 0.06 m/s of a run that settles on a convention instead (seed 1), and is
-// raised as the learner improves. The median over seeds is the benchmark's (docs/learning.md).
-constexpr double kMinFinalSpeedMps = 0.175;
+constexpr double kSeconds = 120.0;
 
-TEST(LearnsToMove, Snake6EndsFasterThanTheThreshold) {
+struct Case {
+  const char* robot;
+  std::uint64_t seed;
+  // When these were set (the step alphabet's defaults) snake6 seed 2 ended at 0.503 m/s net, straightness 0.96,
+  // and multiped6 seed 2 at 0.227 m/s, 0.96: about 90% of their reference gaits. The thresholds are about 70%
+  // of those, and far above a robot that goes round in circles (a few cm/s of net progress).
+  double min_net_mps;
+  double min_straightness;
+};
+
+void expect_moves(const Case& c) {
   const std::string dir = scratch_dir();
-  const nlohmann::json summary = learn("snake6", kSeconds, kSeed, dir);
-  ASSERT_TRUE(summary.contains("final_speed_mps")) << summary.dump(2);
-  const double speed = summary["final_speed_mps"].get<double>();
-  RecordProperty("final_speed_mps", std::to_string(speed));
-  std::printf("snake6 seed %llu, %.0f s: final speed %.4f m/s (threshold %.4f), %s common laws per module, %s "
-              "specific in all\n",
-              static_cast<unsigned long long>(kSeed), kSeconds, speed, kMinFinalSpeedMps,
-              summary["common_rules"].dump().c_str(), summary["specific_rules"].dump().c_str());
-  EXPECT_GT(speed, kMinFinalSpeedMps);
+  const nlohmann::json summary = learn(c.robot, kSeconds, c.seed, dir);
+  ASSERT_TRUE(summary.contains("net_speed_mps")) << summary.dump(2);
+  const double net = summary["net_speed_mps"].get<double>();
+  const double straightness = summary["straightness"].get<double>();
+  ::testing::Test::RecordProperty("net_speed_mps", std::to_string(net));
+  std::printf("%s seed %llu, %.0f s: net progress %.4f m/s (threshold %.3f), straightness %.2f (threshold %.2f), "
+              "%.0f%% of the reference\n",
+              c.robot, static_cast<unsigned long long>(c.seed), kSeconds, net, c.min_net_mps, straightness,
+              c.min_straightness, 100.0 * summary.value("fraction_of_reference", 0.0));
+  EXPECT_GT(net, c.min_net_mps);
+  EXPECT_GT(straightness, c.min_straightness);
   EXPECT_TRUE(summary["module_failures"].empty());
+}
+
+TEST(LearnsToMove, Snake6GetsSomewhere) { expect_moves({"snake6", 2, 0.35, 0.8}); }
+
+TEST(LearnsToMove, Multiped6GetsSomewhere) { expect_moves({"multiped6", 2, 0.16, 0.8}); }
+
+// Sent to a point 5 m away at 60 degrees off its initial heading, the snake ends closer to it than it started.
+// Seed 4 ends 2.3 m from it after coming within 1.2 m (measured when this was written); it does not yet stop
+// there, so the test asks for the approach only.
+TEST(LearnsToMove, Snake6ApproachesAGoalPoint) {
+  const std::string dir = scratch_dir();
+  Mission mission;
+  mission.goal.kind = Goal::Kind::kPoint;
+  mission.goal.ahead_m = 5.0 * std::cos(60.0 * 3.14159265358979 / 180.0);
+  mission.goal.left_m = 5.0 * std::sin(60.0 * 3.14159265358979 / 180.0);
+  const nlohmann::json summary = learn("snake6", kSeconds, 4, dir, {}, "", mission);
+  const nlohmann::json& goal = summary.at("goal");
+  ASSERT_EQ(goal.at("kind"), "point") << summary.dump(2);
+  const double start = goal.at("start_distance_m").get<double>();
+  const double end = goal.at("final_distance_m").get<double>();
+  std::printf("snake6 seed 4, goal 5 m at 60 degrees: %.2f m at the start, %.2f m at the end, closest %.2f m\n",
+              start, end, goal.at("closest_distance_m").get<double>());
+  EXPECT_NEAR(start, 5.0, 0.01);
+  EXPECT_LT(end, start - 1.0);
+}
+
+// The reward the modules learned from (log.csv's speed_mps, what REWARD carried) is the centre of mass's
+// progress along the goal direction fixed at the start, not the speed along the body's current heading.
+TEST(LearnsToMove, TheHeadingProjectedSpeedDecidesNothingByDefault) {
+  const std::string dir = scratch_dir();
+  const nlohmann::json summary = learn("snake6", 30.0, 2, dir);
+  EXPECT_EQ(summary.at("reward"), "goal");
+  const nlohmann::json& goal = summary.at("goal");
+  ASSERT_EQ(goal.at("kind"), "direction");
+  const double gx = goal.at("direction")[0].get<double>();
+  const double gy = goal.at("direction")[1].get<double>();
+  const auto rows = read_csv(dir + "/log.csv");
+  ASSERT_GT(rows.size(), 100u);
+  const auto column = [&rows](const std::string& name) {
+    for (std::size_t i = 0; i < rows[0].size(); ++i) {
+      if (rows[0][i] == name) return i;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  const std::size_t x = column("com_x"), y = column("com_y"), reward = column("speed_mps"),
+                    heading = column("heading_speed_mps");
+  double differs = 0.0;
+  for (std::size_t r = 2; r < rows.size(); ++r) {
+    const double along = ((std::stod(rows[r][x]) - std::stod(rows[r - 1][x])) * gx +
+                          (std::stod(rows[r][y]) - std::stod(rows[r - 1][y])) * gy) / 0.1;
+    EXPECT_NEAR(std::stod(rows[r][reward]), along, 2e-5) << "row " << r;  // log.csv rounds to 1e-6 m
+    differs = std::max(differs, std::fabs(std::stod(rows[r][heading]) - std::stod(rows[r][reward])));
+  }
+  EXPECT_GT(differs, 0.01);  // the heading-projected speed is a different series
 }
 
 }  // namespace

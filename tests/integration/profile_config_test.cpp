@@ -57,7 +57,8 @@ void expect_same(const app::RobotProfile& got, const app::RobotProfile& expected
   EXPECT_EQ(got.modules, expected.modules);
   EXPECT_EQ(got.alphabet_kind, expected.alphabet_kind);
   ASSERT_EQ(got.outputs, expected.outputs);
-  for (std::size_t y = 0; y < expected.outputs; ++y) {
+  EXPECT_EQ(got.phases, expected.phases);
+  for (std::size_t y = 0; y < expected.target_count(); ++y) {
     EXPECT_FLOAT_EQ(got.alphabet[y].horizontal, expected.alphabet[y].horizontal) << y;
     EXPECT_FLOAT_EQ(got.alphabet[y].vertical, expected.alphabet[y].vertical) << y;
   }
@@ -73,6 +74,9 @@ void expect_same(const app::RobotProfile& got, const app::RobotProfile& expected
   EXPECT_EQ(got.learner.d_max, expected.learner.d_max);
   EXPECT_EQ(got.learner.min_decision_length, expected.learner.min_decision_length);
   EXPECT_EQ(got.learner.slice_budget, expected.learner.slice_budget);
+  EXPECT_EQ(got.learner.window, expected.learner.window);
+  EXPECT_FLOAT_EQ(got.learner.optimism, expected.learner.optimism);
+  EXPECT_EQ(got.learner.min_decision_inputs, expected.learner.min_decision_inputs);
   EXPECT_EQ(got.learner.test, expected.learner.test);
   EXPECT_EQ(got.cycle_timeout_us, expected.cycle_timeout_us);
   EXPECT_EQ(got.reward_horizon, expected.reward_horizon);
@@ -81,10 +85,26 @@ void expect_same(const app::RobotProfile& got, const app::RobotProfile& expected
 TEST(ProfileConfig, DefaultsAreTheFirmwaresProfiles) {
   const Loaded snake = load(kSnake);
   ASSERT_TRUE(snake.ok) << snake.error;
-  expect_same(snake.profile, app::snake_cycle_profile(5));
+  expect_same(snake.profile, app::snake_step_profile(5));
+  EXPECT_EQ(snake.profile.alphabet_kind, app::AlphabetKind::kStep);
   const Loaded multiped = load(kMultiped);
   ASSERT_TRUE(multiped.ok) << multiped.error;
-  expect_same(multiped.profile, app::multiped_cycle_profile(6));
+  expect_same(multiped.profile, app::multiped_step_profile(6));
+}
+
+TEST(ProfileConfig, StepAlphabetKeys) {
+  const Loaded snake = load(kSnake + "[neurons]\nalphabet = \"step\"\ncycle_steps = 8\ndeviations = 3\n"
+                                     "output_amplitude = 0.9\nangle_bins = 5\nbearing_bins = 7\n");
+  ASSERT_TRUE(snake.ok) << snake.error;
+  expect_same(snake.profile, app::snake_step_profile(5, 8, 3, 0.9f, 5, 7));
+  EXPECT_EQ(snake.profile.phases, 8);
+  EXPECT_EQ(snake.profile.outputs, 3);
+  const Loaded multiped = load(kMultiped + "[neurons]\ncycle_steps = 4\ndeviations = 4\nbearing_bins = 0\n");
+  ASSERT_TRUE(multiped.ok) << multiped.error;
+  expect_same(multiped.profile, app::multiped_step_profile(6, 4, 4, 1.2f, 0.2f, 1.0472f, 0));
+  // More deviations than phases, and keys of another alphabet, are errors.
+  expect_error_at(load(kSnake + "[neurons]\ncycle_steps = 4\ndeviations = 5\n"), 6, "neurons.deviations");
+  EXPECT_FALSE(load(kMultiped + "[neurons]\nswing_bins = 3\n").ok);
 }
 
 TEST(ProfileConfig, ModuleCountFollowsTheRobot) {

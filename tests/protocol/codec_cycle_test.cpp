@@ -104,21 +104,36 @@ TEST(Reward, MinusOneUnitBeyondTheRangeIsRejected) {
 
 TEST(Sensor, LayoutAndRoundTrip) {
   CanFrame frame;
-  ASSERT_TRUE(encode(Sensor{5, 0xABCD, 12000, -12000}, frame).ok());
+  ASSERT_TRUE(encode(Sensor{5, 0xABCD, 12000, -12000, -31416}, frame).ok());
   EXPECT_EQ(frame.id, 0x0C5u);
   ASSERT_EQ(frame.length, kSensorLength);
+  ASSERT_EQ(kSensorLength, 8);
   EXPECT_EQ(frame.data[0], 0xCD);
   EXPECT_EQ(frame.data[1], 0xAB);
   EXPECT_EQ(frame.data[2], 0xE0);  // 12000 = 0x2EE0
   EXPECT_EQ(frame.data[3], 0x2E);
   EXPECT_EQ(frame.data[4], 0x20);  // -12000 = 0xD120
   EXPECT_EQ(frame.data[5], 0xD1);
+  EXPECT_EQ(frame.data[6], 0x48);  // -31416 = 0x8548
+  EXPECT_EQ(frame.data[7], 0x85);
   for (std::uint8_t node : {kFirstModuleId, std::uint8_t{24}, kMaxModuleId}) {
     for (std::int16_t a : {static_cast<std::int16_t>(-kMaxAngleRaw), std::int16_t{0}, kMaxAngleRaw}) {
-      const Sensor sensor{node, 65535, a, static_cast<std::int16_t>(-a)};
-      EXPECT_EQ(round_trip(sensor), sensor);
+      for (std::int16_t bearing : {a, kNoBearing}) {
+        const Sensor sensor{node, 65535, a, static_cast<std::int16_t>(-a), bearing};
+        EXPECT_EQ(round_trip(sensor), sensor);
+      }
     }
   }
+}
+
+TEST(Sensor, NoBearingIsItsOwnValue) {
+  CanFrame frame;
+  ASSERT_TRUE(encode(Sensor{3, 7, 0, 0}, frame).ok());  // a module without a compass
+  EXPECT_EQ(frame.data[6], 0x00);
+  EXPECT_EQ(frame.data[7], 0x80);
+  Sensor out;
+  ASSERT_TRUE(decode(frame, out).ok());
+  EXPECT_EQ(out.bearing, kNoBearing);
 }
 
 TEST(Sensor, RangeErrors) {
@@ -128,19 +143,26 @@ TEST(Sensor, RangeErrors) {
   EXPECT_EQ(encode(Sensor{0, 0, 0, 0}, frame).status, CodecStatus::kOutOfRange);  // node 0
   EXPECT_EQ(encode(Sensor{kPlantNodeId, 0, 0, 0}, frame).status, CodecStatus::kOutOfRange);
   EXPECT_EQ(encode(Sensor{kMaxModuleId + 1, 0, 0, 0}, frame).status, CodecStatus::kOutOfRange);
+  EXPECT_EQ(encode(Sensor{1, 0, 0, 0, kMaxAngleRaw + 1}, frame), CodecResult::failure(CodecStatus::kOutOfRange, 6));
+  EXPECT_EQ(encode(Sensor{1, 0, 0, 0, -kMaxAngleRaw - 1}, frame), CodecResult::failure(CodecStatus::kOutOfRange, 6));
   // 31417 = 0x7AB9
-  EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C1, {0, 0, 0xB9, 0x7A, 0, 0})),
+  EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C1, {0, 0, 0xB9, 0x7A, 0, 0, 0, 0})),
             CodecResult::failure(CodecStatus::kOutOfRange, 2));
-  EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C1, {0, 0, 0, 0, 0x00, 0x80})),
+  EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C1, {0, 0, 0, 0, 0x00, 0x80, 0, 0})),
             CodecResult::failure(CodecStatus::kOutOfRange, 4));
+  EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C1, {0, 0, 0, 0, 0, 0, 0xB9, 0x7A})),
+            CodecResult::failure(CodecStatus::kOutOfRange, 6));
+  EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C1, {0, 0, 0, 0, 0, 0, 0x01, 0x80})),  // -32767: neither angle nor none
+            CodecResult::failure(CodecStatus::kOutOfRange, 6));
+  EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C1, {0, 0, 0, 0, 0, 0})).status, CodecStatus::kWrongLength);
   EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C1, {0, 0, 0, 0, 0, 0, 0})).status, CodecStatus::kWrongLength);
-  EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C0, {0, 0, 0, 0, 0, 0})).status, CodecStatus::kUnknownId);
-  EXPECT_EQ(decode_as<Sensor>(make_frame(0x101, {0, 0, 0, 0, 0, 0})).status, CodecStatus::kWrongType);
+  EXPECT_EQ(decode_as<Sensor>(make_frame(0x0C0, {0, 0, 0, 0, 0, 0, 0, 0})).status, CodecStatus::kUnknownId);
+  EXPECT_EQ(decode_as<Sensor>(make_frame(0x101, {0, 0, 0, 0, 0, 0, 0, 0})).status, CodecStatus::kWrongType);
 }
 
 TEST(Sensor, NodeComesFromTheIdentifier) {
   Sensor out;
-  ASSERT_TRUE(decode(make_frame(0x0C0 + 17, {1, 0, 0, 0, 0, 0}), out).ok());
+  ASSERT_TRUE(decode(make_frame(0x0C0 + 17, {1, 0, 0, 0, 0, 0, 0, 0}), out).ok());
   EXPECT_EQ(out.node, 17);
   EXPECT_EQ(out.cycle, 1);
 }
@@ -223,7 +245,7 @@ TEST(Sample, RangeErrors) {
 TEST(Codec, MaxLengths) {
   EXPECT_EQ(max_length(MessageType::kSync), 5);
   EXPECT_EQ(max_length(MessageType::kReward), 6);
-  EXPECT_EQ(max_length(MessageType::kSensor), 6);
+  EXPECT_EQ(max_length(MessageType::kSensor), 8);
   EXPECT_EQ(max_length(MessageType::kMotor), 7);
   EXPECT_EQ(max_length(MessageType::kSample), 8);
   EXPECT_EQ(max_length(MessageType::kServiceRequest), 6);

@@ -251,9 +251,10 @@ TEST_F(DbcTest, CycleMessageSignals) {
                             {"reward", {raw_to_speed<double>(-12345), -kSpeedMax, kSpeedMax, "m/s"}}});
 
   for (std::uint8_t j = 1; j <= kDbcModules; ++j) {
-    ASSERT_TRUE(encode(Sensor{j, 0xBEEF, -31416, 12345}, frame).ok());
+    ASSERT_TRUE(encode(Sensor{j, 0xBEEF, -31416, 12345, -777}, frame).ok());
     check_signals(frame, -1,
-                  {{"cycle_low", plain(0xBEEF, kU16)}, {"horizontal", angle_of(-31416)}, {"vertical", angle_of(12345)}});
+                  {{"cycle_low", plain(0xBEEF, kU16)}, {"horizontal", angle_of(-31416)}, {"vertical", angle_of(12345)},
+                   {"goal_bearing", angle_of(-777)}});
     ASSERT_TRUE(encode(Motor{j, 0x1357, 2468, -1111, true}, frame).ok());
     check_signals(frame, -1,
                   {{"cycle_low", plain(0x1357, kU16)}, {"horizontal_target", angle_of(2468)},

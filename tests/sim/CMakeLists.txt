@@ -7,6 +7,7 @@ add_executable(sim_tests
   test_recorder.cpp
   test_sweep.cpp
   test_cli.cpp
+  test_progress.cpp
 )
 target_link_libraries(sim_tests PRIVATE vertebra_cli GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE

@@ -37,6 +37,32 @@ TEST(Cli, HelpOnEverySubcommand) {
 
 TEST(Cli, NoSubcommandIsAUsageError) { EXPECT_EQ(vertebra("").status, 2); }
 
+TEST(Cli, VersionNamesTheProjectVersionAndTheCommit) {
+  const Outcome o = vertebra("--version");
+  EXPECT_EQ(o.status, 0);
+  EXPECT_TRUE(mentions(o, "vertebra 0.1.0 (")) << o.output;
+}
+
+TEST(Cli, AnOutputDirectoryWithAnEarlierRunIsRefusedUnlessOverwritten) {
+  const std::string out = test::scratch_dir() + "/run";
+  const std::string run = "gait --robot configs/snake6.toml --seconds 1 --no-trajectory --out " + out;
+  ASSERT_EQ(vertebra(run).status, 0);
+  const Outcome again = vertebra(run);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_TRUE(mentions(again, "--overwrite")) << again.output;
+  EXPECT_EQ(vertebra(run + " --overwrite").status, 0);
+}
+
+TEST(Cli, BadGoalFlagsAreUsageErrors) {
+  const std::string out = test::scratch_dir() + "/run";
+  const std::string run = "gait --robot configs/snake6.toml --seconds 1 --out " + out;
+  for (const char* bad : {" --goal 3", " --goal nan,1", " --heading 1e9", " --reward speed", " --goal 1,1 --heading 5"}) {
+    const Outcome o = vertebra(run + bad);
+    EXPECT_EQ(o.status, 2) << bad << "\n" << o.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out + "/log.csv"));  // refused before anything was written
+}
+
 TEST(Cli, FlagErrorsNameTheFlagAndExitWithTwo) {
   const std::string dir = test::scratch_dir();
   const std::string base = "gait --robot configs/snake6.toml --out " + dir + " ";

@@ -77,9 +77,10 @@ TEST(MetachronalGait, MovesMultiped6Forward) {
   EXPECT_GE(plant->com().x - x0, 1.0);  // forwards is +x, where the head pointed
 }
 
-TEST(Reward, IsTheComSpeedAlongTheStartHeading) {
+TEST(Reward, IsTheComSpeedAlongTheStartHeadingWithTheHeadingReward) {
   auto plant = Plant::create(test::shipped("snake6"), 1);
   ASSERT_TRUE(plant.ok());
+  plant->set_mission({Goal{}, RewardKind::kHeading});
   const Gait gait = Gait::defaults(GaitKind::kSerpenoid);
   for (int k = 0; k < 30; ++k) {
     for (int j = 0; j < plant->joint_count(); ++j) {
@@ -92,8 +93,55 @@ TEST(Reward, IsTheComSpeedAlongTheStartHeading) {
     EXPECT_NEAR(step.period, 0.1, 1e-12);
     EXPECT_NEAR(step.time, 0.1 * (k + 1), 1e-9);
     EXPECT_NEAR(step.reward_mps, dot(step.com - start, heading) / 0.1, 1e-12);
+    EXPECT_DOUBLE_EQ(step.heading_speed_mps, step.reward_mps);
     EXPECT_NEAR(norm(step.heading), 1.0, 1e-9);
     EXPECT_DOUBLE_EQ(step.heading.z, 0.0);
+  }
+}
+
+TEST(Reward, ByDefaultIsTheComSpeedAlongTheInitialHeading) {
+  auto plant = Plant::create(test::shipped("snake6"), 1);
+  ASSERT_TRUE(plant.ok());
+  EXPECT_EQ(plant->reward_kind(), RewardKind::kGoal);
+  const Vec3 goal = plant->goal().direction;
+  const Vec3 initial = plant->heading();
+  EXPECT_NEAR(dot(goal, initial), 1.0, 1e-12);
+  const Gait gait = Gait::defaults(GaitKind::kSerpenoid);
+  for (int k = 0; k < 30; ++k) {
+    for (int j = 0; j < plant->joint_count(); ++j) {
+      const JointAngles t = gait.target(j, plant->time());
+      plant->set_targets(j, t.h, t.v);
+    }
+    const Vec3 start = plant->com();
+    const StepResult step = plant->advance();
+    const Vec3 d = step.com - start;
+    // Along the goal direction fixed at the start, whatever the body's heading is now.
+    EXPECT_NEAR(step.reward_mps, (d.x * goal.x + d.y * goal.y) / 0.1, 1e-12);
+    EXPECT_DOUBLE_EQ(step.goal_speed_mps, step.reward_mps);
+    EXPECT_NEAR(step.bearing_rad, plant->goal_bearing(), 1e-12);
+  }
+}
+
+TEST(Reward, AGoalPointPaysTheSpeedOfApproachAndTheBearingPointsAtIt) {
+  auto plant = Plant::create(test::shipped("snake6"), 1);
+  ASSERT_TRUE(plant.ok());
+  Goal g;
+  g.kind = Goal::Kind::kPoint;
+  g.ahead_m = 0.0;
+  g.left_m = 3.0;  // straight to the left of the start
+  plant->set_mission({g, RewardKind::kGoal});
+  EXPECT_NEAR(plant->goal_bearing(), 1.5707963, 1e-3);
+  const double start_distance = goal_distance(plant->goal(), plant->com());
+  EXPECT_NEAR(start_distance, 3.0, 1e-9);
+  const Gait gait = Gait::defaults(GaitKind::kSerpenoid);
+  for (int k = 0; k < 20; ++k) {
+    for (int j = 0; j < plant->joint_count(); ++j) {
+      const JointAngles t = gait.target(j, plant->time());
+      plant->set_targets(j, t.h, t.v);
+    }
+    const double before = goal_distance(plant->goal(), plant->com());
+    const StepResult step = plant->advance();
+    EXPECT_NEAR(step.reward_mps, (before - step.goal_distance_m) / 0.1, 1e-9);
   }
 }
 

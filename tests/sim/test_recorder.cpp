@@ -53,8 +53,8 @@ TEST(Recorder, LogHasOneRowPerPeriodAndTheIssuesColumns) {
   const auto rows = lines(test::read_file(dir + "/log.csv"));
   ASSERT_EQ(rows.size(), 1u + 20u);
   const auto header = fields(rows[0]);
-  ASSERT_EQ(header.size(), 5u + 4u * 5u);
-  EXPECT_EQ(rows[0].substr(0, 52), "t,com_x,com_y,com_z,speed_mps,j1_h,j1_v,j1_h_target,");
+  ASSERT_EQ(header.size(), 7u + 4u * 5u);
+  EXPECT_EQ(rows[0].substr(0, 82), "t,com_x,com_y,com_z,speed_mps,heading_speed_mps,bearing_rad,j1_h,j1_v,j1_h_target,");
   EXPECT_EQ(header.back(), "j5_v_target");
   EXPECT_EQ(fields(rows[1])[0], "0.100000");
   EXPECT_EQ(fields(rows[20])[0], "2.000000");
@@ -65,7 +65,7 @@ TEST(Recorder, MultipedLogHasOneJointPerModule) {
   const std::string dir = test::scratch_dir();
   record_run(test::shipped("multiped6"), 1, 1.0, dir);
   const auto header = fields(lines(test::read_file(dir + "/log.csv"))[0]);
-  EXPECT_EQ(header.size(), 5u + 4u * 6u);
+  EXPECT_EQ(header.size(), 7u + 4u * 6u);
   EXPECT_EQ(header.back(), "j6_v_target");
 }
 
