@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -15,20 +16,21 @@ unsigned wait_readable(std::initializer_list<int> fds, std::chrono::nanoseconds 
   std::vector<pollfd> watched;
   watched.reserve(fds.size());
   for (int fd : fds) watched.push_back({fd, POLLIN, 0});
-  timespec ts{};
-  timespec* limit = nullptr;
-  if (timeout.count() >= 0) {
-    ts.tv_sec = static_cast<time_t>(timeout.count() / 1000000000);
-    ts.tv_nsec = static_cast<long>(timeout.count() % 1000000000);
-    limit = &ts;
-  }
-  const int n = ::ppoll(watched.data(), watched.size(), limit, nullptr);
+  const std::int64_t ns = timeout.count() > 0 ? static_cast<std::int64_t>(timeout.count()) : 0;
+  timespec limit{};
+  limit.tv_sec = static_cast<time_t>(ns / 1000000000);
+  limit.tv_nsec = static_cast<long>(ns % 1000000000);
+  const int n = ::ppoll(watched.data(), watched.size(), &limit, nullptr);
   if (n <= 0) return 0;
   unsigned mask = 0;
   for (std::size_t i = 0; i < watched.size() && i < 32; ++i) {
     if ((watched[i].revents & (POLLIN | POLLERR | POLLHUP)) != 0) mask |= 1u << i;
   }
   return mask;
+}
+
+unsigned wait_readable_until(std::initializer_list<int> fds, std::chrono::steady_clock::time_point deadline) {
+  return wait_readable(fds, deadline - std::chrono::steady_clock::now());
 }
 
 StopSignals::StopSignals() {

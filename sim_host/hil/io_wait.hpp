@@ -10,8 +10,15 @@
 namespace vertebra::sim::hil {
 
 // Waits until one of `fds` is readable (or has an error or hang-up pending) or `timeout` passes. Returns a mask
-// with bit i set for fds[i] ready; 0 on timeout or when interrupted. A negative timeout waits without limit.
+// with bit i set for fds[i] ready; 0 on timeout or when interrupted. A timeout of zero or less only looks: it
+// never waits. (There is no "wait without limit": a timeout computed as "deadline - now" turns negative when
+// the process is descheduled after its last look at the clock, and must then end the wait, not make it
+// endless.)
 unsigned wait_readable(std::initializer_list<int> fds, std::chrono::nanoseconds timeout);
+
+// The same until the steady clock reaches `deadline`; at once (a look, no wait) when it already has. The time
+// left is taken from one reading of the clock, here, so callers need not subtract it themselves.
+unsigned wait_readable_until(std::initializer_list<int> fds, std::chrono::steady_clock::time_point deadline);
 
 // Blocks SIGINT and SIGTERM in the calling thread and delivers them through a descriptor. Create it in a
 // single-threaded process before any thread starts (the mask is inherited by new threads). The signals stay

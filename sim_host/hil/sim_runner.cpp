@@ -66,7 +66,7 @@ Result<void> wait_for_nodes(Port& port, int modules, const SimOptions& options, 
       }
       next_ping = now + kPingInterval;
     }
-    const unsigned ready = wait_readable({port.fd(), stop.fd()}, std::min(next_ping, deadline) - Clock::now());
+    const unsigned ready = wait_readable_until({port.fd(), stop.fd()}, std::min(next_ping, deadline));
     if ((ready & 2u) != 0 && stop.requested()) return Error{"interrupted while waiting for the module nodes"};
     protocol::CanFrame f;
     while (port.receive(f)) {
@@ -145,7 +145,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     if (options.realtime) {
       const auto due = wall_start + seconds_to_ns(static_cast<double>(k) * period);
       while (!interrupted && Clock::now() < due) {
-        if ((wait_readable({stop.fd()}, due - Clock::now()) & 1u) != 0) interrupted = stop.requested();
+        if ((wait_readable_until({stop.fd()}, due) & 1u) != 0) interrupted = stop.requested();
       }
       if (interrupted) break;
     }
