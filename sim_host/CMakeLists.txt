@@ -70,6 +70,7 @@ add_library(vertebra_hil STATIC
   hil/io_wait.cpp
   hil/node_runner.cpp
   hil/sim_runner.cpp
+  hil/status_file.cpp
   hil/supervisor.cpp
 )
 target_include_directories(vertebra_hil PUBLIC ${PROJECT_SOURCE_DIR})

@@ -31,6 +31,7 @@ struct HilCommand {
   bool no_trajectory = false;
   bool progress = false;
   std::string images;
+  std::string status_dir;
 };
 
 std::string number(double v) {
@@ -69,6 +70,11 @@ void run_hil_command(const HilCommand& cmd) {
     std::filesystem::create_directories(cmd.images, ec);
     if (ec) throw CommandError("--images " + cmd.images + ": cannot create the directory: " + ec.message());
   }
+  if (!cmd.status_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(cmd.status_dir, ec);
+    if (ec) throw CommandError("--status-dir " + cmd.status_dir + ": cannot create the directory: " + ec.message());
+  }
 
   std::vector<hil::ChildSpec> nodes;
   for (int j = 1; j <= profile->modules; ++j) {
@@ -78,6 +84,9 @@ void run_hil_command(const HilCommand& cmd) {
     node.argv.insert(node.argv.end(), robot.begin(), robot.end());
     if (!cmd.images.empty()) {
       node.argv.insert(node.argv.end(), {"--image", learning::image_path(cmd.images, j)});
+    }
+    if (!cmd.status_dir.empty()) {
+      node.argv.insert(node.argv.end(), {"--status-file", cmd.status_dir + "/node" + std::to_string(j) + ".status"});
     }
     nodes.push_back(std::move(node));
   }
@@ -92,6 +101,14 @@ void run_hil_command(const HilCommand& cmd) {
 
   hil::SupervisorOptions options;
   options.grace_s = cmd.grace_s;
+  hil::StatusFile status;
+  if (!cmd.status_dir.empty()) {
+    sim.argv.insert(sim.argv.end(), {"--status-file", cmd.status_dir + "/sim.status"});
+    auto opened = hil::StatusFile::open(cmd.status_dir + "/hil.status", "hil");
+    if (!opened) throw CommandError(opened.error().message);
+    status = std::move(opened.value());
+    options.status = &status;
+  }
   const hil::SupervisorOutcome outcome = hil::supervise(nodes, sim, options, stop);
   if (outcome.ok) {
     std::printf("hil: the simulator and %d nodes finished cleanly\n", profile->modules);
@@ -142,6 +159,10 @@ void add_hil_command(CLI::App& app) {
   cmd->add_option("--images", state->images,
                   "Directory of the modules' learner images: node j runs with --image DIR/module_<j>.image (restored "
                   "at start) and the simulator asks every module to save it after the run")
+      ->type_name("DIR");
+  cmd->add_option("--status-dir", state->status_dir,
+                  "Every process keeps its cycle and state in DIR/{hil,sim,node<j>}.status, one line rewritten as "
+                  "they change: where each one is if the run seems stuck (docs/hil.md)")
       ->type_name("DIR");
   cmd->callback([state] { run_hil_command(*state); });
 }

@@ -19,6 +19,7 @@ struct NodeCommand {
   double cycle_timeout_ms = 1000.0;
   bool quiet = false;
   std::string image;
+  std::string status_file;
 };
 
 void run_node_command(const NodeCommand& cmd) {
@@ -34,6 +35,7 @@ void run_node_command(const NodeCommand& cmd) {
   options.cycle_timeout_us = static_cast<std::uint32_t>(cmd.cycle_timeout_ms * 1000.0 + 0.5);
   options.quiet = cmd.quiet;
   options.image = cmd.image;
+  options.status_file = cmd.status_file;
   auto report = hil::run_node(*profile, options, stop);
   if (!report) throw CommandError(report.error().message);
 }
@@ -59,6 +61,9 @@ void add_node_command(CLI::App& app) {
   cmd->add_option("--image", state->image,
                   "The module's learner image file: restored at start if present, written on the service "
                   "request save-rules, removed on erase-rules")
+      ->type_name("FILE");
+  cmd->add_option("--status-file", state->status_file,
+                  "Keep the node's cycle and state in FILE, one line rewritten as they change (docs/hil.md)")
       ->type_name("FILE");
   cmd->callback([state] { run_node_command(*state); });
 }

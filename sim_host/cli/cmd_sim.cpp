@@ -26,6 +26,7 @@ struct SimCommand {
   bool no_trajectory = false;
   bool progress = false;
   bool save_images = false;
+  std::string status_file;
 };
 
 int run_sim_command(const SimCommand& cmd) {
@@ -44,6 +45,7 @@ int run_sim_command(const SimCommand& cmd) {
   options.startup_timeout_s = cmd.startup_timeout_s;
   options.progress = cmd.progress;
   options.save_images = cmd.save_images;
+  options.status_file = cmd.status_file;
   const auto start = std::chrono::steady_clock::now();
   auto summary = hil::run_sim(loaded, *profile, options, stop);
   if (!summary) throw CommandError(summary.error().message);
@@ -83,6 +85,9 @@ void add_sim_command(CLI::App& app) {
   cmd->add_flag("--progress", state->progress, "Print a progress line every 10 simulated seconds");
   cmd->add_flag("--save-images", state->save_images,
                 "After the run, ask every module to save its learner image (nodes started with --image)");
+  cmd->add_option("--status-file", state->status_file,
+                  "Keep the simulator's cycle and state in FILE, one line rewritten as they change (docs/hil.md)")
+      ->type_name("FILE");
   cmd->callback([state] {
     const int status = run_sim_command(*state);
     if (status != 0) throw ExitStatus{status};

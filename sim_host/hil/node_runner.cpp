@@ -12,6 +12,7 @@
 #include "hal/host/simulated_joint_io.hpp"
 #include "hal/host/socketcan_port.hpp"
 #include "protocol/ids.hpp"
+#include "sim_host/hil/status_file.hpp"
 #include "sim_host/learning/learn_runner.hpp"
 
 namespace vertebra::sim::hil {
@@ -36,6 +37,14 @@ const char* init_error_text(app::NodeInitError e) {
   return "unknown error";
 }
 
+// The counters a status line carries (formatted without allocating: the loop runs on every wake).
+std::array<char, 96> status_detail(const app::NodeCounters& c) {
+  std::array<char, 96> text{};
+  std::snprintf(text.data(), text.size(), "decisions %u, missing rewards %u, missing samples %u", c.decisions,
+                c.missing_rewards, c.missing_samples);
+  return text;
+}
+
 }  // namespace
 
 Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& options, StopSignals& stop) {
@@ -43,6 +52,12 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
   if (options.module < 1 || options.module > robot.modules) {
     return Error{"--id " + std::to_string(options.module) + ": the robot has modules 1.." +
                  std::to_string(robot.modules)};
+  }
+  StatusFile status;
+  if (!options.status_file.empty()) {
+    auto opened_status = StatusFile::open(options.status_file, "node " + std::to_string(options.module));
+    if (!opened_status) return opened_status.error();
+    status = std::move(opened_status.value());
   }
   auto node_port = Port::open(options.iface);
   if (!node_port) return Error{node_port.error()};
@@ -125,10 +140,15 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
     }
     node.poll();
     const bool deciding = node.has_cycle() && !node.decided();
+    if (status.enabled()) {
+      status.set(node.cycle(), !node.has_cycle() ? "waiting_for_sync" : deciding ? "deciding" : "decided", {},
+                 status_detail(node.counters()).data());
+    }
     ready = wait_readable({wake_fd, joint_fd, stop.fd()}, deciding ? kDecidingPoll : kIdlePoll);
     if ((ready & 4u) != 0 && stop.requested()) break;
   }
 
+  status.set(node.cycle(), "stopped", {}, status_detail(node.counters()).data());
   NodeReport report;
   report.counters = node.counters();
   report.stop_signal = stop.signal();

@@ -28,6 +28,8 @@ struct NodeOptions {
   // The module's persistent storage: its learner image (firmware/app/learner_image.hpp), restored at start when
   // the file is there, written on the service kSaveRules and removed on kEraseRules. "" for none (both refused).
   std::string image;
+  // Where the node keeps its cycle and state for a person or a test to read (status_file.hpp); "" for none.
+  std::string status_file;
 };
 
 struct NodeReport {

@@ -8,6 +8,7 @@
 
 #include "hal/host/socketcan_port.hpp"
 #include "sim_host/hil/bus_monitor.hpp"
+#include "sim_host/hil/status_file.hpp"
 #include "sim_host/learning/learning_log.hpp"
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/plant_node.hpp"
@@ -44,7 +45,8 @@ std::string module_list(const std::vector<bool>& answered) {
 }
 
 // Asks every module for its node id until each has answered (the nodes may still be starting).
-Result<void> wait_for_nodes(Port& port, int modules, const SimOptions& options, StopSignals& stop) {
+Result<void> wait_for_nodes(Port& port, int modules, const SimOptions& options, StopSignals& stop,
+                            StatusFile& status) {
   std::vector<bool> answered(static_cast<std::size_t>(modules), false);
   int missing = modules;
   const auto deadline = Clock::now() + seconds_to_ns(options.startup_timeout_s);
@@ -66,6 +68,7 @@ Result<void> wait_for_nodes(Port& port, int modules, const SimOptions& options, 
       }
       next_ping = now + kPingInterval;
     }
+    if (status.enabled()) status.set(0, "starting", deadline, "waiting for module(s) " + module_list(answered));
     const unsigned ready = wait_readable_until({port.fd(), stop.fd()}, std::min(next_ping, deadline));
     if ((ready & 2u) != 0 && stop.requested()) return Error{"interrupted while waiting for the module nodes"};
     protocol::CanFrame f;
@@ -98,11 +101,33 @@ void drain(int fd, Absorb&& absorb) {
   absorb();
 }
 
+// For the status file: the live modules whose frames of this cycle are still missing, "3 (MOTOR SAMPLE STATUS)".
+template <class PlantNode>
+std::string missing_reports(const PlantNode& plant_node) {
+  std::string out;
+  for (std::size_t j = 0; j < plant_node.views().size(); ++j) {
+    const learning::ModuleView& v = plant_node.views()[j];
+    if (v.failed || (v.motor_in && v.sample_in && v.status_in)) continue;
+    out += (out.empty() ? "waiting for " : ", ") + std::to_string(j + 1) + " (";
+    if (!v.motor_in) out += "MOTOR ";
+    if (!v.sample_in) out += "SAMPLE ";
+    if (!v.status_in) out += "STATUS ";
+    out.back() = ')';
+  }
+  return out.empty() ? "every report in" : out;
+}
+
 }  // namespace
 
 Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfile& profile, const SimOptions& options,
                                StopSignals& stop) {
   if (!stop.ok()) return Error{"sim: " + stop.error()};
+  StatusFile status;
+  if (!options.status_file.empty()) {
+    auto opened_status = StatusFile::open(options.status_file, "sim");
+    if (!opened_status) return opened_status.error();
+    status = std::move(opened_status.value());
+  }
   Result<Plant> created = learning::create_plant(config.robot, profile, options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
@@ -119,7 +144,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   auto log = learning::LearningLog::open(options.out, profile.modules);
   if (!log) return log.error();
 
-  Result<void> ready = wait_for_nodes(port, profile.modules, options, stop);
+  Result<void> ready = wait_for_nodes(port, profile.modules, options, stop, status);
   if (!ready) return ready.error();
   drain(port.fd(), [&] {
     protocol::CanFrame f;
@@ -144,6 +169,9 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   for (std::uint32_t k = 0; k < cycles && !interrupted; ++k) {
     if (options.realtime) {
       const auto due = wall_start + seconds_to_ns(static_cast<double>(k) * period);
+      if (status.enabled()) {
+        status.set(k, "pacing", due, "cycle " + std::to_string(k) + " of " + std::to_string(cycles) + " is due");
+      }
       while (!interrupted && Clock::now() < due) {
         if ((wait_readable_until({stop.fd()}, due) & 1u) != 0) interrupted = stop.requested();
       }
@@ -155,6 +183,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     for (;;) {
       plant_node.absorb();
       if (plant_node.all_reported()) break;
+      if (status.enabled()) status.set(k, "collecting", deadline, missing_reports(plant_node));
       const auto now = Clock::now();
       if (now >= deadline) {
         ++timed_out;
@@ -168,6 +197,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     }
     if (interrupted) break;
     longest_wait = std::max<std::chrono::nanoseconds>(longest_wait, Clock::now() - started);
+    status.set(k, "stepping");
     const learning::CycleResult c = plant_node.end_cycle();
     recorder.value()->record(c.step);
     log->row(c.step.time, c, plant_node.views());
@@ -180,6 +210,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
   // STATUS error pages follow the summary a node sends last in a cycle: count the final cycle's too.
+  status.set(cycles_run, "draining", Clock::now() + kMaxDrain);
   drain(port.fd(), [&] { plant_node.absorb(); });
   const hal::BusStats cycle_stats = tally.stats();
 
@@ -191,6 +222,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     auto wait = [&](protocol::CanFrame& f) { return port.receive_for(f, kServiceWait); };
     learning::ModuleReport report;
     report.module = j;
+    if (status.enabled()) status.set(cycles_run, "reading_rules", {}, "module " + std::to_string(j));
     auto rules = learning::read_rule_table(port, static_cast<std::uint8_t>(j), wait, readout);
     if (rules) {
       report.rules = std::move(rules.value());
@@ -200,6 +232,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     report.stats = {{"common_rules", view.common_rules}, {"specific_rules", view.specific_rules},
                     {"failed", view.failed}};
     if (options.save_images) {
+      if (status.enabled()) status.set(cycles_run, "saving_image", {}, "module " + std::to_string(j));
       auto saved = learning::service_call(port, protocol::ServiceRequest::save_rules(static_cast<std::uint8_t>(j)),
                                           wait, readout);
       if (saved && saved->status == protocol::ServiceError::kOk) {
@@ -214,6 +247,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     reports.push_back(std::move(report));
   }
 
+  status.set(cycles_run, "writing");
   learning::RunFacts facts;
   facts.mode = "socketcan";
   facts.seconds = static_cast<double>(cycles_run) * period;
@@ -238,6 +272,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   summary["interrupted"] = interrupted;
   Result<void> closed = recorder.value()->finish();
   if (!closed) return closed.error();
+  status.set(cycles_run, interrupted ? "interrupted" : "done");
   return recorder.value()->summary_now();
 }
 

@@ -37,6 +37,8 @@ struct SimOptions {
   // After the rule readout, ask every module to save its learner image (the service save-rules): for nodes
   // started with --image. summary.json's module_stats then say what each saved.
   bool save_images = false;
+  // Where the simulator keeps its cycle and state for a person or a test to read (status_file.hpp); "" for none.
+  std::string status_file;
 };
 
 // Runs and writes DIR/{log.csv,learning.csv,summary.json,trajectory.bin,rules/}. Returns the summary, whose

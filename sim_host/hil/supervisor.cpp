@@ -125,6 +125,16 @@ void reap(std::vector<Running>& children) {
   }
 }
 
+// "node 3 (pid 177), sim (pid 180)": the children still running.
+std::string still_running(const std::vector<Running>& children) {
+  std::string out;
+  for (const Running& c : children) {
+    if (c.ended || c.outcome.pid <= 0) continue;
+    out += (out.empty() ? "" : ", ") + c.outcome.name + " (pid " + std::to_string(c.outcome.pid) + ")";
+  }
+  return out;
+}
+
 bool all_ended(const std::vector<Running>& children) {
   for (const Running& c : children) {
     if (!c.ended) return false;
@@ -146,6 +156,8 @@ void signal_all(std::vector<Running>& children, int signal) {
 SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec& sim, const SupervisorOptions& options,
                             StopSignals& stop) {
   SupervisorOutcome result;
+  StatusFile no_status;
+  StatusFile& own = options.status != nullptr ? *options.status : no_status;
   const ChildSignals child_signals;
   std::vector<Running> children;  // nodes, then the simulator last
   std::vector<ChildSpec> specs = nodes;
@@ -178,6 +190,11 @@ SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec
     reap(children);
     sim_done = simulator->ended;
     if (sim_done) break;
+    if (own.enabled()) {
+      own.set(0, interrupted ? "interrupting" : "running", {},
+              "waiting for the simulator (pid " + std::to_string(simulator->outcome.pid) +
+                  "); running: " + still_running(children));
+    }
     const unsigned ready = wait_readable({stop.fd(), child_signals.fd()}, kReapPoll);
     if ((ready & 2u) != 0) child_signals.drain();
     if ((ready & 1u) != 0 && stop.requested() && !interrupted) {
@@ -198,11 +215,15 @@ SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec
     if (all_ended(children)) break;
     const auto left = grace_end - Clock::now();
     if (left <= Clock::duration::zero()) break;
+    if (own.enabled()) {
+      own.set(0, "stopping", grace_end, "waiting for " + still_running(children) + " to end after SIGTERM");
+    }
     if ((wait_readable({child_signals.fd()}, std::min<Clock::duration>(left, kReapPoll)) & 1u) != 0) {
       child_signals.drain();
     }
   }
   if (!all_ended(children)) {
+    if (own.enabled()) own.set(0, "killing", {}, "SIGKILL to " + still_running(children));
     signal_all(children, SIGKILL);
     for (Running& c : children) {
       if (c.ended || c.outcome.pid <= 0) continue;
@@ -212,6 +233,7 @@ SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec
     }
   }
 
+  own.set(0, "done");
   result.ok = !start_failed && !interrupted;
   for (std::size_t i = 0; i < children.size(); ++i) {
     Running& c = children[i];

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim_host/hil/io_wait.hpp"
+#include "sim_host/hil/status_file.hpp"
 
 namespace vertebra::sim::hil {
 
@@ -33,6 +34,7 @@ struct SupervisorOutcome {
 struct SupervisorOptions {
   double grace_s = 2.0;   // between SIGTERM and SIGKILL when stopping the nodes
   bool announce = true;   // print "hil: started <name> (pid P)" on stdout as each child starts
+  StatusFile* status = nullptr;  // where the supervisor keeps its state (status_file.hpp), or none
 };
 
 // Starts `nodes` (in order), then `sim`; returns when every child has ended. Each child runs in a process group

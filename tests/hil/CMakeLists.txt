@@ -1,6 +1,6 @@
 # hil suite: host-in-the-loop over SocketCAN (docs/hil.md). The end-to-end tests run the `vertebra` executable
 # (node, sim, hil, learn) and can-utils through tools/vcan-run, in one binary so that user-mode Linux boots once;
-# they carry the label `vcan`. The decoder and wait tests need no CAN interface.
+# they carry the label `vcan`. The decoder test and the wait and status-file tests need no CAN interface.
 find_package(nlohmann_json REQUIRED)
 set(hil_work_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 
@@ -17,6 +17,7 @@ function(vertebra_hil_gtest name)
 endfunction()
 
 vertebra_hil_gtest(vcan_test hil_vcan_test.cpp)
+target_link_libraries(hil_vcan_test PRIVATE vertebra_hil)  # the status-file reader
 add_test(NAME hil.vcan
          COMMAND ${PROJECT_SOURCE_DIR}/tools/vcan-run --timeout 600 -- $<TARGET_FILE:hil_vcan_test>)
 set_tests_properties(hil.vcan PROPERTIES LABELS "vcan;hil" TIMEOUT 700)
@@ -24,7 +25,7 @@ set_tests_properties(hil.vcan PROPERTIES LABELS "vcan;hil" TIMEOUT 700)
 vertebra_hil_gtest(candump_decode_test candump_decode_test.cpp)
 gtest_discover_tests(hil_candump_decode_test TEST_PREFIX "hil." PROPERTIES LABELS hil)
 
-# The processes' waits (sim_host/hil): no CAN needed.
-vertebra_hil_gtest(process_test io_wait_test.cpp)
+# The processes' waits and status files (sim_host/hil): no CAN needed.
+vertebra_hil_gtest(process_test io_wait_test.cpp status_file_test.cpp)
 target_link_libraries(hil_process_test PRIVATE vertebra_hil)
 gtest_discover_tests(hil_process_test TEST_PREFIX "hil." PROPERTIES LABELS hil)

@@ -5,12 +5,16 @@
 //   - a `vertebra node` driven by this test as the plant survives malformed frames sent with cansend, counts
 //     them in its STATUS page, keeps working across a simulator restart, and exits 0 on SIGTERM;
 //   - a node killed with SIGKILL in the middle of a `vertebra hil --realtime` run: the simulator fails it after
-//     its timeout, logs it, finishes the run, and `hil` exits non-zero naming the node;
+//     its timeout, logs it, finishes the run, and `hil` exits non-zero naming the node (if the run ever hangs,
+//     the failure says where each process is, from their status files and /proc);
+//   - a simulator stopped (SIGSTOP) in the middle of a run is named as the stuck process, with its cycle and state,
+//     by the status files of `hil --status-dir`; resumed, the run finishes and every file says so;
 //   - a `vertebra node --image FILE` saves its learner image when asked with cansend, restores it when
 //     restarted, and removes it when asked to erase;
 //   - a missing interface is a clear error for node, sim and hil.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -24,6 +28,7 @@
 #include "protocol/messages.hpp"
 #include "protocol/service.hpp"
 #include "protocol/units.hpp"
+#include "sim_host/hil/status_file.hpp"
 #include "tests/hil/hil_support.hpp"
 
 namespace vertebra::hil_test {
@@ -377,34 +382,52 @@ TEST(Hil, NodeSavesItsImageOnRequestAndRestoresItWhenRestarted) {
 
 // --- Failure and errors -------------------------------------------------------------------------------------
 
+// The pid `hil` announced for `name` ("sim", "node 3"), or -1.
+pid_t started_pid(const Process& hil, const std::string& name) {
+  const std::string text = hil.out();
+  const std::string started = "started " + name + " (pid ";
+  const auto at = text.find(started);
+  return at == std::string::npos ? -1 : static_cast<pid_t>(std::stol(text.substr(at + started.size())));
+}
+
+// Waits (up to 60 s) until `watch` hears SYNC(cycle) or a later one.
+bool reach_cycle(hal::SocketCanPort& watch, std::uint32_t cycle) {
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    CanFrame f;
+    protocol::Sync sync;
+    if (watch.receive_for(f, 100ms) && protocol::decode(f, sync).ok() && sync.cycle >= cycle) return true;
+  }
+  return false;
+}
+
+// What a failed wait for `hil` prints: where each process of the run is, by its status file and /proc.
+std::string where_is_everyone(const std::string& status_dir) {
+  const std::string report = sim::hil::describe_status_dir(status_dir);
+  return "\nwhere each process is (" + status_dir + "):\n" + (report.empty() ? "no status files\n" : report);
+}
+
 TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   const std::string dir = work_dir("kill");
   const std::string out = dir + "/run";
+  const std::string status = dir + "/status";
   constexpr std::uint32_t kKillAtCycle = 20;  // 2 s into a 6 s run
   auto watch = hal::SocketCanPort::open(kBus);  // hears the simulator's SYNCs
   ASSERT_TRUE(watch.ok()) << watch.error();
   Process hil({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "6", "--seed", "5", "--out", out,
-               "--realtime", "--timeout-ms", "500"},
+               "--realtime", "--timeout-ms", "500", "--status-dir", status},
               dir + "/hil.out", dir + "/hil.err");
   ASSERT_TRUE(hil.wait_for_output("started sim", 30s)) << hil.out() << hil.err();
-  const std::string text = hil.out();
-  const std::string started = "started node 3 (pid ";
-  const auto at = text.find(started);
-  ASSERT_NE(at, std::string::npos) << text;
-  const pid_t victim = static_cast<pid_t>(std::stol(text.substr(at + started.size())));
+  const pid_t victim = started_pid(hil, "node 3");
+  ASSERT_GT(victim, 0) << hil.out();
 
   // Kill node 3 once cycle kKillAtCycle has begun.
-  bool reached = false;
-  const auto deadline = std::chrono::steady_clock::now() + 60s;
-  while (!reached && std::chrono::steady_clock::now() < deadline) {
-    CanFrame f;
-    protocol::Sync sync;
-    if (watch.value().receive_for(f, 100ms) && protocol::decode(f, sync).ok()) reached = sync.cycle >= kKillAtCycle;
-  }
-  ASSERT_TRUE(reached) << "the run never reached cycle " << kKillAtCycle;
+  ASSERT_TRUE(reach_cycle(watch.value(), kKillAtCycle))
+      << "the run never reached cycle " << kKillAtCycle << where_is_everyone(status);
   ASSERT_EQ(::kill(victim, SIGKILL), 0);
 
-  ASSERT_TRUE(hil.wait(120s)) << "hil did not finish";
+  ASSERT_TRUE(hil.wait(120s)) << "hil did not finish" << where_is_everyone(status) << "stderr of hil:\n"
+                             << hil.err();
   EXPECT_EQ(hil.exit_code(), 1) << hil.out() << hil.err();
   const std::string err = hil.err();
   EXPECT_NE(err.find("node 3 (pid " + std::to_string(victim) + ") failed: killed by signal 9"), std::string::npos)
@@ -440,6 +463,76 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   EXPECT_TRUE(s["module_stats"][2].contains("rules_error"));
   EXPECT_TRUE(fs::exists(out + "/rules/module_1.txt"));
   EXPECT_FALSE(fs::exists(out + "/rules/module_3.txt"));
+  // Every status file says how its process ended; module 3's node says the cycle it was killed in.
+  const std::string report = sim::hil::describe_status_dir(status);
+  EXPECT_NE(report.find("): cycle 60, done for "), std::string::npos) << report;
+  EXPECT_NE(report.find("hil (pid "), std::string::npos) << report;
+  EXPECT_EQ(report.find("stuck:"), std::string::npos) << report;
+  EXPECT_NE(report.find("node 3 (pid " + std::to_string(victim) + "): cycle "), std::string::npos) << report;
+}
+
+TEST(Hil, StuckProcessIsNamedWithItsCycleAndState) {
+  const std::string dir = work_dir("stuck");
+  const std::string out = dir + "/run";
+  const std::string status = dir + "/status";
+  auto watch = hal::SocketCanPort::open(kBus);
+  ASSERT_TRUE(watch.ok()) << watch.error();
+  Process hil({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "4", "--seed", "5", "--out", out,
+               "--realtime", "--timeout-ms", "500", "--status-dir", status},
+              dir + "/hil.out", dir + "/hil.err");
+  ASSERT_TRUE(hil.wait_for_output("started sim", 30s)) << hil.out() << hil.err();
+  const pid_t sim = started_pid(hil, "sim");
+  ASSERT_GT(sim, 0) << hil.out();
+  ASSERT_TRUE(reach_cycle(watch.value(), 10)) << where_is_everyone(status);
+
+  // Stop the simulator while it is in a bounded wait (pacing or collecting; not while it steps the physics).
+  const std::string sim_status = status + "/sim.status";
+  bool waiting = false;
+  for (int attempt = 0; attempt < 100 && !waiting; ++attempt) {
+    ASSERT_EQ(::kill(sim, SIGSTOP), 0);
+    std::this_thread::sleep_for(20ms);  // the stop takes effect
+    const std::string line = read_file(sim_status);
+    waiting = line.find("state=pacing") != std::string::npos || line.find("state=collecting") != std::string::npos;
+    if (!waiting) {
+      ::kill(sim, SIGCONT);
+      std::this_thread::sleep_for(7ms);
+    }
+  }
+  ASSERT_TRUE(waiting) << read_file(sim_status);
+  std::this_thread::sleep_for(1500ms);  // its wait (at most 500 ms) is long over
+  const std::string report = sim::hil::describe_status_dir(status, 500ms);
+  ::kill(sim, SIGCONT);
+
+  // The report opens with the simulator: stuck, its cycle and state, stopped by the kernel's account.
+  const std::string head = "stuck: sim (pid " + std::to_string(sim) + "): cycle ";
+  ASSERT_EQ(report.rfind(head, 0), 0u) << report;
+  const std::string first = report.substr(0, report.find('\n'));
+  EXPECT_GE(std::stoul(first.substr(head.size())), 10u) << first;
+  EXPECT_TRUE(first.find(", pacing for ") != std::string::npos || first.find(", collecting for ") != std::string::npos)
+      << first;
+  EXPECT_NE(first.find("its wait should have ended "), std::string::npos) << first;
+  EXPECT_NE(first.find("kernel: stopped"), std::string::npos) << first;
+  // Only the simulator is stuck; hil says it waits for it, and every node says where it is.
+  EXPECT_EQ(report.find("stuck:", 1), std::string::npos) << report;
+  EXPECT_NE(report.find("hil (pid "), std::string::npos) << report;
+  EXPECT_NE(report.find("waiting for the simulator (pid " + std::to_string(sim) + ")"), std::string::npos) << report;
+  for (int j = 1; j <= 5; ++j) {
+    EXPECT_NE(report.find("node " + std::to_string(j) + " (pid "), std::string::npos) << j << ": " << report;
+  }
+
+  // Resumed, the run finishes, and the files say how each process ended.
+  ASSERT_TRUE(hil.wait(60s)) << "hil did not finish" << where_is_everyone(status);
+  EXPECT_EQ(hil.exit_code(), 0) << hil.out() << hil.err();
+  const std::string after = sim::hil::describe_status_dir(status);
+  EXPECT_NE(after.find("sim (pid " + std::to_string(sim) + "): cycle 40, done for "), std::string::npos) << after;
+  EXPECT_NE(after.find("hil (pid " + std::to_string(hil.pid()) + "): cycle 0, done for "), std::string::npos) << after;
+  for (int j = 1; j <= 5; ++j) {
+    const std::size_t at = after.find("node " + std::to_string(j) + " (pid ");
+    ASSERT_NE(at, std::string::npos) << after;
+    EXPECT_NE(after.substr(at, after.find('\n', at) - at).find(", stopped for "), std::string::npos) << after;
+  }
+  EXPECT_EQ(std::count(after.begin(), after.end(), '\n'), 7) << after;  // hil, sim and 5 nodes
+  EXPECT_EQ(after.find("stuck:"), std::string::npos) << after;
 }
 
 TEST(Hil, MissingInterfaceIsAClearError) {
