@@ -455,9 +455,11 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   EXPECT_GE(cycle, kKillAtCycle);
   EXPECT_LE(cycle, kKillAtCycle + 2);
   EXPECT_TRUE(s["module_stats"][2]["failed"].get<bool>());
-  // That cycle waited out the timeout; later ones do not wait for the failed module.
+  // That cycle waited out the timeout; later ones do not wait for the failed module. A node killed between its
+  // MOTOR and its SAMPLE and STATUS of one cycle is not failed in that cycle (its MOTOR came), which waits out
+  // the timeout for the other two frames: one timed-out cycle more than the failures.
   EXPECT_GE(s["socketcan"]["cycles_timed_out"].get<int>(), 1);
-  EXPECT_LE(s["socketcan"]["cycles_timed_out"].get<int>(), static_cast<int>(s["module_failures"].size()));
+  EXPECT_LE(s["socketcan"]["cycles_timed_out"].get<int>(), static_cast<int>(s["module_failures"].size()) + 1);
   EXPECT_GE(s["socketcan"]["longest_cycle_wait_ms"].get<double>(), 500.0);
   // The others' rules were read; the dead module's could not be.
   EXPECT_TRUE(s["module_stats"][2].contains("rules_error"));
