@@ -228,14 +228,14 @@ std::string kernel_view(long long pid) {
     std::vector<unsigned long long> args;
     std::string word;
     while (words >> word) args.push_back(std::strtoull(word.c_str(), nullptr, 16));
-    const char* name = syscall_name(nr);
-    out += " in system call " + (name != nullptr ? std::string(name) : std::to_string(nr));
-    const bool pointer_timeout = name != nullptr && (std::strcmp(name, "ppoll") == 0 || std::strcmp(name, "pselect6") == 0);
-    if (pointer_timeout && args.size() > 4) {
-      const unsigned long long timeout = std::strcmp(name, "ppoll") == 0 ? args[2] : args[4];
-      out += timeout == 0 ? " without a timeout" : " with a timeout";
-    }
-    if (name != nullptr && std::strcmp(name, "poll") == 0 && args.size() > 2) {
+    const char* known = syscall_name(nr);
+    const std::string name = known != nullptr ? known : std::to_string(nr);
+    out += " in system call " + name;
+    // The timeout argument of the waits: a pointer (null: no limit) for ppoll and pselect6, milliseconds (negative:
+    // no limit) for poll.
+    if (name == "ppoll" && args.size() > 2) out += args[2] == 0 ? " without a timeout" : " with a timeout";
+    if (name == "pselect6" && args.size() > 4) out += args[4] == 0 ? " without a timeout" : " with a timeout";
+    if (name == "poll" && args.size() > 2) {
       out += static_cast<int>(args[2]) < 0 ? " without a timeout" : " with a timeout";
     }
   }
