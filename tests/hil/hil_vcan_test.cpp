@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -390,13 +391,19 @@ pid_t started_pid(const Process& hil, const std::string& name) {
   return at == std::string::npos ? -1 : static_cast<pid_t>(std::stol(text.substr(at + started.size())));
 }
 
-// Waits (up to 60 s) until `watch` hears SYNC(cycle) or a later one.
-bool reach_cycle(hal::SocketCanPort& watch, std::uint32_t cycle) {
+// Waits (up to 60 s) until `watch` hears SYNC(cycle) or a later one; `seen` is shown every frame on the way.
+bool reach_cycle(hal::SocketCanPort& watch, std::uint32_t cycle,
+                 const std::function<void(const CanFrame&)>& seen = {}) {
   const auto deadline = std::chrono::steady_clock::now() + 60s;
   while (std::chrono::steady_clock::now() < deadline) {
     CanFrame f;
+    if (!watch.receive_for(f, 100ms)) continue;
+    if (seen) seen(f);
     protocol::Sync sync;
-    if (watch.receive_for(f, 100ms) && protocol::decode(f, sync).ok() && sync.cycle >= cycle) return true;
+    if (protocol::classify(f.id).type == protocol::MessageType::kSync && protocol::decode(f, sync).ok() &&
+        sync.cycle >= cycle) {
+      return true;
+    }
   }
   return false;
 }
@@ -412,7 +419,7 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   const std::string out = dir + "/run";
   const std::string status = dir + "/status";
   constexpr std::uint32_t kKillAtCycle = 20;  // 2 s into a 6 s run
-  auto watch = hal::SocketCanPort::open(kBus);  // hears the simulator's SYNCs
+  auto watch = hal::SocketCanPort::open(kBus);  // hears the simulator's SYNCs and node 3's MOTORs
   ASSERT_TRUE(watch.ok()) << watch.error();
   Process hil({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "6", "--seed", "5", "--out", out,
                "--realtime", "--timeout-ms", "500", "--status-dir", status},
@@ -421,13 +428,31 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   const pid_t victim = started_pid(hil, "node 3");
   ASSERT_GT(victim, 0) << hil.out();
 
+  // The last MOTOR node 3 sent: the simulator must fail module 3 in the cycle after it. (This process may hear
+  // SYNC(20) a cycle or two late on a loaded machine, so the kill can land in a later cycle.)
+  std::optional<std::uint32_t> last_motor;
+  const auto note_motor = [&last_motor](const CanFrame& f) {
+    protocol::Motor m;
+    if (protocol::classify(f.id).type == protocol::MessageType::kMotor && protocol::decode(f, m).ok() &&
+        m.node == 3) {
+      last_motor = m.cycle;
+    }
+  };
+
   // Kill node 3 once cycle kKillAtCycle has begun.
-  ASSERT_TRUE(reach_cycle(watch.value(), kKillAtCycle))
+  ASSERT_TRUE(reach_cycle(watch.value(), kKillAtCycle, note_motor))
       << "the run never reached cycle " << kKillAtCycle << where_is_everyone(status);
   ASSERT_EQ(::kill(victim, SIGKILL), 0);
 
-  ASSERT_TRUE(hil.wait(120s)) << "hil did not finish" << where_is_everyone(status) << "stderr of hil:\n"
-                             << hil.err();
+  // Until hil ends, keep listening (node 3's MOTORs sent before the kill may still be queued).
+  const auto give_up = std::chrono::steady_clock::now() + 120s;
+  bool finished = false;
+  while (!finished && std::chrono::steady_clock::now() < give_up) {
+    CanFrame f;
+    while (watch.value().receive(f)) note_motor(f);
+    finished = hil.wait(5ms);
+  }
+  ASSERT_TRUE(finished) << "hil did not finish" << where_is_everyone(status) << "stderr of hil:\n" << hil.err();
   EXPECT_EQ(hil.exit_code(), 1) << hil.out() << hil.err();
   const std::string err = hil.err();
   EXPECT_NE(err.find("node 3 (pid " + std::to_string(victim) + ") failed: killed by signal 9"), std::string::npos)
@@ -453,7 +478,9 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   // The node may still have answered the cycle it was killed in; the next one finds it silent.
   const auto cycle = lost[0]["cycle"].get<std::uint32_t>();
   EXPECT_GE(cycle, kKillAtCycle);
-  EXPECT_LE(cycle, kKillAtCycle + 2);
+  ASSERT_TRUE(last_motor.has_value()) << "no MOTOR from node 3 heard";
+  EXPECT_EQ(watch.value().counters().receive_overruns, 0u) << "the test's socket lost frames";
+  EXPECT_EQ(cycle, *last_motor + 1) << "node 3's last MOTOR was for cycle " << *last_motor;
   EXPECT_TRUE(s["module_stats"][2]["failed"].get<bool>());
   // That cycle waited out the timeout; later ones do not wait for the failed module. A node killed between its
   // MOTOR and its SAMPLE and STATUS of one cycle is not failed in that cycle (its MOTOR came), which waits out
