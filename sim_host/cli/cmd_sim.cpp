@@ -27,6 +27,7 @@ struct SimCommand {
   bool no_trajectory = false;
   bool progress = false;
   bool save_images = false;
+  std::string status_file;
 };
 
 int run_sim_command(const SimCommand& cmd) {
@@ -48,6 +49,7 @@ int run_sim_command(const SimCommand& cmd) {
   options.mission = mission_from_flags(cmd.mission);
   options.command_line = command_line();
   prepare_out(cmd.run);
+  options.status_file = cmd.status_file;
   const auto start = std::chrono::steady_clock::now();
   auto summary = hil::run_sim(loaded, *profile, options, stop);
   if (!summary) throw CommandError(summary.error().message);
@@ -88,6 +90,9 @@ void add_sim_command(CLI::App& app) {
   cmd->add_flag("--progress", state->progress, "Print a progress line every 10 simulated seconds");
   cmd->add_flag("--save-images", state->save_images,
                 "After the run, ask every module to save its learner image (nodes started with --image)");
+  cmd->add_option("--status-file", state->status_file,
+                  "Keep the simulator's cycle and state in FILE, one line rewritten as they change (docs/hil.md)")
+      ->type_name("FILE");
   cmd->callback([state] {
     const int status = run_sim_command(*state);
     if (status != 0) throw ExitStatus{status};

@@ -40,6 +40,8 @@ struct SimOptions {
   bool save_images = false;
   Mission mission;                 // the goal and the reward (goal.hpp)
   std::string command_line;        // recorded in summary.json
+  // Where the simulator keeps its cycle and state for a person or a test to read (status_file.hpp); "" for none.
+  std::string status_file;
 };
 
 // Runs and writes DIR/{log.csv,learning.csv,summary.json,trajectory.bin,rules/}. Returns the summary, whose
