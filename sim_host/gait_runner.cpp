@@ -23,19 +23,14 @@ void set_gait_targets(Plant& plant, const Gait& gait, double t, int levels) {
 
 // One control period with the targets updated every physics step; the reward is computed as Plant::advance does.
 StepResult continuous_period(Plant& plant, const Gait& gait, double period, int levels) {
-  StepResult result;
-  result.heading = plant.heading();
+  const Vec3 start_heading = plant.heading();
   const Vec3 start = plant.com();
   const int steps = std::max(1, static_cast<int>(std::lround(period / plant.step_size())));
   for (int k = 0; k < steps; ++k) {
     set_gait_targets(plant, gait, plant.time(), levels);
     plant.advance(plant.step_size());
   }
-  result.period = steps * plant.step_size();
-  result.time = plant.time();
-  result.com = plant.com();
-  result.reward_mps = dot(result.com - start, result.heading) / result.period;
-  return result;
+  return plant.period_result(start, start_heading, steps * plant.step_size());
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 //   h_i(t) = A  sin(2 pi f t - i beta)
 //   v_i(t) = Av sin(2 pi f t - i beta + phi_v)
 // Each joint lags its head-side neighbour by beta, so the wave runs from head to tail and pushes the snake head
-// first (the "+ i beta" counts joints from the tail). Av = 0 is lateral undulation; Av > 0 with
+// first (the other common form, "+ i beta", counts joints from the tail). Av = 0 is lateral undulation; Av > 0 with
 // phi_v = pi/2 is sidewinding; A = 0 is a vertical travelling wave.
 //
 // Metachronal (multiped), module i from the head (0-based), its left leg:

@@ -152,14 +152,19 @@ void Plant::physics_step() {
 StepResult Plant::advance(double control_period) {
   const double step = impl_->config.world.step;
   const int steps = std::max(1, static_cast<int>(std::lround(control_period / step)));
-  StepResult result;
-  result.heading = impl_->heading();
+  const Vec3 start_heading = impl_->heading();
   const Vec3 start = impl_->com();
   for (int k = 0; k < steps; ++k) {
     physics_step();
     if (hook_) hook_(*this);
   }
-  result.period = steps * step;
+  return period_result(start, start_heading, steps * step);
+}
+
+StepResult Plant::period_result(const Vec3& start, const Vec3& start_heading, double seconds) const {
+  StepResult result;
+  result.heading = start_heading;
+  result.period = seconds;
   result.time = time();
   result.com = impl_->com();
   result.heading_speed_mps = dot(result.com - start, result.heading) / result.period;

@@ -82,6 +82,9 @@ class Plant {
   StepResult advance(double control_period);
   // One config().control.period.
   StepResult advance();
+  // The result of a period of `seconds` that began with the centre of mass at `start` and the body heading
+  // `start_heading` and ends now: what advance() returns, for callers that step the physics themselves.
+  StepResult period_result(const Vec3& start, const Vec3& start_heading, double seconds) const;
 
   double time() const;
   double step_size() const;

@@ -1,4 +1,4 @@
-// Rules as text, without printf or the heap: the caller gives the buffer. The form is the issue's
+// Rules as text, without printf or the heap: the caller gives the buffer. The form is
 //   forall i: (i=3) & (x1=2) & (y=4) -> r=0.173 (n=57)
 // with neurons and inputs numbered from 1, levels and outputs from 0, and r the mean reward in real units
 // (raw mean * scale) with `digits` decimals.

@@ -12,7 +12,7 @@ namespace {
 
 using Cap = test::TestCap;
 
-TEST(Format, TheIssuesForm) {
+TEST(Format, TheDocumentedRuleForm) {
   Premise<Cap> p;
   p.neuron = 2;      // printed from 1
   p.levels[0] = 2;   // x1, levels from 0

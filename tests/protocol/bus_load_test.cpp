@@ -9,7 +9,7 @@ namespace {
 TEST(BusLoad, UnstuffedBitsAre47Plus8PerByte) {
   EXPECT_EQ(unstuffed_frame_bits(0), 47u);
   EXPECT_EQ(unstuffed_frame_bits(5), 87u);
-  EXPECT_EQ(unstuffed_frame_bits(8), 111u);  // DESIGN.md: 111 bits unstuffed
+  EXPECT_EQ(unstuffed_frame_bits(8), 111u);  // 111 bits unstuffed (47 + 8n with n = 8)
 }
 
 TEST(BusLoad, WorstCaseStuffBitsPerDlc) {
@@ -22,12 +22,12 @@ TEST(BusLoad, WorstCaseStuffBitsPerDlc) {
     EXPECT_EQ(worst_case_stuff_bits(n), stuff[n]) << "DLC " << int{n};
     EXPECT_EQ(worst_case_frame_bits(n), total[n]) << "DLC " << int{n};
   }
-  EXPECT_EQ(worst_case_frame_bits(8), 135u);   // DESIGN.md: 135 bits worst case
+  EXPECT_EQ(worst_case_frame_bits(8), 135u);   // 135 bits worst case (55 + 10n with n = 8)
   EXPECT_EQ(worst_case_frame_bits(15), 135u);  // DLC 9..15 still means 8 bytes
 }
 
 TEST(BusLoad, FramesPerSecond) {
-  // DESIGN.md: ~7,400 frames/s at 1 Mbit/s and ~3,700 at 500 kbit/s for 8-byte frames.
+  // ~7,400 frames/s at 1 Mbit/s and ~3,700 at 500 kbit/s for 8-byte frames (135 bits each, worst case).
   EXPECT_EQ(max_frames_per_second(8, 1'000'000), 7407u);  // 1e6 / 135 = 7407.4
   EXPECT_EQ(max_frames_per_second(8, 500'000), 3703u);
   EXPECT_EQ(max_frames_per_second(0, 500'000), 9090u);    // 5e5 / 55 = 9090.9

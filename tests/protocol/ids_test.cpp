@@ -66,7 +66,7 @@ TEST(Ids, UnknownIdentifiers) {
   EXPECT_FALSE(classify(0xFFFFFFFFu).known());
 }
 
-TEST(Ids, PrioritiesFollowTheDesignOrder) {
+TEST(Ids, PrioritiesFollowTheIdentifierTable) {
   // Every identifier of an earlier type is lower (wins arbitration) than every identifier of a later type.
   for (std::size_t a = 0; a + 1 < std::size(kTypes); ++a) {
     std::uint32_t max_a = 0;

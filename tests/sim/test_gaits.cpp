@@ -157,6 +157,46 @@ TEST(GaitRunner, ContinuousTargetsAlsoMoveTheSnake) {
   EXPECT_NEAR(r.seconds, 10.0, 1e-6);
 }
 
+// With continuous targets the runner steps the physics itself; its periods are paid and described as the
+// plant's own: towards a goal point, the reward is the speed of approach and the distance is the goal's.
+TEST(GaitRunner, ContinuousTargetsArePaidForTheMission) {
+  auto plant = Plant::create(test::shipped("snake6"), 1);
+  ASSERT_TRUE(plant.ok());
+  Goal g;
+  g.kind = Goal::Kind::kPoint;
+  g.ahead_m = 3.0;
+  plant->set_mission({g, RewardKind::kGoal});
+  const Gait gait = Gait::defaults(GaitKind::kSerpenoid);
+  double before = goal_distance(plant->goal(), plant->com());
+  for (int k = 0; k < 20; ++k) {
+    const Vec3 start = plant->com();
+    const Vec3 start_heading = plant->heading();
+    const int steps = static_cast<int>(std::lround(0.1 / plant->step_size()));
+    for (int s = 0; s < steps; ++s) {
+      for (int j = 0; j < plant->joint_count(); ++j) {
+        const JointAngles t = gait.target(j, plant->time());
+        plant->set_targets(j, t.h, t.v);
+      }
+      plant->advance(plant->step_size());
+    }
+    const StepResult step = plant->period_result(start, start_heading, steps * plant->step_size());
+    EXPECT_NEAR(step.goal_distance_m, goal_distance(plant->goal(), plant->com()), 1e-12);
+    EXPECT_NEAR(step.reward_mps, (before - step.goal_distance_m) / step.period, 1e-9);
+    EXPECT_NEAR(step.heading_speed_mps, dot(step.com - start, start_heading) / step.period, 1e-12);
+    before = step.goal_distance_m;
+  }
+  GaitRunOptions options;
+  options.seconds = 4.0;
+  options.continuous = true;
+  auto fresh = Plant::create(test::shipped("snake6"), 1);
+  ASSERT_TRUE(fresh.ok());
+  fresh->set_mission({g, RewardKind::kGoal});
+  const double start_distance = goal_distance(fresh->goal(), fresh->com());
+  const GaitRunResult r = run_gait(*fresh, gait, options);
+  // Progress towards the goal, paid period by period, adds up to the distance gained.
+  EXPECT_NEAR(r.distance_m, start_distance - goal_distance(fresh->goal(), fresh->com()), 1e-9);
+}
+
 TEST(GaitRunner, QuantizeRoundsToEvenlySpacedLevels) {
   EXPECT_DOUBLE_EQ(quantize(0.3, 0.8, 5), 0.4);
   EXPECT_DOUBLE_EQ(quantize(0.1, 0.8, 5), 0.0);

@@ -47,7 +47,7 @@ void record_run(const RobotConfig& config, std::uint64_t seed, double seconds, c
   ASSERT_TRUE((*recorder)->finish().ok());
 }
 
-TEST(Recorder, LogHasOneRowPerPeriodAndTheIssuesColumns) {
+TEST(Recorder, LogHasOneRowPerPeriodAndItsDocumentedColumns) {
   const std::string dir = test::scratch_dir();
   record_run(test::shipped("snake6"), 1, 2.0, dir);
   const auto rows = lines(test::read_file(dir + "/log.csv"));

@@ -134,7 +134,8 @@ function(vertebra_budget_image_tests name image ram_budget)
                        target.${name}_runs PROPERTIES TIMEOUT 120 LABELS target)
 endfunction()
 
-# The module image (firmware/boards/mps2_an386/module_image): the core, in issue 2's module budget.
+# The module image (firmware/boards/mps2_an386/module_image): the core, in the module MCU budget (24 KiB RAM,
+# 64 KiB flash).
 if(TARGET vertebra_module_image)
   vertebra_budget_image_tests(module_image vertebra_module_image ${VERTEBRA_MODULE_RAM_BYTES})
 endif()
@@ -144,7 +145,7 @@ if(TARGET vertebra_node_image)
   vertebra_budget_image_tests(node_image vertebra_node_image ${VERTEBRA_NODE_RAM_BYTES})
 endif()
 
-# --- Instructions per control cycle (issue 2, part 6) ----------------------------------------------------------------
+# --- Instructions per control cycle ----------------------------------------------------------------------------------
 # Heap wrapped like the module image, but in the QEMU layout: its instrumentation (a profile buffer) does not
 # belong in the module budget, which the module image checks. tools/target-cycle-count runs it for the figures; the
 # test only proves the measurement works (calibration under -icount shift=0, a short run): speed is reported in
@@ -165,7 +166,7 @@ if(TARGET vertebra_synthetic_robot)
   set_tests_properties(target.cycle_count_measures PROPERTIES TIMEOUT 180 LABELS target)
 endif()
 
-# --- The core on the target (issue 2, part 4): quantizer, window, statistics, law test, learner end to end --------
+# --- The core on the target: quantizer, window, statistics, law test, learner end to end --------------------------
 if(TARGET vertebra_core)
   vertebra_target_test(vertebra_target_core
     SOURCES core/quantizer_window.cpp core/statistics.cpp core/learner.cpp
@@ -184,7 +185,7 @@ if(TARGET vertebra_core)
   endif()
 endif()
 
-# --- The module node on the target (issue 4): app::ModuleNode behind a loopback CAN port, a scripted plant ---------
+# --- The module node on the target: app::ModuleNode behind a loopback CAN port, a scripted plant -------------------
 if(TARGET vertebra_core AND TARGET vertebra_app)
   vertebra_target_test(vertebra_target_node
     SOURCES node/node.cpp

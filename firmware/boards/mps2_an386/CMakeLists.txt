@@ -2,7 +2,7 @@
 # board's hal implementations (clock, entropy, loopback CAN port) and the linker scripts.
 # vertebra_target_image() turns an executable target into a runnable image.
 
-# The module MCU budget (issue 2): 24 KiB RAM including a 2 KiB main stack reserve, 64 KiB flash.
+# The module MCU budget: 24 KiB RAM including a 2 KiB main stack reserve, 64 KiB flash.
 set(VERTEBRA_MODULE_RAM_BYTES 24576 CACHE INTERNAL "module MCU RAM budget (bytes, stack reserve included)")
 set(VERTEBRA_MODULE_FLASH_BYTES 65536 CACHE INTERNAL "module MCU flash budget (bytes)")
 set(VERTEBRA_MODULE_STACK_BYTES 2048 CACHE INTERNAL "main stack reserve of a module image (bytes)")

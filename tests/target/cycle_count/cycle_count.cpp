@@ -1,4 +1,4 @@
-// Instructions per control cycle of the learner on the Cortex-M4 (issue 2, part 6): a 6-neuron robot, a full
+// Instructions per control cycle of the learner on the Cortex-M4: a 6-neuron robot, a full
 // 1,024-sample window, each cycle = add 6 samples, one learning slice, 6 decisions. Run under
 // `qemu-system-arm ... -icount shift=0`, where the emulated clock advances 1 ns per instruction, so the board's
 // 25 MHz tick counter counts 40 instructions per tick (the figures below are exact to +/-40 per reading).

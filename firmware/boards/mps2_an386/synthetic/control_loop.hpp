@@ -1,4 +1,4 @@
-// The control cycle of the design (DESIGN.md, "One control cycle") run against SyntheticRobot:
+// The control cycle (docs/protocol.md, "The control cycle") run against SyntheticRobot:
 //   1. add the previous cycle's samples (every neuron's, with the reward that came back for it),
 //   2. run one learning slice,
 //   3. decide: the learner decides for the neurons it drives, the other modules are scripted,
@@ -26,7 +26,7 @@ struct CycleTicks {
 
 enum class Deciders : std::uint8_t {
   kOwnNeuron,   // a module: one decision (its own neuron), the other five modules scripted
-  kAllNeurons,  // six decisions per cycle by this learner (the cycle of issue 2's benchmark)
+  kAllNeurons,  // six decisions per cycle by this learner (the cycle tools/target-cycle-count measures)
 };
 
 class ControlLoop {
