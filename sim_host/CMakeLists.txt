@@ -91,3 +91,16 @@ target_link_libraries(vertebra_hil PUBLIC vertebra_learning)
 vertebra_strict(vertebra_hil)
 target_sources(vertebra_cli PRIVATE cli/learn_report.cpp cli/cmd_node.cpp cli/cmd_sim.cpp cli/cmd_hil.cpp cli/cmd_credit.cpp)
 target_link_libraries(vertebra_cli PUBLIC vertebra_hil)
+
+# Pictures of runs (sim_host/viz, docs/viewer.md): plots always (libpng); the 3-D viewer and the video renderer
+# when their libraries are there (viz/CMakeLists.txt, VERTEBRA_VIEWER).
+add_subdirectory(viz)
+target_sources(vertebra_cli PRIVATE cli/cmd_plot.cpp)
+target_link_libraries(vertebra_cli PUBLIC vertebra_plot)
+if(VERTEBRA_HAVE_VIEWER)
+  target_sources(vertebra_cli PRIVATE cli/cmd_view.cpp cli/cmd_render.cpp cli/live_view.cpp)
+  target_link_libraries(vertebra_cli PUBLIC vertebra_viz)
+  target_compile_definitions(vertebra_cli PUBLIC VERTEBRA_HAVE_VIEWER=1)
+else()
+  target_sources(vertebra_cli PRIVATE cli/viewer_missing.cpp)
+endif()

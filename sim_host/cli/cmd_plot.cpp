@@ -1,0 +1,67 @@
+// vertebra plot: a run's learning curves and its centre of mass's path as PNG and SVG, or the benchmark's figure
+// from tools/bench-learning's bench.json (sim_host/viz/run_plots.hpp, docs/viewer.md).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "sim_host/cli/app.hpp"
+#include "sim_host/viz/chart.hpp"
+#include "sim_host/viz/run_plots.hpp"
+
+namespace vertebra::sim::cli {
+namespace {
+
+struct PlotCommand {
+  std::string run_dir;
+  std::string bench;
+  std::string out;
+  int width = 900;
+};
+
+void save(const viz::Figure& figure, const std::string& stem) {
+  if (auto ok = viz::save_figure(figure, stem); !ok) throw CommandError(ok.error().message);
+  std::printf("wrote %s.png, %s.svg\n", stem.c_str(), stem.c_str());
+}
+
+std::string out_dir(const std::string& flag, const std::string& fallback) {
+  const std::string dir = flag.empty() ? fallback : flag;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw CommandError("--out " + dir + ": cannot create the directory: " + ec.message());
+  return dir;
+}
+
+void run_plot_command(const PlotCommand& cmd) {
+  if (cmd.run_dir.empty() == cmd.bench.empty()) throw CommandError("give a RUN_DIR or --bench FILE (one of them)");
+  if (!cmd.bench.empty()) {
+    auto figure = viz::bench_figure(cmd.bench, cmd.width);
+    if (!figure) throw CommandError(figure.error().message);
+    const std::string parent = std::filesystem::path(cmd.bench).parent_path().string();
+    const std::string dir = out_dir(cmd.out, parent.empty() ? "." : parent);
+    save(*figure, (std::filesystem::path(dir) / "bench").string());
+    return;
+  }
+  auto run = viz::load_run(cmd.run_dir, {.trajectory = false, .log = true});
+  if (!run) throw CommandError(run.error().message);
+  if (run->log.rows.empty()) throw CommandError(cmd.run_dir + "/log.csv: no rows to plot");
+  const std::string dir = out_dir(cmd.out, (std::filesystem::path(cmd.run_dir) / "plots").string());
+  save(viz::learning_curves_figure(*run, cmd.width), (std::filesystem::path(dir) / "learning_curves").string());
+  save(viz::path_figure(*run, std::min(cmd.width, 700)), (std::filesystem::path(dir) / "path").string());
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app) {
+  auto state = std::make_shared<PlotCommand>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "Plot a run (learning curves, the centre of mass's path) or a benchmark as PNG and SVG");
+  cmd->add_option("RUN_DIR", state->run_dir, "A run's output directory (log.csv, learning.csv, summary.json)");
+  cmd->add_option("--bench", state->bench, "tools/bench-learning's bench.json instead of a run")->type_name("FILE");
+  cmd->add_option("--out", state->out, "Output directory (default: RUN_DIR/plots, or bench.json's directory)")
+      ->type_name("DIR");
+  cmd->add_option("--width", state->width, "Figure width in pixels")->check(CLI::Range(320, 4000))->capture_default_str();
+  cmd->callback([state] { run_plot_command(*state); });
+}
+
+}  // namespace vertebra::sim::cli

@@ -1,0 +1,29 @@
+// `vertebra view`, `vertebra render` and `learn --view` in a build without the viewer's libraries: the commands
+// exist, and say what to install.
+#include <memory>
+#include <string>
+
+#include "sim_host/cli/app.hpp"
+
+namespace vertebra::sim::cli {
+namespace {
+
+[[noreturn]] void missing(const std::string& what) {
+  throw CommandError(what +
+                     ": this vertebra was built without the viewer (OpenGL, EGL, GLFW, Dear ImGui, libavcodec were "
+                     "not found at configure time); run tools/install-deps --viewer, then configure and build again");
+}
+
+void add_stub(CLI::App& app, const char* name, const char* help) {
+  CLI::App* cmd = app.add_subcommand(name, help);
+  cmd->allow_extras();
+  cmd->callback([name] { missing(std::string("vertebra ") + name); });
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app) { add_stub(app, "view", "Replay a run in a window (not in this build)"); }
+void add_render_command(CLI::App& app) { add_stub(app, "render", "Render a run to MP4 or PNG (not in this build)"); }
+
+
+}  // namespace vertebra::sim::cli
