@@ -4,9 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim_host/viz/png.hpp"
-#include "sim_host/viz/raster_canvas.hpp"
-#include "sim_host/viz/svg_canvas.hpp"
+#include <cairo-svg.h>
+#include <cairo.h>
 
 namespace vertebra::viz {
 namespace {
@@ -124,7 +123,7 @@ void draw_panel(const Panel& p, Canvas& c, double x0, double y0, double w, doubl
   for (const Series& s : p.series) {
     if (s.label.empty()) continue;
     listed.push_back(&s);
-    longest = std::max(longest, Canvas::text_width(s.label));
+    longest = std::max(longest, c.text_width(s.label));
   }
   if (!listed.empty()) {
     const double lw = longest + 40, lh = 16.0 * static_cast<double>(listed.size()) + 6;
@@ -182,14 +181,44 @@ void draw(const Figure& figure, Canvas& canvas) {
   }
 }
 
+namespace {
+
+// Draws `figure` on `surface` and finishes it; an Error names `path`.
+sim::Result<void> draw_on(cairo_surface_t* surface, const Figure& figure, const std::string& path) {
+  cairo_t* cr = cairo_create(surface);
+  Canvas canvas(cr, figure_size(figure).first, figure_size(figure).second);
+  draw(figure, canvas);
+  const cairo_status_t drawn = cairo_status(cr);
+  cairo_destroy(cr);
+  if (drawn != CAIRO_STATUS_SUCCESS) return sim::Error{path + ": drawing failed: " + cairo_status_to_string(drawn)};
+  return {};
+}
+
+}  // namespace
+
 sim::Result<void> save_figure(const Figure& figure, const std::string& stem) {
   const auto [w, h] = figure_size(figure);
-  RasterCanvas raster(w, h);
-  draw(figure, raster);
-  if (auto ok = write_png(stem + ".png", raster.image()); !ok) return ok;
-  SvgCanvas svg(w, h);
-  draw(figure, svg);
-  return svg.save(stem + ".svg");
+  const std::string png = stem + ".png", svg = stem + ".svg";
+  cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  auto drawn = draw_on(image, figure, png);
+  const cairo_status_t written = drawn ? cairo_surface_write_to_png(image, png.c_str()) : CAIRO_STATUS_SUCCESS;
+  cairo_surface_destroy(image);
+  if (!drawn) return drawn;
+  if (written != CAIRO_STATUS_SUCCESS) return sim::Error{png + ": cannot write the file: " + cairo_status_to_string(written)};
+
+  // The SVG surface writes as it goes and reports a file it could not open only through its status.
+  cairo_surface_t* vector = cairo_svg_surface_create(svg.c_str(), w, h);
+  if (const cairo_status_t opened = cairo_surface_status(vector); opened != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(vector);
+    return sim::Error{svg + ": cannot write the file: " + cairo_status_to_string(opened)};
+  }
+  drawn = draw_on(vector, figure, svg);
+  cairo_surface_finish(vector);
+  const cairo_status_t finished = cairo_surface_status(vector);
+  cairo_surface_destroy(vector);
+  if (!drawn) return drawn;
+  if (finished != CAIRO_STATUS_SUCCESS) return sim::Error{svg + ": cannot write the file: " + cairo_status_to_string(finished)};
+  return {};
 }
 
 }  // namespace vertebra::viz

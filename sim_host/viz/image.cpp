@@ -31,20 +31,6 @@ void Image::set(int x, int y, Rgba c) {
   rgba[i + 3] = c.a;
 }
 
-void Image::blend(int x, int y, Rgba c, float alpha) {
-  if (x < 0 || y < 0 || x >= width || y >= height) return;
-  const float a = std::clamp(alpha, 0.0f, 1.0f) * static_cast<float>(c.a) / 255.0f;
-  if (a <= 0.0f) return;
-  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
-  const auto mix = [a](std::uint8_t under, std::uint8_t over) {
-    return static_cast<std::uint8_t>(std::lround(static_cast<float>(under) * (1.0f - a) + static_cast<float>(over) * a));
-  };
-  rgba[i] = mix(rgba[i], c.r);
-  rgba[i + 1] = mix(rgba[i + 1], c.g);
-  rgba[i + 2] = mix(rgba[i + 2], c.b);
-  rgba[i + 3] = static_cast<std::uint8_t>(std::max<int>(rgba[i + 3], static_cast<int>(std::lround(a * 255.0f))));
-}
-
 Image side_by_side(const std::vector<Image>& images, int gap, Rgba background) {
   int width = 0, height = 0;
   for (const Image& im : images) {

@@ -1,5 +1,5 @@
-// An RGBA8 image in memory, top row first: what the renderer reads back, the plots rasterise into, and the PNG
-// writer and the video encoder take.
+// An RGBA8 image in memory, top row first: what the renderer reads back and the PNG writer and
+// the video encoder take.
 #pragma once
 
 #include <cstdint>
@@ -22,8 +22,6 @@ struct Image {
   bool empty() const { return width <= 0 || height <= 0; }
   Rgba at(int x, int y) const;
   void set(int x, int y, Rgba c);
-  // Blends `c` over the pixel with coverage `alpha` (0..1) times c.a; outside the image: nothing.
-  void blend(int x, int y, Rgba c, float alpha);
 };
 
 // Images side by side, left to right, top-aligned, `gap` pixels of `background` between them.

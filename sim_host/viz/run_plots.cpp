@@ -63,7 +63,18 @@ Figure learning_curves_figure(const RunData& run, int width) {
   speed.title = "Progress (10 s windows)";
   speed.x_label = "simulated time (s)";
   speed.y_label = "m/s";
+  if (run.log.has("heading_speed_mps")) {
+    Series heading;
+    heading.label = "heading speed";
+    heading.x = t;
+    heading.y = running_mean(run.log.values("heading_speed_mps"), window);
+    heading.colour = palette(1);
+    heading.width = 1.2;
+    speed.series.push_back(std::move(heading));
+  }
   {
+    // Drawn after the heading speed so that it stays on top where the two agree: net progress is the figure
+    // that judges a gait.
     Series net;
     net.label = "net progress";
     for (const auto& [time, v] : net_progress_series(run)) {
@@ -73,14 +84,6 @@ Figure learning_curves_figure(const RunData& run, int width) {
     net.colour = palette(0);
     net.width = 2.0;
     speed.series.push_back(std::move(net));
-  }
-  if (run.log.has("heading_speed_mps")) {
-    Series heading;
-    heading.label = "heading speed";
-    heading.x = t;
-    heading.y = running_mean(run.log.values("heading_speed_mps"), window);
-    heading.colour = palette(1);
-    speed.series.push_back(std::move(heading));
   }
   if (run.reference_net_speed_mps && !t.empty()) {
     speed.series.push_back(reference_line(*run.reference_net_speed_mps, 0.0, t.back()));

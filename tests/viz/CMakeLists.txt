@@ -1,0 +1,14 @@
+# Picture tests: the plots (charts, PNG and SVG files, `vertebra plot`), the run-directory reader; the 3-D scene,
+# the offscreen renderer, the MP4 encoder and the window viewer when the viewer is built.
+add_executable(viz_tests
+  test_chart.cpp
+  test_run_data.cpp
+  test_cli_plot.cpp
+)
+target_link_libraries(viz_tests PRIVATE vertebra_plot GTest::gtest_main)
+target_compile_definitions(viz_tests PRIVATE
+  VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VERTEBRA_CLI="$<TARGET_FILE:vertebra>")
+add_dependencies(viz_tests vertebra)
+vertebra_strict(viz_tests)
+gtest_discover_tests(viz_tests TEST_PREFIX "viz." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viz)
