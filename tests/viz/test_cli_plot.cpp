@@ -52,5 +52,27 @@ TEST(CliPlot, BadInputSaysWhat) {
   }
 }
 
+TEST(CliPlot, BenchReportGivesOneFigure) {
+  // tools/bench-learning's layout: OUT/bench.json, OUT/<variant>/seed<N>/ per run.
+  const std::string out = scratch_dir();
+  make_learning_run(scratch_dir("default/seed1"), 0.2);
+  make_learning_run(scratch_dir("default/seed2"), 0.3);
+  write_file(out, "bench.json", R"({"robot": "configs/snake6.toml", "variants": {"default": {"runs": {
+      "1": {"fraction_of_reference": 0.36, "reference_net_speed_mps": 0.56},
+      "2": {"fraction_of_reference": 0.54, "reference_net_speed_mps": 0.56}}}}})");
+  const Outcome o = vertebra("plot --bench " + out + "/bench.json");
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_TRUE(is_png(out + "/bench.png"));
+  EXPECT_TRUE(is_svg(out + "/bench.svg"));
+}
+
+TEST(CliPlot, BenchReportWithAMissingRunNamesIt) {
+  const std::string out = scratch_dir();
+  write_file(out, "bench.json", R"({"variants": {"default": {"runs": {"7": {}}}}})");
+  const Outcome o = vertebra("plot --bench " + out + "/bench.json");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_TRUE(o.mentions("default/seed7")) << o.output;
+}
+
 }  // namespace
 }  // namespace vertebra::viz::test
