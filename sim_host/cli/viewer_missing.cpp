@@ -23,7 +23,9 @@ void add_stub(CLI::App& app, const char* name, const char* help) {
 }  // namespace
 
 void add_view_command(CLI::App& app) { add_stub(app, "view", "Replay a run in a window (not in this build)"); }
+#ifndef VERTEBRA_RENDER_BUILT
 void add_render_command(CLI::App& app) { add_stub(app, "render", "Render a run to MP4 or PNG (not in this build)"); }
+#endif
 
 
 }  // namespace vertebra::sim::cli

@@ -13,8 +13,6 @@ glm::quat to_quat(const sim::Quat& q) {
   return glm::quat(static_cast<float>(q.w), static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z));
 }
 
-glm::vec3 to_vec(const sim::Vec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)}; }
-
 struct BodyPose {
   glm::vec3 position;
   glm::quat orientation;
@@ -23,7 +21,7 @@ struct BodyPose {
 BodyPose pose_between(const sim::Pose& a, const sim::Pose& b, float f) {
   glm::quat qa = to_quat(a.orientation), qb = to_quat(b.orientation);
   if (glm::dot(qa, qb) < 0.0f) qb = -qb;
-  return {glm::mix(to_vec(a.position), to_vec(b.position), f), glm::normalize(glm::slerp(qa, qb, f))};
+  return {glm::mix(to_glm(a.position), to_glm(b.position), f), glm::normalize(glm::slerp(qa, qb, f))};
 }
 
 bool is_leg(const std::string& name) { return name.rfind("leg", 0) == 0; }

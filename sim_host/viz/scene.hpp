@@ -15,6 +15,10 @@
 
 namespace vertebra::viz {
 
+inline glm::vec3 to_glm(const sim::Vec3& v) {
+  return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+}
+
 struct SceneBox {
   glm::mat4 model{1.0f};  // unit cube [-0.5, 0.5]^3 to world: pose x size
   glm::vec3 colour{0.8f};

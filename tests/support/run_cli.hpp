@@ -15,8 +15,10 @@ struct Outcome {
   bool mentions(const std::string& text) const { return output.find(text) != std::string::npos; }
 };
 
-inline Outcome vertebra(const std::string& args) {
-  const std::string command = std::string("cd ") + VERTEBRA_SOURCE_DIR + " && " + VERTEBRA_CLI + " " + args + " 2>&1";
+// `env`: VAR=VALUE assignments for the command's environment alone ("" for none).
+inline Outcome vertebra(const std::string& args, const std::string& env = "") {
+  const std::string command = std::string("cd ") + VERTEBRA_SOURCE_DIR + " && " + (env.empty() ? "" : "env " + env + " ") +
+                              VERTEBRA_CLI + " " + args + " 2>&1";
   Outcome outcome;
   std::FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return outcome;

@@ -10,5 +10,9 @@ target_compile_definitions(viz_tests PRIVATE
   VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VERTEBRA_CLI="$<TARGET_FILE:vertebra>")
 add_dependencies(viz_tests vertebra)
+if(TARGET vertebra_viz)
+  target_sources(viz_tests PRIVATE test_render.cpp test_cli_render.cpp)
+  target_link_libraries(viz_tests PRIVATE vertebra_viz)
+endif()
 vertebra_strict(viz_tests)
 gtest_discover_tests(viz_tests TEST_PREFIX "viz." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viz)
