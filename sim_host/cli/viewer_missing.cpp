@@ -11,7 +11,7 @@ namespace {
 [[noreturn]] void missing(const std::string& what) {
   throw CommandError(what +
                      ": this vertebra was built without the viewer (OpenGL, EGL, GLFW, Dear ImGui, libavcodec were "
-                     "not found at configure time); run tools/install-deps --viewer, then configure and build again");
+                     "not found at configure time); run tools/install-deps, then configure and build again");
 }
 
 void add_stub(CLI::App& app, const char* name, const char* help) {
@@ -23,9 +23,7 @@ void add_stub(CLI::App& app, const char* name, const char* help) {
 }  // namespace
 
 void add_view_command(CLI::App& app) { add_stub(app, "view", "Replay a run in a window (not in this build)"); }
-#ifndef VERTEBRA_RENDER_BUILT
 void add_render_command(CLI::App& app) { add_stub(app, "render", "Render a run to MP4 or PNG (not in this build)"); }
-#endif
 
 
 }  // namespace vertebra::sim::cli

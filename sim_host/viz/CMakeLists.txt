@@ -29,8 +29,7 @@ if(NOT VERTEBRA_VIEWER STREQUAL "OFF")
   find_package(OpenGL COMPONENTS OpenGL EGL)
   pkg_check_modules(VIEWER_LIBS IMPORTED_TARGET glfw3 libavcodec libavformat libavutil libswscale)
   find_path(GLM_INCLUDE_DIR glm/glm.hpp)
-  find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui)
-  find_library(IMGUI_LIBRARY imgui)
+  pkg_check_modules(IMGUI IMPORTED_TARGET imgui)  # Debian's imgui.pc also links stb, which ImGui's fonts use
   set(missing "")
   if(NOT OpenGL_OpenGL_FOUND OR NOT OpenGL_EGL_FOUND)
     list(APPEND missing "OpenGL/EGL (libgl-dev libegl-dev)")
@@ -41,7 +40,7 @@ if(NOT VERTEBRA_VIEWER STREQUAL "OFF")
   if(NOT GLM_INCLUDE_DIR)
     list(APPEND missing "GLM (libglm-dev)")
   endif()
-  if(NOT IMGUI_INCLUDE_DIR OR NOT IMGUI_LIBRARY)
+  if(NOT IMGUI_FOUND)
     list(APPEND missing "Dear ImGui (libimgui-dev)")
   endif()
   if(missing)
@@ -67,12 +66,14 @@ if(VERTEBRA_HAVE_VIEWER)
     video_encoder.cpp
     progress_bar.cpp
     frame_renderer.cpp
+    window_surface.cpp
+    viewer_panel.cpp
+    viewer.cpp
   )
   target_include_directories(vertebra_viz PUBLIC ${PROJECT_SOURCE_DIR})
   target_include_directories(vertebra_viz SYSTEM PUBLIC ${GLM_INCLUDE_DIR})
-  target_include_directories(vertebra_viz SYSTEM PRIVATE ${IMGUI_INCLUDE_DIR})
   target_link_libraries(vertebra_viz PUBLIC vertebra_plot PRIVATE OpenGL::OpenGL OpenGL::EGL PkgConfig::VIEWER_LIBS
-                        ${IMGUI_LIBRARY})
+                        PkgConfig::IMGUI)
   target_compile_definitions(vertebra_viz PRIVATE GL_GLEXT_PROTOTYPES GLFW_INCLUDE_NONE)
   vertebra_strict(vertebra_viz)
 endif()
