@@ -11,7 +11,7 @@ target_compile_definitions(viz_tests PRIVATE
   VERTEBRA_CLI="$<TARGET_FILE:vertebra>")
 add_dependencies(viz_tests vertebra)
 if(TARGET vertebra_viz)
-  target_sources(viz_tests PRIVATE test_render.cpp test_cli_render.cpp)
+  target_sources(viz_tests PRIVATE test_render.cpp test_cli_render.cpp test_cli_view.cpp)
   target_link_libraries(viz_tests PRIVATE vertebra_viz)
 endif()
 vertebra_strict(viz_tests)
