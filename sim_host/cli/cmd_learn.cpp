@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/learn_report.hpp"
+#include "sim_host/cli/live_view.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/learning/learn_runner.hpp"
 #include "sim_host/learning/profile_config.hpp"
@@ -20,6 +22,9 @@ struct LearnCommand {
   MissionFlags mission;
   bool no_trajectory = false;
   bool progress = false;
+  bool view = false;
+  long view_frames = 0;
+  std::string view_screenshot;
   std::vector<std::string> kills;
   std::string images;
 };
@@ -57,8 +62,25 @@ void run_learn_command(const LearnCommand& cmd) {
   options.command_line = command_line();
   prepare_out(cmd.run);
   for (const std::string& k : cmd.kills) options.kills.push_back(parse_kill(k));
+  if (cmd.view_frames > 0 && !cmd.view) throw CommandError("--view-frames needs --view");
+  if (!cmd.view_screenshot.empty() && cmd.view_frames == 0) throw CommandError("--view-screenshot needs --view-frames N");
+  if (cmd.view && !viewer_built()) {
+    throw CommandError("--view: this vertebra was built without the viewer (OpenGL, EGL, GLFW, Dear ImGui, libavcodec "
+                       "were not found at configure time); run tools/install-deps, then configure and build again");
+  }
   const auto start = std::chrono::steady_clock::now();
-  auto summary = learning::run_learn(loaded, *profile, options);
+  std::optional<Result<nlohmann::json>> result;
+  const auto learn = [&](learning::RunObserver* observer) {
+    learning::LearnOptions watched = options;
+    watched.observer = observer;
+    result.emplace(learning::run_learn(loaded, *profile, watched));
+  };
+  if (cmd.view) {
+    learn_with_view(cmd.run.out, learn, cmd.view_frames, cmd.view_screenshot);
+  } else {
+    learn(nullptr);
+  }
+  auto& summary = *result;
   if (!summary) throw CommandError(summary.error().message);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   print_learning_summary(*summary, wall);
@@ -77,11 +99,19 @@ void add_learn_command(CLI::App& app) {
   add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
   cmd->add_flag("--progress", state->progress, "Print a progress line every 10 simulated seconds");
+  cmd->add_flag("--view", state->view,
+                "Show the run live in a window (paced to the window's playback speed); closing the window ends the "
+                "view, not the run");
+  cmd->add_option("--view-frames", state->view_frames, "With --view: close the window after N frames (scripted runs)")
+      ->check(CLI::Range(1L, 100000000L))
+      ->type_name("N");
   cmd->add_option("--kill", state->kills, "Stop a module's node at a simulated time, MODULE@SECONDS (repeatable)");
   cmd->add_option("--images", state->images,
                   "Directory of the modules' learner images: each restores DIR/module_<i>.image if present and "
                   "saves it (service kSaveRules) after the last cycle")
       ->type_name("DIR");
+  cmd->add_option("--view-screenshot", state->view_screenshot, "With --view-frames: save the last frame as a PNG")
+      ->type_name("FILE");
   cmd->callback([state] { run_learn_command(*state); });
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/live_view.hpp"
 
 namespace vertebra::sim::cli {
 namespace {
@@ -24,6 +25,12 @@ void add_stub(CLI::App& app, const char* name, const char* help) {
 
 void add_view_command(CLI::App& app) { add_stub(app, "view", "Replay a run in a window (not in this build)"); }
 void add_render_command(CLI::App& app) { add_stub(app, "render", "Render a run to MP4 or PNG (not in this build)"); }
+
+bool viewer_built() { return false; }
+
+void learn_with_view(const std::string&, const std::function<void(learning::RunObserver*)>&, long, const std::string&) {
+  missing("vertebra learn --view");
+}
 
 
 }  // namespace vertebra::sim::cli

@@ -121,6 +121,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   const std::uint64_t timeout_us = to_us(options.plant_timeout_s);
   const std::uint64_t poll_us = std::max<std::uint64_t>(1, to_us(options.poll_step_s));
   double next_progress = 10.0;
+  if (options.observer != nullptr) options.observer->started(plant, options.mission);
   for (std::uint32_t k = 0; k < cycles; ++k) {
     clock.set_us(to_us(plant.time()));
     plant_node.begin_cycle(k, k == 0, true);
@@ -136,6 +137,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
     const CycleResult c = plant_node.end_cycle();
     recorder.value()->record(c.step);
     log->row(c.step.time, c, plant_node.views());
+    if (options.observer != nullptr) options.observer->cycle(plant, c, plant_node.views());
     if (options.progress && c.step.time >= next_progress) {
       std::fprintf(stderr, "t=%6.1f s  speed %.3f m/s  rules: common %u specific %u\n", c.step.time,
                    c.step.reward_mps, plant_node.views()[0].common_rules, plant_node.views()[0].specific_rules);

@@ -14,7 +14,24 @@
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
+namespace vertebra::sim {
+class Plant;
+}  // namespace vertebra::sim
+
 namespace vertebra::sim::learning {
+
+struct CycleResult;
+struct ModuleView;
+
+// Watches a run as it goes (`learn --view`), on the runner's thread: started() once the plant is built, before
+// the first cycle; cycle() after every control period, once that period's rows are logged. A slow observer slows
+// the run down (the view paces it to its playback speed) but changes nothing in it.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void started(const Plant& plant, const Mission& mission) = 0;
+  virtual void cycle(const Plant& plant, const CycleResult& result, const std::vector<ModuleView>& views) = 0;
+};
 
 struct ModuleKill {
   int module = 0;       // module id to stop
@@ -35,6 +52,7 @@ struct LearnOptions {
   std::string images;
   Mission mission;                 // the goal and the reward (goal.hpp)
   std::string command_line;        // recorded in summary.json
+  RunObserver* observer = nullptr; // not owned; none by default
 };
 
 // Runs and writes DIR/{log.csv,summary.json,trajectory.bin,learning.csv,rules/module_<i>.txt}. Returns the summary.

@@ -11,10 +11,10 @@ namespace {
 
 using vertebra::test::Outcome;
 
-// `vertebra view ARGS` on a virtual X server of its own.
-Outcome view_under_xvfb(const std::string& args) {
+// `vertebra ARGS` on a virtual X server of its own.
+Outcome under_xvfb(const std::string& args) {
   const std::string command = std::string("cd ") + VERTEBRA_SOURCE_DIR + " && xvfb-run -a -s '-screen 0 1024x768x24' " +
-                              VERTEBRA_CLI + " view " + args + " 2>&1";
+                              VERTEBRA_CLI + " " + args + " 2>&1";
   Outcome outcome;
   std::FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return outcome;
@@ -39,7 +39,7 @@ std::size_t robot_pixels(const Image& image) {
 TEST(CliView, ScreenshotUnderXvfbShowsTheRobot) {
   const std::string dir = scratch_dir();
   write_row_trajectory(dir + "/trajectory.bin", Row{});
-  const Outcome o = view_under_xvfb(dir + " --frames 5 --size 640x480 --screenshot " + dir + "/shot.png");
+  const Outcome o = under_xvfb("view " + dir + " --frames 5 --size 640x480 --screenshot " + dir + "/shot.png");
   ASSERT_EQ(o.status, 0) << o.output;
   auto shot = read_png(dir + "/shot.png");
   ASSERT_TRUE(shot.ok()) << shot.error().message;
@@ -51,9 +51,46 @@ TEST(CliView, ScreenshotUnderXvfbShowsTheRobot) {
 TEST(CliView, GaitRunWithItsLogUnderXvfb) {
   const std::string dir = scratch_dir();
   make_gait_run(dir);
-  const Outcome o = view_under_xvfb(dir + " --frames 3 --camera top --size 320x240 --screenshot " + dir + "/shot.png");
+  const Outcome o = under_xvfb("view " + dir + " --frames 3 --camera top --size 320x240 --screenshot " + dir + "/shot.png");
   ASSERT_EQ(o.status, 0) << o.output;
   EXPECT_TRUE(is_png(dir + "/shot.png"));
+}
+
+TEST(CliLearnView, LiveViewShowsTheRobotAndTheRunLosesNothing) {
+  // The same run with and without the live window: every file is written, and the run is the same run.
+  const std::string viewed = scratch_dir("viewed"), plain = scratch_dir("plain");
+  const std::string learn = "learn --robot configs/snake6.toml --seconds 3 --seed 5 --overwrite --out ";
+  const Outcome o = under_xvfb(learn + viewed + " --view --view-frames 20 --view-screenshot " + viewed + "/shot.png");
+  ASSERT_EQ(o.status, 0) << o.output;
+  const Outcome p = vertebra::test::vertebra(learn + plain);
+  ASSERT_EQ(p.status, 0) << p.output;
+  for (const char* file : {"log.csv", "learning.csv", "trajectory.bin", "rules/module_1.txt"}) {
+    EXPECT_EQ(read_file(viewed + "/" + file), read_file(plain + "/" + file)) << file;
+  }
+  EXPECT_FALSE(read_file(viewed + "/summary.json").empty());
+  auto shot = read_png(viewed + "/shot.png");
+  ASSERT_TRUE(shot.ok()) << shot.error().message;
+  EXPECT_GT(robot_pixels(*shot), 1000u) << "no robot in " << viewed << "/shot.png";
+}
+
+TEST(CliLearnView, FlagsThatNeedViewSaySo) {
+  const std::string dir = scratch_dir();
+  const std::string learn = "learn --robot configs/snake6.toml --seconds 1 --overwrite --out " + dir;
+  const Outcome frames = vertebra::test::vertebra(learn + " --view-frames 3");
+  EXPECT_EQ(frames.status, 2);
+  EXPECT_TRUE(frames.mentions("--view")) << frames.output;
+  const Outcome shot = vertebra::test::vertebra(learn + " --view --view-screenshot x.png");
+  EXPECT_EQ(shot.status, 2);
+  EXPECT_TRUE(shot.mentions("--view-frames")) << shot.output;
+}
+
+TEST(CliLearnView, NoDisplayTheRunGoesOnWithoutAView) {
+  const std::string dir = scratch_dir();
+  const Outcome o = vertebra::test::vertebra("learn --robot configs/snake6.toml --seconds 1 --overwrite --view --out " + dir,
+                                             "DISPLAY= WAYLAND_DISPLAY=");
+  EXPECT_EQ(o.status, 0) << o.output;
+  EXPECT_TRUE(o.mentions("without a view")) << o.output;
+  EXPECT_FALSE(read_file(dir + "/summary.json").empty());
 }
 
 TEST(CliView, NoDisplayIsAClearError) {

@@ -1,0 +1,25 @@
+// `vertebra learn --view`: the run goes on a worker thread and reports every control period to a LiveFeed, which
+// the viewer's window (on the main thread, where windows must live) shows as it arrives. The feed paces the run
+// to the viewer's playback speed while the window is open; closing the window ends the pacing and the view, and
+// the run goes on at full speed to its end, writing every file it would have written without --view.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "sim_host/learning/learn_runner.hpp"
+
+namespace vertebra::sim::cli {
+
+// False in a build without the viewer's libraries (then learn --view says so before it starts).
+bool viewer_built();
+
+// Runs `learn` (which must pass the observer on to run_learn) on a worker thread and shows it in a window titled
+// after `out_dir`; returns when both the run and the window are done. An exception thrown by `learn` is rethrown
+// here. A window that cannot be opened is reported on stderr and the run goes on without it.
+// `frames` > 0 closes the window after that many frames, saving the last as the PNG `screenshot` unless it is ""
+// (scripted runs, tests).
+void learn_with_view(const std::string& out_dir, const std::function<void(learning::RunObserver*)>& learn,
+                     long frames = 0, const std::string& screenshot = "");
+
+}  // namespace vertebra::sim::cli
