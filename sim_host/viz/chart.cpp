@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include <cairo-svg.h>
@@ -117,7 +118,7 @@ void draw_panel(const Panel& p, Canvas& c, double x0, double y0, double w, doubl
     if (!m.label.empty()) c.text(X(m.x) + m.radius + 4, Y(m.y) + 4, m.label, kInk);
   }
 
-  // Legend: top right inside the plot.
+  // Legend: inside the plot, in a corner.
   std::vector<const Series*> listed;
   double longest = 0.0;
   for (const Series& s : p.series) {
@@ -127,7 +128,24 @@ void draw_panel(const Panel& p, Canvas& c, double x0, double y0, double w, doubl
   }
   if (!listed.empty()) {
     const double lw = longest + 40, lh = 16.0 * static_cast<double>(listed.size()) + 6;
-    const double lx = px + pw - lw - 6, ly = py + 6;
+    // The inside corner that hides the fewest data points: top right, bottom right, top left, bottom left.
+    const Point2 corners[] = {{px + pw - lw - 6, py + 6}, {px + pw - lw - 6, py + ph - lh - 6},
+                              {px + 6, py + 6}, {px + 6, py + ph - lh - 6}};
+    std::size_t best = 0, fewest = SIZE_MAX;
+    for (std::size_t k = 0; k < 4; ++k) {
+      std::size_t hidden = 0;
+      for (const Series& s : p.series) {
+        for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+          const double x = X(s.x[i]), y = Y(s.y[i]);
+          if (x >= corners[k].x && x <= corners[k].x + lw && y >= corners[k].y && y <= corners[k].y + lh) ++hidden;
+        }
+      }
+      if (hidden < fewest) {
+        fewest = hidden;
+        best = k;
+      }
+    }
+    const double lx = corners[best].x, ly = corners[best].y;
     c.fill_rect(lx, ly, lw, lh, {255, 255, 255, 220});
     for (std::size_t i = 0; i < listed.size(); ++i) {
       const double yy = ly + 11 + 16.0 * static_cast<double>(i);

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -194,6 +195,21 @@ struct GlRenderer::State {
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
   }
 };
+
+Image read_pixels(int width, int height) {
+  Image image(width, height);
+  std::vector<std::uint8_t> rows(image.rgba.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  // OpenGL's first row is the bottom one.
+  const std::size_t stride = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height; ++y) {
+    std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * stride,
+                rows.data() + static_cast<std::size_t>(height - 1 - y) * stride, stride);
+  }
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  return image;
+}
 
 std::string gl_description() {
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));

@@ -9,6 +9,7 @@
 
 #include "sim_host/result.hpp"
 #include "sim_host/viz/camera.hpp"
+#include "sim_host/viz/image.hpp"
 #include "sim_host/viz/scene.hpp"
 
 namespace vertebra::viz {
@@ -28,6 +29,10 @@ class GlRenderer {
   struct State;
   std::unique_ptr<State> s_;
 };
+
+// The bound read framebuffer's colour, `width` x `height` from the bottom left, as an opaque Image, top row first.
+// (Translucent marks blended onto the opaque ground leave alpha below 1 there: the picture itself is opaque.)
+Image read_pixels(int width, int height);
 
 // The current context's GL_RENDERER and GL_VERSION strings.
 std::string gl_description();

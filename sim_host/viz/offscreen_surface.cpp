@@ -8,6 +8,8 @@
 #include <cstring>
 #include <string>
 
+#include "sim_host/viz/gl_renderer.hpp"
+
 namespace vertebra::viz {
 namespace {
 
@@ -116,18 +118,7 @@ Image OffscreenSurface::read() {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
-  Image image(width_, height_);
-  std::vector<std::uint8_t> rows(image.rgba.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  // OpenGL's first row is the bottom one.
-  const std::size_t stride = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_; ++y) {
-    std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * stride,
-                rows.data() + static_cast<std::size_t>(height_ - 1 - y) * stride, stride);
-  }
-  // Translucent marks blended onto the opaque ground leave alpha below 1: the picture itself is opaque.
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  Image image = read_pixels(width_, height_);
   bind();
   return image;
 }

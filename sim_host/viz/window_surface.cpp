@@ -6,8 +6,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
-#include <cstring>
-#include <vector>
+#include "sim_host/viz/gl_renderer.hpp"
 
 namespace vertebra::viz {
 namespace {
@@ -84,20 +83,9 @@ void WindowSurface::draw_panel() {
 }
 
 Image WindowSurface::read() const {
-  const int w = width(), h = height();
-  Image image(w, h);
-  std::vector<std::uint8_t> rows(image.rgba.size());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  const std::size_t stride = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h; ++y) {
-    std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * stride,
-                rows.data() + static_cast<std::size_t>(h - 1 - y) * stride, stride);
-  }
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
-  return image;
+  return read_pixels(width(), height());
 }
 
 void WindowSurface::present() { glfwSwapBuffers(window_); }

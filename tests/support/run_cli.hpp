@@ -15,10 +15,9 @@ struct Outcome {
   bool mentions(const std::string& text) const { return output.find(text) != std::string::npos; }
 };
 
-// `env`: VAR=VALUE assignments for the command's environment alone ("" for none).
-inline Outcome vertebra(const std::string& args, const std::string& env = "") {
-  const std::string command = std::string("cd ") + VERTEBRA_SOURCE_DIR + " && " + (env.empty() ? "" : "env " + env + " ") +
-                              VERTEBRA_CLI + " " + args + " 2>&1";
+// Runs a shell command line and captures its exit status and its output (stdout and stderr, when the command
+// sends stderr to stdout).
+inline Outcome run_shell(const std::string& command) {
   Outcome outcome;
   std::FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return outcome;
@@ -27,6 +26,13 @@ inline Outcome vertebra(const std::string& args, const std::string& env = "") {
   const int status = pclose(pipe);
   outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return outcome;
+}
+
+// `env`: VAR=VALUE assignments for the command's environment alone ("" for none); `launcher`: a program that
+// runs the command (xvfb-run, for one), "" for none.
+inline Outcome vertebra(const std::string& args, const std::string& env = "", const std::string& launcher = "") {
+  return run_shell(std::string("cd ") + VERTEBRA_SOURCE_DIR + " && " + (env.empty() ? "" : "env " + env + " ") +
+                   (launcher.empty() ? "" : launcher + " ") + VERTEBRA_CLI + " " + args + " 2>&1");
 }
 
 inline bool mentions(const Outcome& outcome, const std::string& text) { return outcome.mentions(text); }

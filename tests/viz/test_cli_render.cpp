@@ -15,17 +15,11 @@ namespace {
 using vertebra::test::Outcome;
 using vertebra::test::vertebra;
 
-// ffprobe's answer for the video stream of `path`: "frames duration".
+// ffprobe's answer for the video stream of `path`: codec, duration and frames, one a line.
 std::string probe(const std::string& path) {
-  const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                              "stream=nb_read_frames,duration,codec_name -of default=nw=1:nk=1 " + path + " 2>&1";
-  std::string output;
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return "";
-  char buffer[256];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
-  pclose(pipe);
-  return output;
+  return vertebra::test::run_shell("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                                   "stream=nb_read_frames,duration,codec_name -of default=nw=1:nk=1 " + path + " 2>&1")
+      .output;
 }
 
 TEST(CliRender, Mp4HasTheFramesAndDuration) {
@@ -34,7 +28,6 @@ TEST(CliRender, Mp4HasTheFramesAndDuration) {
   const Outcome o = vertebra("render " + dir + " --out " + dir + "/video/run.mp4 --fps 12 --size 160x120 --from 0.5");
   ASSERT_EQ(o.status, 0) << o.output;
   EXPECT_TRUE(o.mentions("18 frames")) << o.output;
-  // codec, duration, frames: one a line, in ffprobe's order of the entries.
   EXPECT_EQ(probe(dir + "/video/run.mp4"), "h264\n1.500000\n18\n");
 }
 

@@ -13,16 +13,7 @@ using vertebra::test::Outcome;
 
 // `vertebra ARGS` on a virtual X server of its own.
 Outcome under_xvfb(const std::string& args) {
-  const std::string command = std::string("cd ") + VERTEBRA_SOURCE_DIR + " && xvfb-run -a -s '-screen 0 1024x768x24' " +
-                              VERTEBRA_CLI + " " + args + " 2>&1";
-  Outcome outcome;
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) outcome.output.append(buffer, n);
-  const int status = pclose(pipe);
-  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
+  return vertebra::test::vertebra(args, "", "xvfb-run -a -s '-screen 0 1024x768x24'");
 }
 
 std::size_t robot_pixels(const Image& image) {
