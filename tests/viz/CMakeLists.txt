@@ -15,4 +15,5 @@ if(TARGET vertebra_viz)
   target_link_libraries(viz_tests PRIVATE vertebra_viz)
 endif()
 vertebra_strict(viz_tests)
-gtest_discover_tests(viz_tests TEST_PREFIX "viz." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viz)
+# One at a time: the window tests each start an X server (xvfb-run -a), and two started together can collide.
+gtest_discover_tests(viz_tests TEST_PREFIX "viz." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viz RESOURCE_LOCK x_display)

@@ -11,9 +11,16 @@ namespace {
 
 using vertebra::test::Outcome;
 
-// `vertebra ARGS` on a virtual X server of its own.
+// `vertebra ARGS` on a virtual X server of its own. xvfb-run -a picks a free display number, but two started at
+// the same moment (another suite, another checkout's tests) can pick the same one and one of them fails to start:
+// that is tried again, a few times.
 Outcome under_xvfb(const std::string& args) {
-  return vertebra::test::vertebra(args, "", "xvfb-run -a -s '-screen 0 1024x768x24'");
+  Outcome o;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    o = vertebra::test::vertebra(args, "", "xvfb-run -a -s '-screen 0 1024x768x24'");
+    if (!o.mentions("xvfb-run: error")) break;
+  }
+  return o;
 }
 
 std::size_t robot_pixels(const Image& image) {

@@ -9,6 +9,11 @@
 #include "support.hpp"
 #include "trajectory_file.hpp"
 
+namespace vertebra::viz {
+// How gtest names a camera in the test list ("follow", not its bytes).
+inline void PrintTo(CameraMode mode, std::ostream* os) { *os << to_string(mode); }
+}  // namespace vertebra::viz
+
 namespace vertebra::viz::test {
 namespace {
 
