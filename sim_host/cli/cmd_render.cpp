@@ -56,7 +56,7 @@ void run_render_command(const RenderCommand& cmd) {
   if (ec) throw CommandError("--out " + cmd.out + ": cannot create " + parent.string() + ": " + ec.message());
   if (strip) {
     if (auto ok = viz::render_strip(source, options, cmd.strip, cmd.out); !ok) throw CommandError(ok.error().message);
-    std::printf("wrote %s (%d pictures)\n", cmd.out.c_str(), cmd.strip);
+    std::printf("wrote %s (%d picture%s)\n", cmd.out.c_str(), cmd.strip, cmd.strip == 1 ? "" : "s");
     return;
   }
   auto frames = viz::render_video(source, options, cmd.out);
