@@ -65,8 +65,7 @@ void run_learn_command(const LearnCommand& cmd) {
   if (cmd.view_frames > 0 && !cmd.view) throw CommandError("--view-frames needs --view");
   if (!cmd.view_screenshot.empty() && cmd.view_frames == 0) throw CommandError("--view-screenshot needs --view-frames N");
   if (cmd.view && !viewer_built()) {
-    throw CommandError("--view: this vertebra was built without the viewer (OpenGL, EGL, GLFW, Dear ImGui, libavcodec "
-                       "were not found at configure time); run tools/install-deps, then configure and build again");
+    throw CommandError(std::string("--view: ") + kNoViewer);
   }
   const auto start = std::chrono::steady_clock::now();
   std::optional<Result<nlohmann::json>> result;

@@ -9,11 +9,7 @@
 namespace vertebra::sim::cli {
 namespace {
 
-[[noreturn]] void missing(const std::string& what) {
-  throw CommandError(what +
-                     ": this vertebra was built without the viewer (OpenGL, EGL, GLFW, Dear ImGui, libavcodec were "
-                     "not found at configure time); run tools/install-deps, then configure and build again");
-}
+[[noreturn]] void missing(const std::string& what) { throw CommandError(what + ": " + kNoViewer); }
 
 void add_stub(CLI::App& app, const char* name, const char* help) {
   CLI::App* cmd = app.add_subcommand(name, help);
@@ -31,6 +27,5 @@ bool viewer_built() { return false; }
 void learn_with_view(const std::string&, const std::function<void(learning::RunObserver*)>&, long, const std::string&) {
   missing("vertebra learn --view");
 }
-
 
 }  // namespace vertebra::sim::cli
