@@ -211,12 +211,6 @@ Image read_pixels(int width, int height) {
   return image;
 }
 
-std::string gl_description() {
-  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  return std::string(renderer != nullptr ? renderer : "?") + ", OpenGL " + (version != nullptr ? version : "?");
-}
-
 sim::Result<std::unique_ptr<GlRenderer>> GlRenderer::create() {
   std::unique_ptr<GlRenderer> r(new GlRenderer());
   r->s_ = std::make_unique<State>();

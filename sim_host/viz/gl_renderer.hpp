@@ -34,7 +34,4 @@ class GlRenderer {
 // (Translucent marks blended onto the opaque ground leave alpha below 1 there: the picture itself is opaque.)
 Image read_pixels(int width, int height);
 
-// The current context's GL_RENDERER and GL_VERSION strings.
-std::string gl_description();
-
 }  // namespace vertebra::viz

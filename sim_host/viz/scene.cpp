@@ -85,7 +85,6 @@ Scene SceneSource::at(double t) const {
   int module_count = 0;
   s.bounds_min = glm::vec3(1e9f);
   s.bounds_max = glm::vec3(-1e9f);
-  glm::vec3 head{0.0f}, tail{0.0f};
   for (const sim::TrajectoryShape& shape : tr.shapes) {
     const BodyPose& p = poses[shape.body];
     const glm::quat local(shape.rotation[0], shape.rotation[1], shape.rotation[2], shape.rotation[3]);
@@ -99,10 +98,7 @@ Scene SceneSource::at(double t) const {
     if (is_leg(name)) {
       box.colour = {0.36f, 0.42f, 0.52f};
     } else {
-      const int module = module_count++;
-      box.colour = module_colour(module);
-      if (module == 0) head = centre;
-      tail = centre;
+      box.colour = module_colour(module_count++);
     }
     for (int k = 0; k < 8; ++k) {
       const glm::vec3 corner((k & 1) ? 0.5f : -0.5f, (k & 2) ? 0.5f : -0.5f, (k & 4) ? 0.5f : -0.5f);
@@ -112,8 +108,6 @@ Scene SceneSource::at(double t) const {
     }
     s.boxes.push_back(box);
   }
-  const glm::vec2 h(head.x - tail.x, head.y - tail.y);
-  if (glm::length(h) > 1e-6f) s.heading = glm::vec3(glm::normalize(h), 0.0f);
   s.start = coms_.empty() ? glm::vec3(0.0f) : coms_.front();
   s.com = coms_.empty() ? glm::vec3(0.0f) : glm::mix(coms_[i], coms_[std::min(j, coms_.size() - 1)], f);
   for (std::size_t k = 0; k <= i && k < coms_.size(); ++k) s.trail.push_back(coms_[k]);

@@ -31,7 +31,6 @@ struct Scene {
   GoalMark goal;
   glm::vec3 start{0.0f};        // the centre of mass at the first frame
   glm::vec3 com{0.0f};          // at t
-  glm::vec3 heading{1, 0, 0};   // horizontal unit vector, tail to head, at t
   glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};  // of the boxes at t
   float body_length = 0.6f;     // the robot's largest extent at the first frame (camera distances scale with it)
 };
