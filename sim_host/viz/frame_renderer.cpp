@@ -10,6 +10,15 @@
 #include "sim_host/viz/video_encoder.hpp"
 
 namespace vertebra::viz {
+namespace {
+
+std::string time_label(double t) {
+  char label[32];
+  std::snprintf(label, sizeof label, "t = %.2f s", t);
+  return label;
+}
+
+}  // namespace
 
 sim::Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(int width, int height) {
   std::unique_ptr<FrameRenderer> r(new FrameRenderer());
@@ -68,7 +77,9 @@ sim::Result<long> render_video(const SceneSource& source, const RenderOptions& o
   std::optional<ProgressBar> bar;
   if (options.progress) bar.emplace("render " + path, static_cast<long>(times.size()));
   for (std::size_t i = 0; i < times.size(); ++i) {
-    if (auto ok = (*encoder)->add((*renderer)->render(source.at(times[i]), camera)); !ok) return ok.error();
+    Image frame = (*renderer)->render(source.at(times[i]), camera);
+    draw_label(frame, time_label(times[i]));
+    if (auto ok = (*encoder)->add(frame); !ok) return ok.error();
     if (bar) bar->update(static_cast<long>(i + 1));
   }
   if (bar) bar->finish();
@@ -86,9 +97,7 @@ sim::Result<void> render_strip(const SceneSource& source, const RenderOptions& o
   std::vector<Image> pictures;
   for (double t : strip_frame_times(span->first, span->second, count)) {
     Image picture = (*renderer)->render(source.at(t), camera);
-    char label[32];
-    std::snprintf(label, sizeof label, "t = %.2f s", t);
-    draw_label(picture, label);
+    draw_label(picture, time_label(t));
     pictures.push_back(std::move(picture));
   }
   return write_png(path, side_by_side(pictures, 4, {255, 255, 255, 255}));

@@ -46,7 +46,8 @@ std::vector<double> video_frame_times(double from, double to, int fps);
 // `count` times spread evenly over [from, to], both ends included.
 std::vector<double> strip_frame_times(double from, double to, int count);
 
-// Renders the span to an H.264 MP4 at `path`; returns the number of frames.
+// Renders the span to an H.264 MP4 at `path`, each frame labelled with its simulated time; returns the number of
+// frames.
 sim::Result<long> render_video(const SceneSource& source, const RenderOptions& options, const std::string& path);
 
 // Renders `count` pictures of the span, each labelled with its time, side by side, to the PNG at `path`.

@@ -2,6 +2,7 @@
 
 #include <GL/glcorearb.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -301,7 +302,8 @@ void GlRenderer::draw(const Scene& scene, const CameraMatrices& camera, int widt
   } else if (scene.goal.kind == GoalMark::Kind::kDirection) {
     const glm::vec3 d(static_cast<float>(scene.goal.direction.x), static_cast<float>(scene.goal.direction.y), 0.0f);
     const glm::vec3 side(-d.y, d.x, 0.0f);
-    const float len = 3.0f * scale;
+    // Long enough to pass the robot, so that how far it strays from the goal's direction shows at any time.
+    const float len = std::max(3.0f * scale, glm::dot(scene.com - scene.start, d) + 2.0f * scale);
     const glm::vec3 tip = scene.start + d * (len + 0.4f * scale);
     ribbon({scene.start + d * (0.6f * scale), scene.start + d * len}, 0.03f * scale, 0.0f, flat);
     const glm::vec3 up(0, 0, 1);
