@@ -1,0 +1,78 @@
+// `vertebra plot`: a learning run and a gait run give learning_curves and path as PNG and SVG in RUN_DIR/plots
+// (or --out); a missing run directory, a run without log.csv and a bad flag exit with status 2 and say what.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "support.hpp"
+
+namespace vertebra::viz::test {
+namespace {
+
+using vertebra::test::Outcome;
+using vertebra::test::vertebra;
+
+TEST(CliPlot, LearningRunWritesBothFigures) {
+  const std::string dir = scratch_dir();
+  make_learning_run(dir);
+  const Outcome o = vertebra("plot " + dir);
+  ASSERT_EQ(o.status, 0) << o.output;
+  for (const char* stem : {"learning_curves", "path"}) {
+    EXPECT_TRUE(is_png(dir + "/plots/" + stem + ".png")) << stem;
+    EXPECT_TRUE(is_svg(dir + "/plots/" + stem + ".svg")) << stem;
+  }
+}
+
+TEST(CliPlot, GaitRunToAnotherDirectory) {
+  const std::string dir = scratch_dir("run"), out = scratch_dir("out");
+  make_gait_run(dir);
+  const Outcome o = vertebra("plot " + dir + " --out " + out + "/figures");
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_TRUE(is_png(out + "/figures/path.png"));
+  EXPECT_TRUE(is_svg(out + "/figures/learning_curves.svg"));
+}
+
+TEST(CliPlot, BadInputSaysWhat) {
+  const std::string empty = scratch_dir();
+  const struct {
+    std::string args;
+    std::string mention;
+  } cases[] = {
+      {"plot /nonexistent/run", "/nonexistent/run"},
+      {"plot " + empty, "log.csv"},
+      {"plot", "RUN_DIR"},
+      {"plot " + empty + " --width 10", "--width"},
+      {"plot " + empty + " --bogus", "--bogus"},
+      {"plot --bench /nonexistent/bench.json", "/nonexistent/bench.json"},
+  };
+  for (const auto& c : cases) {
+    const Outcome o = vertebra(c.args);
+    EXPECT_EQ(o.status, 2) << c.args << "\n" << o.output;
+    EXPECT_TRUE(o.mentions(c.mention)) << c.args << " should mention " << c.mention << "\n" << o.output;
+  }
+}
+
+TEST(CliPlot, BenchReportGivesOneFigure) {
+  // tools/bench-learning's layout: OUT/bench.json, OUT/<variant>/seed<N>/ per run.
+  const std::string out = scratch_dir();
+  make_learning_run(scratch_dir("default/seed1"), 0.2);
+  make_learning_run(scratch_dir("default/seed2"), 0.3);
+  write_file(out, "bench.json", R"({"robot": "configs/snake6.toml", "variants": {"default": {"runs": {
+      "1": {"fraction_of_reference": 0.36, "reference_net_speed_mps": 0.56},
+      "2": {"fraction_of_reference": 0.54, "reference_net_speed_mps": 0.56}}}}})");
+  const Outcome o = vertebra("plot --bench " + out + "/bench.json");
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_TRUE(is_png(out + "/bench.png"));
+  EXPECT_TRUE(is_svg(out + "/bench.svg"));
+}
+
+TEST(CliPlot, BenchReportWithAMissingRunNamesIt) {
+  const std::string out = scratch_dir();
+  write_file(out, "bench.json", R"({"variants": {"default": {"runs": {"7": {}}}}})");
+  const Outcome o = vertebra("plot --bench " + out + "/bench.json");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_TRUE(o.mentions("default/seed7")) << o.output;
+}
+
+}  // namespace
+}  // namespace vertebra::viz::test
