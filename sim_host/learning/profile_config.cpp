@@ -83,7 +83,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     t.number("lift_phase", lift_phase, -3.1416, 3.1416);
     const auto s = static_cast<std::uint8_t>(steps);
     if (step) {
-      int bearing_bins = 3;
+      int bearing_bins = 5;  // multiped_step_profile's default
       t.integer("bearing_bins", bearing_bins, 0, max_bins);
       profile = app::multiped_step_profile(n, s, read_deviations(steps), static_cast<float>(swing),
                                            static_cast<float>(lift), static_cast<float>(lift_phase),
