@@ -67,6 +67,7 @@ endif()
 add_library(vertebra_learning STATIC
   learning/profile_config.cpp
   learning/learning_log.cpp
+  learning/decision_log.cpp
   learning/rule_text.cpp
   learning/learn_runner.cpp
   learning/run_report.cpp

@@ -12,9 +12,9 @@
 namespace vertebra::sim {
 
 // What runs write at the top of their output directory (rules/ holds a learning run's rule files).
-inline constexpr std::array<const char*, 8> kRunFiles = {"log.csv",    "summary.json", "trajectory.bin",
-                                                          "learning.csv", "sweep.csv",   "best.json",
-                                                          "rules",      "images"};
+inline constexpr std::array<const char*, 9> kRunFiles = {"log.csv",   "summary.json",  "trajectory.bin",
+                                                          "learning.csv", "decisions.csv", "sweep.csv",
+                                                          "best.json", "rules",         "images"};
 
 // Creates `dir` if needed. If it holds any of kRunFiles: an Error naming them (and the flag), or with
 // `overwrite` they are removed (rules/ with its module_<i>.txt files; images/ is never touched: learner

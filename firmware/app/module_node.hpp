@@ -98,6 +98,10 @@ class ModuleNode {
   std::uint32_t cycle() const { return current_.cycle; }
   bool decided() const { return decided_; }
   std::uint8_t last_output() const { return last_output_; }
+  // The learner's decision of the node's last act (a copy: the deciding rule's premise and its statistics then;
+  // valid false before the first). Read only by host tools (the learning runner's decisions.csv); no frame
+  // carries it.
+  const core::Decision<Cap>& last_decision() const { return last_decision_; }
   bool learning() const { return learning_ && sync_learning_; }
   // What init() made of the saved image (kEmpty: none, or no storage).
   const ImageResult& restored() const { return restored_; }
@@ -385,6 +389,7 @@ class ModuleNode {
     current_.samples[neuron_] = mine;
     current_.present[neuron_] = true;
     last_output_ = y;
+    last_decision_ = d;
     decided_ = true;
     ++counters_.decisions;
     if (d.random) ++counters_.random_decisions;
@@ -653,6 +658,7 @@ class ModuleNode {
   hal::JointReading feeder_reading_{};
   bool feeder_reading_valid_ = false;
   std::uint8_t last_output_ = 0;
+  core::Decision<Cap> last_decision_{};
 };
 
 }  // namespace vertebra::app

@@ -83,7 +83,7 @@ void run_learn_command(const LearnCommand& cmd) {
   if (!summary) throw CommandError(summary.error().message);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   print_learning_summary(*summary, wall);
-  std::printf("wrote %s/{log.csv,learning.csv,summary.json%s,rules/}\n", cmd.run.out.c_str(),
+  std::printf("wrote %s/{log.csv,learning.csv,decisions.csv,summary.json%s,rules/}\n", cmd.run.out.c_str(),
               cmd.no_trajectory ? "" : ",trajectory.bin");
   if (!cmd.images.empty()) std::printf("learner images in %s/module_<i>.image\n", cmd.images.c_str());
 }

@@ -11,6 +11,7 @@
 #include "hal/host/file_storage.hpp"
 #include "hal/host/in_process_bus.hpp"
 #include "hal/host/simulated_joint_io.hpp"
+#include "sim_host/learning/decision_log.hpp"
 #include "sim_host/learning/learning_log.hpp"
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/plant_node.hpp"
@@ -87,6 +88,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   if (!recorder) return recorder.error();
   auto log = LearningLog::open(options.out, profile.modules);
   if (!log) return log.error();
+  auto decisions = DecisionLog::open(options.out, profile.modules);
+  if (!decisions) return decisions.error();
 
   hal::InProcessBus bus;
   hal::ManualClock clock;
@@ -121,6 +124,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   const std::uint64_t timeout_us = to_us(options.plant_timeout_s);
   const std::uint64_t poll_us = std::max<std::uint64_t>(1, to_us(options.poll_step_s));
   double next_progress = 10.0;
+  std::vector<std::string> deciding(modules.size());
   if (options.observer != nullptr) options.observer->started(plant, options.mission);
   for (std::uint32_t k = 0; k < cycles; ++k) {
     clock.set_us(to_us(plant.time()));
@@ -137,7 +141,18 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
     const CycleResult c = plant_node.end_cycle();
     recorder.value()->record(c.step);
     log->row(c.step.time, c, plant_node.views());
-    if (options.observer != nullptr) options.observer->cycle(plant, c, plant_node.views());
+    // The rule that decided each module's output in this period, read from the node (no frame carries it): only
+    // where the node acted in cycle k and the plant heard its SAMPLE, so "random" matches learning.csv.
+    for (std::size_t j = 0; j < modules.size(); ++j) {
+      const Node& n = *modules[j].node;
+      const bool heard = plant_node.views()[j].sample_in && n.decided() && n.cycle() == k;
+      deciding[j] = heard ? decision_text(n.last_decision(), n.learner().reward_scale()) : std::string(kNoDecision);
+    }
+    decisions->row(c.step.time, deciding);
+    if (options.observer != nullptr) {
+      options.observer->decisions(deciding);
+      options.observer->cycle(plant, c, plant_node.views());
+    }
     if (options.progress && c.step.time >= next_progress) {
       std::fprintf(stderr, "t=%6.1f s  speed %.3f m/s  rules: common %u specific %u\n", c.step.time,
                    c.step.reward_mps, plant_node.views()[0].common_rules, plant_node.views()[0].specific_rules);
@@ -207,6 +222,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   Result<void> reported = report_run(recorder.value()->summary(), *log, config, profile, facts, plant_node.failures(),
                                      cycle_stats, reports, options.out);
   if (!reported) return reported.error();
+  Result<void> decided = decisions->finish();
+  if (!decided) return decided.error();
   Result<void> closed = recorder.value()->finish();
   if (!closed) return closed.error();
   return recorder.value()->summary_now();

@@ -25,11 +25,13 @@ struct ModuleView;
 
 // Watches a run as it goes (`learn --view`), on the runner's thread: started() once the plant is built, before
 // the first cycle; cycle() after every control period, once that period's rows are logged. A slow observer slows
-// the run down (the view paces it to its playback speed) but changes nothing in it.
+// the run down (the view paces it to its playback speed) but changes nothing in it. decisions() comes just before
+// each cycle(), with that period's row of decisions.csv (decision_log.hpp): each module's deciding rule as text.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
   virtual void started(const Plant& plant, const Mission& mission) = 0;
+  virtual void decisions(const std::vector<std::string>& rules) { static_cast<void>(rules); }
   virtual void cycle(const Plant& plant, const CycleResult& result, const std::vector<ModuleView>& views) = 0;
 };
 
@@ -55,7 +57,7 @@ struct LearnOptions {
   RunObserver* observer = nullptr; // not owned; none by default
 };
 
-// Runs and writes DIR/{log.csv,summary.json,trajectory.bin,learning.csv,rules/module_<i>.txt}. Returns the summary.
+// Runs and writes DIR/{log.csv,summary.json,trajectory.bin,learning.csv,decisions.csv,rules/module_<i>.txt}. Returns the summary.
 // With LearnOptions::images, each module's entry in summary.json also says what it restored and saved.
 Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotProfile& profile,
                                  const LearnOptions& options);
