@@ -47,7 +47,7 @@ void run_view_command(const ViewCommand& cmd) {
 void add_view_command(CLI::App& app) {
   auto state = std::make_shared<ViewCommand>();
   CLI::App* cmd = app.add_subcommand("view", "Replay a run in a window: the robot, its path, the goal, speed curves, rules");
-  cmd->add_option("RUN_DIR", state->run_dir, "A run's output directory (trajectory.bin; log.csv, learning.csv, rules/)")
+  cmd->add_option("RUN_DIR", state->run_dir, "A run's output directory (trajectory.bin; log.csv, learning.csv, decisions.csv, rules/)")
       ->required();
   cmd->add_option("--camera", state->camera, "follow, top, side or orbit")->type_name("MODE")->capture_default_str();
   cmd->add_option("--speed", state->speed, "Playback speed, x real time")->check(CLI::Range(0.05, 100.0))->capture_default_str();

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "sim_host/goal.hpp"
 #include "sim_host/learning/plant_node.hpp"
@@ -56,9 +58,18 @@ class LiveFeed final : public learning::RunObserver, public viz::LiveSource {
     pace_wall0_ = Clock::now();
   }
 
+  // Comes just before cycle(): held until cycle() gives it its time.
+  void decisions(const std::vector<std::string>& rules) override {
+    std::lock_guard lock(mutex_);
+    next_rules_ = rules;
+  }
+
   void cycle(const Plant& plant, const learning::CycleResult& c, const std::vector<learning::ModuleView>& views) override {
     std::unique_lock lock(mutex_);
     frames_.push_back(frame_of(plant));
+    decision_t_.push_back(c.step.time);
+    decision_rules_.push_back(std::move(next_rules_));
+    next_rules_.clear();
     period_ = c.step.period;
     log_.push_back({c.step.time, c.step.com.x, c.step.com.y, c.step.com.z, c.step.reward_mps, c.step.heading_speed_mps});
     std::vector<double> row = {c.step.time, 0.0, 0.0, 0.0};
@@ -105,6 +116,10 @@ class LiveFeed final : public learning::RunObserver, public viz::LiveSource {
     for (auto& f : frames_) run.trajectory->frames.push_back(std::move(f));
     for (auto& r : log_) run.log.rows.push_back(std::move(r));
     for (auto& r : learning_) run.learning.rows.push_back(std::move(r));
+    for (double t : decision_t_) run.decisions.t.push_back(t);
+    for (auto& r : decision_rules_) run.decisions.rules.push_back(std::move(r));
+    decision_t_.clear();
+    decision_rules_.clear();
     frames_.clear();
     log_.clear();
     learning_.clear();
@@ -146,6 +161,9 @@ class LiveFeed final : public learning::RunObserver, public viz::LiveSource {
   viz::GoalMark goal_;
   std::vector<sim::TrajectoryFrame> frames_;
   std::vector<std::vector<double>> log_, learning_;
+  std::vector<std::string> next_rules_;
+  std::vector<double> decision_t_;
+  std::vector<std::vector<std::string>> decision_rules_;
   std::size_t modules_ = 0;
   double period_ = 0.0;
   bool viewing_ = true;

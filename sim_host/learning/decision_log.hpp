@@ -5,8 +5,8 @@
 //   forall i: (i=3) & (x1=2) & (y=4) -> r=0.173 (n=57)
 // or "random" when the output was drawn at random (no applicable rule, or exploration; learning.csv's
 // m<i>_random is 1 exactly there), or "none" when the module did not decide in that period (its node stopped,
-// or timed out). The text has no commas, so a row splits on ','. About 50 to 70 bytes a module a period: a
-// 600 s snake6 run (6,000 periods, 5 modules) writes about 2 MB.
+// or timed out). The text has no commas, so a row splits on ','. About 35 bytes a module a period on average
+// (longer premises, up to about 70): a 600 s snake6 run (6,000 periods, 5 modules; seed 5) writes 1.1 MB.
 #pragma once
 
 #include <cstdio>

@@ -1,5 +1,6 @@
 #include "sim_host/viz/run_data.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -68,6 +69,39 @@ sim::Result<CsvTable> read_csv_table(const std::string& path) {
   return table;
 }
 
+int DecisionTable::row_at(double at) const {
+  const auto it = std::upper_bound(t.begin(), t.end(), at);
+  return static_cast<int>(it - t.begin()) - 1;
+}
+
+sim::Result<DecisionTable> read_decisions(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return sim::Error{path + ": cannot open the file: " + std::strerror(errno)};
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("t,", 0) != 0) return sim::Error{path + ": no header row 't,m1_rule,...'"};
+  const auto columns = static_cast<std::size_t>(std::count(line.begin(), line.end(), ','));
+  DecisionTable table;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    char* end = nullptr;
+    const double t = cells.empty() ? 0.0 : std::strtod(cells[0].c_str(), &end);
+    const bool good = !cells.empty() && end != cells[0].c_str() && *end == '\0' && cells.size() == columns + 1;
+    if (!good) {
+      // A run cut short can leave its last line half written: keep what came before it.
+      if (in.peek() == std::char_traits<char>::eof()) break;
+      return sim::Error{path + ":" + std::to_string(number) + ": not a time and " + std::to_string(columns) + " rules"};
+    }
+    table.t.push_back(t);
+    cells.erase(cells.begin());
+    table.rules.push_back(std::move(cells));
+  }
+  return table;
+}
+
 GoalMark goal_from_summary(const nlohmann::json& summary) {
   GoalMark g;
   if (!summary.is_object() || !summary.contains("goal") || !summary["goal"].is_object()) return g;
@@ -119,6 +153,12 @@ sim::Result<RunData> load_run(const std::string& dir, const LoadOptions& options
     auto t = read_csv_table(learning);
     if (!t) return t.error();
     run.learning = std::move(t.value());
+  }
+  const std::string decisions = (base / "decisions.csv").string();
+  if (fs::exists(decisions, ec)) {
+    auto d = read_decisions(decisions);
+    if (!d) return d.error();
+    run.decisions = std::move(d.value());
   }
   const std::string summary = (base / "summary.json").string();
   if (fs::exists(summary, ec)) {

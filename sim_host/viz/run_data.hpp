@@ -4,6 +4,8 @@
 //   learning.csv     per control period: rule counts, random share, each module's output (learning runs only)
 //   summary.json     the goal, the reference gait's net speed (optional)
 //   rules/module_<i>.txt  each module's final laws in rulemine's text form (learning runs only)
+//   decisions.csv    per control period, the rule that decided each module's output, as text (in-process
+//                    learning runs only; sim_host/learning/decision_log.hpp)
 // A missing optional file leaves its part empty; a missing or corrupt required one is an Error naming it.
 #pragma once
 
@@ -41,6 +43,19 @@ struct GoalMark {
   double radius_m = 0.0;               // kPoint: the reached radius
 };
 
+// decisions.csv: rules[r][i] is the rule that decided module i+1's output in the period ending at t[r] ("random",
+// "none" as decision_log.hpp says).
+struct DecisionTable {
+  std::vector<double> t;
+  std::vector<std::vector<std::string>> rules;
+  bool empty() const { return t.empty(); }
+  // The row at simulated time `at` (the last one at or before it), or -1.
+  int row_at(double at) const;
+};
+
+// Reads decisions.csv; an Error names the file and the line. A half-written last line is left out.
+sim::Result<DecisionTable> read_decisions(const std::string& path);
+
 struct RunData {
   std::string dir;
   std::optional<sim::Trajectory> trajectory;
@@ -50,6 +65,7 @@ struct RunData {
   GoalMark goal;
   std::optional<double> reference_net_speed_mps;
   std::vector<std::vector<std::string>> rules;  // rules[i]: module i+1's laws, one a line
+  DecisionTable decisions;                      // empty without decisions.csv (older runs, hil runs)
   double period = 0.1;                          // control period (s)
 };
 

@@ -70,13 +70,31 @@ void controls(const SceneSource& source, Playback& p, CameraState& camera, const
   }
 }
 
-void modules(const RunData& run, int row) {
+// Each module's output at the time shown and the rule that decided it (decisions.csv); without decisions.csv
+// (older runs, hil runs) the module's final laws for that output (rules/module_<m>.txt) instead.
+void modules(const RunData& run, int row, double t) {
+  const int decided = run.decisions.row_at(t);
   for (int m = 1;; ++m) {
     const std::string prefix = "m" + std::to_string(m) + "_";
     if (!run.learning.has(prefix + "output")) break;
     const int y = static_cast<int>(cell(run.learning, row, prefix + "output", -1));
     const bool random = cell(run.learning, row, prefix + "random", 0) > 0.5;
     ImGui::Text("module %d: y=%d%s", m, y, random ? " (random)" : "");
+    if (!run.decisions.empty()) {
+      const std::vector<std::string>* rules =
+          decided >= 0 ? &run.decisions.rules[static_cast<std::size_t>(decided)] : nullptr;
+      if (rules != nullptr && static_cast<std::size_t>(m) <= rules->size()) {
+        const std::string& rule = (*rules)[static_cast<std::size_t>(m - 1)];
+        if (rule == "random") {
+          ImGui::TextDisabled("  decided at random (no applicable rule, or exploration)");
+        } else if (rule == "none") {
+          ImGui::TextDisabled("  no decision in this period");
+        } else {
+          ImGui::TextDisabled("  decided by %s", rule.c_str());
+        }
+      }
+      continue;
+    }
     // The final laws (rules/module_<m>.txt) that emit this output: what the module ended up deciding with.
     if (static_cast<std::size_t>(m) <= run.rules.size()) {
       const std::string wanted = "(y=" + std::to_string(y) + ")";
@@ -128,7 +146,7 @@ void draw_viewer_panel(const SceneSource& source, const Scene& scene, PanelSerie
     ImGui::Text("laws per module: common %.1f, specific %.0f in all",
                 cell(run.learning, row, "common_rules", 0), cell(run.learning, row, "specific_rules", 0));
     ImGui::Text("random outputs: %.0f%% of modules", 100.0 * cell(run.learning, row, "random_share", 0));
-    modules(run, row);
+    modules(run, row, playback.t);
   }
   ImGui::End();
 }

@@ -1,5 +1,6 @@
 // The viewer's Dear ImGui panel: the playback controls, the camera, the run's curves up to the time shown, the
-// rule counts and each module's output with its laws.
+// rule counts and each module's output with the rule that decided it (its final laws for that output when the
+// run has no decisions.csv).
 #pragma once
 
 #include <string>

@@ -54,6 +54,17 @@ TEST(CliView, GaitRunWithItsLogUnderXvfb) {
   EXPECT_TRUE(is_png(dir + "/shot.png"));
 }
 
+TEST(CliView, LearningRunWithItsDecisionsUnderXvfb) {
+  // A learning run's panel shows each module's deciding rule (decisions.csv) at the time shown.
+  const std::string dir = scratch_dir();
+  const Outcome l = vertebra::test::vertebra("learn --robot configs/snake6.toml --seconds 3 --seed 5 --overwrite --out " + dir);
+  ASSERT_EQ(l.status, 0) << l.output;
+  ASSERT_FALSE(read_file(dir + "/decisions.csv").empty());
+  const Outcome o = under_xvfb("view " + dir + " --frames 3 --from 1 --size 640x480 --screenshot " + dir + "/shot.png");
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_TRUE(is_png(dir + "/shot.png"));
+}
+
 TEST(CliLearnView, LiveViewShowsTheRobotAndTheRunLosesNothing) {
   // The same run with and without the live window: every file is written, and the run is the same run.
   const std::string viewed = scratch_dir("viewed"), plain = scratch_dir("plain");
@@ -62,7 +73,7 @@ TEST(CliLearnView, LiveViewShowsTheRobotAndTheRunLosesNothing) {
   ASSERT_EQ(o.status, 0) << o.output;
   const Outcome p = vertebra::test::vertebra(learn + plain);
   ASSERT_EQ(p.status, 0) << p.output;
-  for (const char* file : {"log.csv", "learning.csv", "trajectory.bin", "rules/module_1.txt"}) {
+  for (const char* file : {"log.csv", "learning.csv", "decisions.csv", "trajectory.bin", "rules/module_1.txt"}) {
     EXPECT_EQ(read_file(viewed + "/" + file), read_file(plain + "/" + file)) << file;
   }
   EXPECT_FALSE(read_file(viewed + "/summary.json").empty());

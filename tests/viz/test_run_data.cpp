@@ -96,6 +96,37 @@ TEST(LoadRun, BadSummaryIsNamed) {
   EXPECT_NE(run.error().message.find("summary.json"), std::string::npos);
 }
 
+TEST(LoadRun, DecisionsAreReadWhenThere) {
+  const std::string dir = scratch_dir();
+  make_learning_run(dir);
+  auto without = load_run(dir, {.trajectory = false, .log = true});
+  ASSERT_TRUE(without.ok()) << without.error().message;
+  EXPECT_TRUE(without->decisions.empty());
+  write_file(dir, "decisions.csv",
+             "t,m1_rule,m2_rule\n0.100000,random,forall i: (x1=2) & (y=4) -> r=0.173 (n=57)\n"
+             "0.200000,forall i: (i=1) & (y=0) -> r=-0.010 (n=3),none\n0.300000,rand");
+  auto run = load_run(dir, {.trajectory = false, .log = true});
+  ASSERT_TRUE(run.ok()) << run.error().message;
+  ASSERT_EQ(run->decisions.t.size(), 2u) << "the half-written last line is left out";
+  ASSERT_EQ(run->decisions.rules[0].size(), 2u);
+  EXPECT_EQ(run->decisions.rules[0][0], "random");
+  EXPECT_EQ(run->decisions.rules[0][1], "forall i: (x1=2) & (y=4) -> r=0.173 (n=57)");
+  EXPECT_EQ(run->decisions.rules[1][1], "none");
+  EXPECT_EQ(run->decisions.row_at(0.05), -1);
+  EXPECT_EQ(run->decisions.row_at(0.1), 0);
+  EXPECT_EQ(run->decisions.row_at(0.25), 1);
+  EXPECT_EQ(run->decisions.row_at(9.0), 1);
+}
+
+TEST(LoadRun, BadDecisionsLineIsNamed) {
+  const std::string dir = scratch_dir();
+  make_learning_run(dir);
+  write_file(dir, "decisions.csv", "t,m1_rule,m2_rule\n0.1,random,random\n0.2,random\n0.3,random,random\n");
+  auto run = load_run(dir, {.trajectory = false, .log = true});
+  ASSERT_FALSE(run.ok());
+  EXPECT_NE(run.error().message.find("decisions.csv:3"), std::string::npos) << run.error().message;
+}
+
 TEST(GoalFromSummary, PointAndDirection) {
   const auto point = goal_from_summary(nlohmann::json::parse(R"({"goal": {"kind": "point", "point": [2, 1]}})"));
   EXPECT_EQ(point.kind, GoalMark::Kind::kPoint);
