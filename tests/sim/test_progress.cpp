@@ -110,5 +110,16 @@ TEST(RunDir, AnEarlierRunIsRefusedOrClearedButNothingElseIsTouched) {
   EXPECT_TRUE(prepare_run_dir(dir + "/new/deeper", false).ok());
 }
 
+TEST(RunDir, AnEarlierDecisionsFileIsRefusedOrCleared) {
+  // A run that writes no decisions.csv (sim, hil) must not leave an earlier learn run's beside its own files.
+  const std::string dir = scratch_dir();
+  write_file(dir, "decisions.csv", "t,m1_rule\n0.1,random\n");
+  auto refused = prepare_run_dir(dir, false);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("decisions.csv"), std::string::npos) << refused.error().message;
+  ASSERT_TRUE(prepare_run_dir(dir, true).ok());
+  EXPECT_FALSE(std::filesystem::exists(dir + "/decisions.csv"));
+}
+
 }  // namespace
 }  // namespace vertebra::sim::test
