@@ -102,7 +102,7 @@ constexpr const char* to_string(ProfileError e) {
 // oscillation whose targets the alphabet lists in order (kCycle: index p + 1 is the phase after p, modulo the size).
 // kStep ("wave steps"): output index d is a deviation from continuing the travelling wave. The alphabet lists
 // the targets of `phases` phases of one oscillation (the cycle alphabet's). Every neuron has a phase input, its
-// output-source slot: a follower hears its feeder's last phase, the head its own. Its new phase is that phase,
+// output-source slot: a follower hears its feeder's last phase, the head its own. Its next phase is that phase,
 // plus one for the head (its oscillation goes on; a follower's wave goes on by copying), plus
 // step_deviation(d) = 0, +1, -1, +2, -2, ... So "(y=0)" means "continue the wave" for every neuron alike: one
 // rule common to all modules, at every phase, instead of one rule per phase and neuron (docs/learning.md).
