@@ -64,13 +64,8 @@ Figure learning_curves_figure(const RunData& run, int width) {
   speed.x_label = "simulated time (s)";
   speed.y_label = "m/s";
   if (run.log.has("heading_speed_mps")) {
-    Series heading;
-    heading.label = "heading speed";
-    heading.x = t;
-    heading.y = running_mean(run.log.values("heading_speed_mps"), window);
-    heading.colour = palette(1);
-    heading.width = 1.2;
-    speed.series.push_back(std::move(heading));
+    speed.series.push_back(
+        Series{"heading speed", t, running_mean(run.log.values("heading_speed_mps"), window), palette(1), 1.2});
   }
   {
     // Drawn after the heading speed so that it stays on top where the two agree: net progress is the figure
@@ -97,19 +92,8 @@ Figure learning_curves_figure(const RunData& run, int width) {
     rules.x_label = "simulated time (s)";
     rules.y_label = "rules";
     rules.y_min = 0.0;
-    Series common;
-    common.label = "common (mean over modules)";
-    common.x = lt;
-    common.y = run.learning.values("common_rules");
-    common.colour = palette(2);
-    common.width = 2.0;
-    Series specific;
-    specific.label = "specific (sum over modules)";
-    specific.x = lt;
-    specific.y = run.learning.values("specific_rules");
-    specific.colour = palette(3);
-    specific.width = 2.0;
-    rules.series = {std::move(common), std::move(specific)};
+    rules.series = {Series{"common (mean over modules)", lt, run.learning.values("common_rules"), palette(2), 2.0},
+                    Series{"specific (sum over modules)", lt, run.learning.values("specific_rules"), palette(3), 2.0}};
     f.panels.push_back(std::move(rules));
 
     Panel random;
@@ -119,13 +103,8 @@ Figure learning_curves_figure(const RunData& run, int width) {
     random.y_min = 0.0;
     random.y_max = 1.0;
     random.height = 200;
-    Series share;
-    share.label = "random share";
-    share.x = lt;
-    share.y = running_mean(run.learning.values("random_share"), window);
-    share.colour = palette(4);
-    share.width = 2.0;
-    random.series.push_back(std::move(share));
+    random.series.push_back(
+        Series{"random share", lt, running_mean(run.learning.values("random_share"), window), palette(4), 2.0});
     f.panels.push_back(std::move(random));
   }
   return f;
