@@ -68,6 +68,7 @@ add_library(vertebra_learning STATIC
   learning/profile_config.cpp
   learning/learning_log.cpp
   learning/rule_text.cpp
+  learning/image_files.cpp
   learning/learn_runner.cpp
   learning/run_report.cpp
   learning/credit_probe.cpp

@@ -1,5 +1,6 @@
 #include "sim_host/robot_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -9,15 +10,14 @@
 namespace vertebra::sim {
 namespace {
 
-constexpr int kMaxModules = 64;
 constexpr double kMaxSize = 10.0;       // m
 constexpr double kMaxMass = 1000.0;     // kg
 constexpr double kMaxJointLimit = 1.4;  // rad: "well inside +/-90 degrees" (80 degrees)
 
 void read_world(TableReader& t, WorldConfig& w) {
   t.number("gravity", w.gravity, -100.0, 100.0);
-  t.number("step", w.step, 1e-4, 0.02);
-  t.integer("solver_iterations", w.solver_iterations, 1, 1000);
+  t.number("step", w.step, kStepRange.min, kStepRange.max);
+  t.integer("solver_iterations", w.solver_iterations, kSolverIterationsRange.min, kSolverIterationsRange.max);
   t.number("erp", w.erp, 0.0, 1.0);
   t.number("cfm", w.cfm, 0.0, 1.0);
   t.number("contact_erp", w.contact_erp, 0.0, 1.0);
@@ -50,7 +50,7 @@ void read_robot(TableReader& t, RobotConfig& c, ConfigErrors& errors) {
   t.number("vertical_limit", c.limits.vertical, 0.0, kMaxJointLimit, true);
   if (c.kind == RobotKind::kSnake) {
     SnakeConfig& s = c.snake;
-    t.integer("segments", s.segments, 2, kMaxModules);
+    t.integer("segments", s.segments, kSnakeSegments.min, kSnakeSegments.max);
     t.number("segment_length", s.segment_length, 0.0, kMaxSize, true);
     t.number("segment_width", s.segment_width, 0.0, kMaxSize, true);
     t.number("segment_height", s.segment_height, 0.0, kMaxSize, true);
@@ -58,7 +58,7 @@ void read_robot(TableReader& t, RobotConfig& c, ConfigErrors& errors) {
     t.number("gap", s.gap, 0.0, kMaxSize);
   } else {
     MultipedConfig& m = c.multiped;
-    t.integer("modules", m.modules, 1, kMaxModules);
+    t.integer("modules", m.modules, kMultipedModules.min, kMultipedModules.max);
     t.number("module_length", m.module_length, 0.0, kMaxSize, true);
     t.number("module_width", m.module_width, 0.0, kMaxSize, true);
     t.number("module_height", m.module_height, 0.0, kMaxSize, true);
@@ -80,7 +80,7 @@ void read_servo(TableReader& t, ServoConfig& s) {
 }
 
 void read_control(TableReader& t, ControlConfig& c) {
-  t.number("period", c.period, 0.0, 10.0, true);
+  t.number("period", c.period, kPeriodRange.min, kPeriodRange.max);
   t.finish();
 }
 
@@ -163,14 +163,28 @@ Result<LoadedConfig> load_robot_config(const std::string& path) {
   return loaded;
 }
 
-Result<void> validate(const RobotConfig& c) {
-  if (c.kind == RobotKind::kSnake && (c.snake.segments < 2 || c.snake.segments > kMaxModules)) {
-    return Error{"robot.segments = " + std::to_string(c.snake.segments) + " is out of range [2, " +
-                 std::to_string(kMaxModules) + "]"};
-  }
-  if (c.kind == RobotKind::kMultiped && (c.multiped.modules < 1 || c.multiped.modules > kMaxModules)) {
-    return Error{"robot.modules = " + std::to_string(c.multiped.modules) + " is out of range [1, " +
-                 std::to_string(kMaxModules) + "]"};
+IntRange module_count_range(RobotKind kind, int max_modules) {
+  // A snake of N segments has N - 1 jointed modules; a multiped's modules are its modules.
+  const bool snake = kind == RobotKind::kSnake;
+  const IntRange full = snake ? kSnakeSegments : kMultipedModules;
+  return {full.min, std::min(full.max, snake ? max_modules + 1 : max_modules)};
+}
+
+std::string module_count_note(RobotKind kind, int max_modules) {
+  const IntRange full = kind == RobotKind::kSnake ? kSnakeSegments : kMultipedModules;
+  if (module_count_range(kind, max_modules).max >= full.max) return {};
+  return " for a learning run: the module firmware runs at most " + std::to_string(max_modules) + " modules" +
+         (kind == RobotKind::kSnake ? " (one per joint)" : "");
+}
+
+Result<void> validate(const RobotConfig& c, int max_modules) {
+  const bool snake = c.kind == RobotKind::kSnake;
+  const IntRange range = module_count_range(c.kind, max_modules);
+  const int value = snake ? c.snake.segments : c.multiped.modules;
+  if (value < range.min || value > range.max) {
+    return Error{std::string(snake ? "robot.segments" : "robot.modules") + " = " + std::to_string(value) +
+                 " is out of range [" + std::to_string(range.min) + ", " + std::to_string(range.max) + "]" +
+                 module_count_note(c.kind, max_modules)};
   }
   if (!(c.world.step > 0.0) || !(c.control.period >= c.world.step)) {
     return Error{"control.period = " + number_text(c.control.period) + " must be at least world.step = " +

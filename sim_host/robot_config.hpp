@@ -19,6 +19,22 @@ class table;
 
 namespace vertebra::sim {
 
+// The ranges of the values both the robot file and a flag can set, stated once: the TOML reader checks the
+// key and the flag's validator the flag against the same constant.
+struct IntRange {
+  int min;
+  int max;
+};
+struct RealRange {
+  double min;
+  double max;
+};
+inline constexpr IntRange kSnakeSegments{2, 64};    // robot.segments, --segments (the simulator's bound)
+inline constexpr IntRange kMultipedModules{1, 64};  // robot.modules, --segments
+inline constexpr RealRange kStepRange{1e-4, 0.02};  // world.step, --step (s)
+inline constexpr RealRange kPeriodRange{1e-4, 10.0};  // control.period, --period (s)
+inline constexpr IntRange kSolverIterationsRange{1, 1000};  // world.solver_iterations, --solver-iterations
+
 enum class FrictionModel { kAnisotropic, kIsotropic };
 enum class RobotKind { kSnake, kMultiped };
 
@@ -115,8 +131,15 @@ inline constexpr std::string_view kReservedTables[] = {"learner", "neurons"};
 Result<LoadedConfig> load_robot_config(const std::string& path);
 
 // Checks the relations between keys, after command-line overrides (counts in range, the control period a whole
-// number of steps). Messages name the key.
-Result<void> validate(const RobotConfig& config);
+// number of steps). Messages name the key. `max_modules`: the most modules (a snake's joints, a multiped's
+// modules) the run can drive; a learning run passes the module firmware's capacity (learning::kMaxModules),
+// which narrows kSnakeSegments and kMultipedModules, and the message says so.
+Result<void> validate(const RobotConfig& config, int max_modules = kMultipedModules.max);
+
+// The range of robot.segments (snake) or robot.modules (multiped) for a run of at most `max_modules` modules,
+// and "" or why it is narrower than the simulator's (for messages).
+IntRange module_count_range(RobotKind kind, int max_modules = kMultipedModules.max);
+std::string module_count_note(RobotKind kind, int max_modules);
 
 // Physics steps per control period (period / step, rounded).
 int steps_per_period(const RobotConfig& config);

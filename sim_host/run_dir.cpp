@@ -1,8 +1,15 @@
 #include "sim_host/run_dir.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <string_view>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 namespace vertebra::sim {
 
@@ -37,6 +44,95 @@ Result<void> prepare_run_dir(const std::string& dir, bool overwrite) {
     return Error{dir + " holds an earlier run's files (" + found +
                  "): pass --overwrite to replace them, or choose another --out"};
   }
+  return {};
+}
+
+Result<void> check_writable_dir(const std::string& dir, const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return Error{what + " " + dir + ": cannot create the directory: " + ec.message()};
+  if (!fs::is_directory(dir, ec)) return Error{what + " " + dir + ": not a directory"};
+  const std::string probe = (fs::path(dir) / (".write-test-" + std::to_string(::getpid()))).string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return Error{what + " " + dir + ": cannot write in it: " + std::strerror(errno)};
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return {};
+}
+
+Result<StagedRun> StagedRun::begin(const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path staging = fs::path(out) / kStagingDir;
+  fs::remove_all(staging, ec);
+  if (ec) return Error{staging.string() + ": cannot remove a killed run's files: " + ec.message()};
+  if (auto w = check_writable_dir(out, "--out"); !w) return w.error();
+  // rules/ is kept when it holds other files (prepare_run_dir): then it must take the new ones.
+  const fs::path rules = fs::path(out) / "rules";
+  if (fs::exists(fs::symlink_status(rules, ec))) {
+    if (!fs::is_directory(rules, ec)) return Error{rules.string() + ": not a directory, so the rule files cannot go there"};
+    if (auto w = check_writable_dir(rules.string(), "--out"); !w) return w.error();
+  }
+  fs::create_directory(staging, ec);
+  if (ec) return Error{staging.string() + ": cannot create it: " + ec.message()};
+  return StagedRun(out, staging.string());
+}
+
+StagedRun::StagedRun(StagedRun&& other) noexcept
+    : out_(std::move(other.out_)), staging_(std::move(other.staging_)), active_(other.active_) {
+  other.active_ = false;
+}
+
+StagedRun::~StagedRun() {
+  if (!active_) return;
+  std::error_code ec;
+  std::filesystem::remove_all(staging_, ec);
+}
+
+Result<void> StagedRun::commit() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> moved;     // files now in OUT
+  std::vector<fs::path> created;   // folders created in OUT
+  auto undo = [&] {
+    std::error_code ignored;
+    for (const fs::path& p : moved) fs::remove(p, ignored);
+    for (const fs::path& p : created) fs::remove(p, ignored);
+  };
+  auto move = [&](const fs::path& from, const fs::path& to) -> Result<void> {
+    fs::rename(from, to, ec);
+    if (ec) return Error{to.string() + ": cannot write it: " + ec.message()};
+    moved.push_back(to);
+    return {};
+  };
+  std::vector<fs::path> entries;
+  for (const fs::directory_entry& e : fs::directory_iterator(staging_, ec)) entries.push_back(e.path());
+  if (ec) return Error{staging_ + ": cannot list it: " + ec.message()};
+  for (const fs::path& from : entries) {
+    const fs::path to = fs::path(out_) / from.filename();
+    if (fs::is_directory(from, ec)) {
+      if (!fs::exists(to, ec)) {
+        fs::create_directory(to, ec);
+        if (ec) {
+          undo();
+          return Error{to.string() + ": cannot create it: " + ec.message()};
+        }
+        created.push_back(to);
+      }
+      for (const fs::directory_entry& f : fs::directory_iterator(from, ec)) {
+        if (auto m = move(f.path(), to / f.path().filename()); !m) {
+          undo();
+          return m.error();
+        }
+      }
+    } else if (auto m = move(from, to); !m) {
+      undo();
+      return m.error();
+    }
+  }
+  fs::remove_all(staging_, ec);
+  active_ = false;
   return {};
 }
 

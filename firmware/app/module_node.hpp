@@ -18,7 +18,9 @@
 //
 // Persistence: a node built with a Storage saves its learner image (learner_image.hpp: rules and window) on the
 // service kSaveRules, forgets it on kEraseRules, and restores it in init(). A missing image means a fresh start;
-// an unusable one (corrupt, another profile, ...) is counted in storage_errors and the node starts fresh.
+// an unusable one (corrupt, another profile, another capacity, unreadable) is counted in storage_errors and the
+// node starts fresh, but that image is kept: kSaveRules is refused (kNotPermitted) until kEraseRules has removed
+// it, so a module never overwrites an image it could not read with one it learned from nothing.
 #pragma once
 
 #include <array>
@@ -99,8 +101,11 @@ class ModuleNode {
   bool decided() const { return decided_; }
   std::uint8_t last_output() const { return last_output_; }
   bool learning() const { return learning_ && sync_learning_; }
-  // What init() made of the saved image (kEmpty: none, or no storage).
+  // What init() made of the saved image (kEmpty: none, or no storage). On a failure rules and samples are 0:
+  // the learner was reset, so nothing of the image is in it (index still says which record was refused).
   const ImageResult& restored() const { return restored_; }
+  // True while the storage holds an image init() could not use: kSaveRules is refused until kEraseRules.
+  bool keeps_unusable_image() const { return keep_image_; }
 
   std::uint16_t common_rules() const { return count_rules(false); }
   std::uint16_t specific_rules() const { return count_rules(true); }
@@ -494,12 +499,16 @@ class ModuleNode {
   void restore_image() {
     restored_ = ImageResult{};
     restored_.error = ImageError::kEmpty;
+    keep_image_ = false;
     if (store_ == nullptr) return;
     restored_ = load_learner_image(*store_, profile_.fingerprint(), learner_);
     if (restored_.ok() || restored_.error == ImageError::kEmpty) return;
     ++counters_.storage_errors;
-    // Part of it may be in: start from nothing rather than from a mixture.
+    keep_image_ = true;
+    // Part of it may be in: start from nothing rather than from a mixture, and say that nothing is in.
     learner_.configure(profile_.shape(), profile_.learner, neuron_);
+    restored_.rules = 0;
+    restored_.samples = 0;
   }
 
   // The whole table and window in one call. On a module that means erasing and programming a flash sector, which
@@ -507,6 +516,9 @@ class ModuleNode {
   protocol::ServiceError save_image(std::uint16_t& rules_saved) {
     rules_saved = 0;
     if (store_ == nullptr) return protocol::ServiceError::kNotPermitted;
+    // The storage holds an image this node could not use (another profile, corrupt, ...): it is not replaced
+    // by one learned without it. kEraseRules lifts this.
+    if (keep_image_) return protocol::ServiceError::kNotPermitted;
     const ImageResult r = save_learner_image(learner_, profile_.fingerprint(), *store_);
     if (!r.ok()) {
       ++counters_.storage_errors;
@@ -524,6 +536,7 @@ class ModuleNode {
       ++counters_.storage_errors;
       return protocol::ServiceError::kStorageFailed;
     }
+    keep_image_ = false;
     return protocol::ServiceError::kOk;
   }
 
@@ -630,6 +643,7 @@ class ModuleNode {
   const Clock& clock_;
   Store* store_ = nullptr;
   ImageResult restored_{};
+  bool keep_image_ = false;  // the storage holds an image init() could not use (restore_image())
   RobotProfile profile_{};
   Learner learner_{};
   core::Rng rng_{0};

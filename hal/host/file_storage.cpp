@@ -1,9 +1,13 @@
 #include "hal/host/file_storage.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "hal/crc32.hpp"
@@ -29,6 +33,28 @@ struct FileCloser {
 };
 
 std::string errno_text() { return std::strerror(errno); }
+
+// Writes all of data to fd (retrying short writes and EINTR).
+bool write_all(int fd, const std::uint8_t* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// The directory holding `path` ("." for a bare name).
+std::string parent_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
 
 }  // namespace
 
@@ -65,21 +91,36 @@ StorageStatus FileStorage::commit() {
   put_u32(header + 8, static_cast<std::uint32_t>(size));
   put_u32(header + 12, crc32(writing_.data(), size));
 
+  // Atomic replacement: the whole file is written to PATH.tmp and flushed to the disk (fsync) before it is
+  // renamed over PATH, and the directory is flushed after the rename, so a crash or a power cut leaves either
+  // the previous file or the new one, never a truncated one.
   const std::string temp = path_ + ".tmp";
-  std::FILE* file = std::fopen(temp.c_str(), "wb");
-  if (file == nullptr) return fail(StorageStatus::kIoError, "cannot create " + temp + ": " + errno_text());
-  bool written = std::fwrite(header, 1, kHeaderSize, file) == kHeaderSize;
-  if (written && size > 0) written = std::fwrite(writing_.data(), 1, size, file) == size;
-  written = std::fflush(file) == 0 && written;
-  written = std::fclose(file) == 0 && written;
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return fail(StorageStatus::kIoError, "cannot create " + temp + ": " + errno_text());
+  bool written = write_all(fd, header, kHeaderSize) && (size == 0 || write_all(fd, writing_.data(), size));
+  std::string reason = written ? std::string() : errno_text();
+  if (written && ::fsync(fd) != 0) {
+    written = false;
+    reason = errno_text();
+  }
+  if (::close(fd) != 0 && written) {
+    written = false;
+    reason = errno_text();
+  }
   if (!written) {
     std::remove(temp.c_str());
-    return fail(StorageStatus::kIoError, "cannot write " + temp + ": " + errno_text());
+    return fail(StorageStatus::kIoError, "cannot write " + temp + ": " + reason);
   }
   if (std::rename(temp.c_str(), path_.c_str()) != 0) {
-    const std::string reason = errno_text();
+    reason = errno_text();
     std::remove(temp.c_str());
     return fail(StorageStatus::kIoError, "cannot replace the file: " + reason);
+  }
+  const int dir = ::open(parent_of(path_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    // The rename is done; a directory that cannot be flushed (some file systems refuse) does not undo it.
+    (void)::fsync(dir);
+    ::close(dir);
   }
   cache_.swap(writing_);
   cached_ = true;

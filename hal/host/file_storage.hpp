@@ -1,7 +1,7 @@
 // hal::Storage in a file, for node processes on Linux. File layout (little-endian):
 //   [0..3] magic "VTBS", [4..7] format version 1, [8..11] blob length, [12..15] CRC-32 of the blob, [16..] blob.
-// The blob being written is kept in memory; commit() writes PATH.tmp and renames it over PATH, so a crash
-// mid-save leaves the previous blob intact. saved() reads and checks the whole file and keeps it for read().
+// The blob being written is kept in memory; commit() writes PATH.tmp, fsyncs it, renames it over PATH and
+// fsyncs the directory, so a crash or power cut mid-save leaves the previous blob intact. saved() reads and checks the whole file and keeps it for read().
 // Every failure leaves a message naming the file and the problem in last_error().
 #pragma once
 

@@ -12,6 +12,7 @@
 namespace vertebra::sim::cli {
 
 inline constexpr int kExitUsage = 2;  // bad flag, bad file, bad config
+inline constexpr int kExitImagesNotSaved = 3;  // the run completed and wrote its files, but a learner image was not saved
 
 struct CommandError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/learning/credit_probe.hpp"
 #include "sim_host/learning/profile_config.hpp"
@@ -61,23 +62,25 @@ void add_credit_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "credit", "How far one module's decision moves its credited reward under a scripted wave (cycle alphabet)");
   add_robot_flags(*cmd, state->robot);
+  state->robot.max_modules = learning::kMaxModules;
   add_mission_flags(*cmd, state->mission);
   cmd->add_option("--head", state->options.head, "Probability the head follows the wave (else random)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(cli_checks::finite_range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--follow", state->options.follow, "Probability a follower repeats its feeder's last phase")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(cli_checks::finite_range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--horizon", state->options.horizon, "Periods a decision is credited with (0: the profile's)")
-      ->check(CLI::Range(0, 1000))
+      ->check(cli_checks::finite_range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--seconds", state->options.seconds, "Simulated seconds measured, after the warm-up")
-      ->check(CLI::Range(0.001, 1e6))
+      ->check(cli_checks::finite_range(0.001, 1e6))
       ->capture_default_str();
   cmd->add_option("--warmup", state->options.warmup, "Simulated seconds left out at the start")
-      ->check(CLI::Range(0.0, 1e6))
+      ->check(cli_checks::finite_range(0.0, 1e6))
       ->capture_default_str();
-  cmd->add_option("--seed", state->options.seed, "Seed of the plant and of the random decisions")->capture_default_str();
+  cmd->add_option("--seed", state->options.seed, "Seed of the plant and of the random decisions")->check(cli_checks::unsigned_integer())
+      ->capture_default_str();
   cmd->add_flag("--json", state->json, "Print the figures as one JSON object");
   cmd->callback([state] { run_credit_command(*state); });
 }

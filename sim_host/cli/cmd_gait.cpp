@@ -4,6 +4,7 @@
 
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/gait_flags.hpp"
+#include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/gait_runner.hpp"
 #include "sim_host/plant.hpp"
@@ -78,19 +79,19 @@ void add_gait_command(CLI::App& app) {
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds");
   add_mission_flags(*cmd, state->mission);
   cmd->add_option("--warmup", state->warmup, "Seconds at the start left out of speed_after_warmup_mps")
-      ->check(CLI::NonNegativeNumber)
+      ->check(cli_checks::finite_non_negative())
       ->capture_default_str();
   cmd->add_flag("--continuous", state->continuous,
                 "Update the targets every physics step (default: once per control period, as a controller does)");
   cmd->add_option("--levels", state->levels,
                   "Round every target to this many levels in [-amplitude, amplitude], as a quantized controller "
                   "output would be (0: off)")
-      ->check(CLI::Range(0, 1000))
+      ->check(cli_checks::finite_range(0, 1000))
       ->check(CLI::Validator([](const std::string& text) { return text == "1" ? "one level cannot hold a wave" : ""; },
                              "0 OR 2..1000"))
       ->capture_default_str();
   cmd->add_option("--frame-rate", state->frame_rate, "Trajectory frames per simulated second")
-      ->check(CLI::Range(0.1, 1000.0))
+      ->check(cli_checks::finite_range(0.1, 1000.0))
       ->capture_default_str();
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
   cmd->callback([state] { run_gait_command(*state); });

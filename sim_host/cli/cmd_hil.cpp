@@ -10,7 +10,10 @@
 
 #include "hal/host/socketcan_port.hpp"
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
+#include "sim_host/learning/image_files.hpp"
+#include "sim_host/run_dir.hpp"
 #include "sim_host/hil/supervisor.hpp"
 #include "sim_host/learning/learn_runner.hpp"
 #include "sim_host/learning/profile_config.hpp"
@@ -32,6 +35,7 @@ struct HilCommand {
   bool no_trajectory = false;
   bool progress = false;
   std::string images;
+  bool fresh_images = false;
   std::string status_dir;
 };
 
@@ -67,9 +71,28 @@ void run_hil_command(const HilCommand& cmd) {
   const std::vector<std::string> robot = robot_args(cmd.robot);
   const std::string seed = std::to_string(cmd.run.seed);
   if (!cmd.images.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(cmd.images, ec);
-    if (ec) throw CommandError("--images " + cmd.images + ": cannot create the directory: " + ec.message());
+    if (auto w = check_writable_dir(cmd.images, "--images"); !w) throw CommandError(w.error().message);
+    // An image a node could not use is never overwritten: refused here, before any process starts, or moved
+    // aside with --fresh-images (the node then finds none).
+    std::string refused;
+    for (int j = 1; j <= profile->modules; ++j) {
+      const std::string path = learning::image_path(cmd.images, j);
+      const learning::ImageCheck check = learning::check_image(*profile, j, path);
+      if (check.usable()) continue;
+      if (!cmd.fresh_images) {
+        refused += "\n  module " + std::to_string(j) + ": " + path + ": " + check.problem;
+        continue;
+      }
+      auto moved = learning::move_image_aside(path, learning::problem_suffix(check.result));
+      if (!moved) throw CommandError(moved.error().message);
+      std::fprintf(stderr, "module %d: its image %s could not be used (%s): moved to %s; it starts with no rules\n", j,
+                   path.c_str(), check.problem.c_str(), moved->c_str());
+    }
+    if (!refused.empty()) {
+      throw CommandError("--images " + cmd.images + ": these learner images cannot be used, and are kept:" + refused +
+                         "\nNothing was run. Use another --images folder, or pass --fresh-images to move them aside "
+                         "(module_<i>.image.<why>) and start those modules with no rules");
+    }
   }
   if (!cmd.status_dir.empty()) {
     std::error_code ec;
@@ -144,20 +167,21 @@ void add_hil_command(CLI::App& app) {
                                             "SocketCAN interface");
   cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
   add_robot_flags(*cmd, state->robot);
+  state->robot.max_modules = learning::kMaxModules;
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds of learning");
   add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--realtime", state->realtime, "Pace the simulator at wall-clock speed");
   cmd->add_option("--timeout-ms", state->timeout_ms, "Simulator: wall time a cycle waits for the modules")
-      ->check(CLI::Range(1.0, 600000.0))
+      ->check(cli_checks::finite_range(1.0, 600000.0))
       ->capture_default_str()
       ->type_name("MS");
   cmd->add_option("--node-cycle-timeout-ms", state->node_cycle_timeout_ms,
                   "Nodes: wait this long after SYNC for REWARD and SENSOR")
-      ->check(CLI::Range(1.0, 60000.0))
+      ->check(cli_checks::finite_range(1.0, 60000.0))
       ->capture_default_str()
       ->type_name("MS");
   cmd->add_option("--grace", state->grace_s, "Seconds between SIGTERM and SIGKILL when stopping the nodes")
-      ->check(CLI::Range(0.0, 60.0))
+      ->check(cli_checks::finite_range(0.0, 60.0))
       ->capture_default_str()
       ->type_name("S");
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
@@ -166,6 +190,10 @@ void add_hil_command(CLI::App& app) {
                   "Directory of the modules' learner images: node j runs with --image DIR/module_<j>.image (restored "
                   "at start) and the simulator asks every module to save it after the run")
       ->type_name("DIR");
+  cmd->add_flag("--fresh-images", state->fresh_images,
+                "Move an image in --images that cannot be used (another robot profile, another module's, corrupt) "
+                "aside to module_<i>.image.<why>; that module starts with no rules (without this flag such a run "
+                "is refused before it starts)");
   cmd->add_option("--status-dir", state->status_dir,
                   "Every process keeps its cycle and state in DIR/{hil,sim,node<j>}.status, one line rewritten as "
                   "they change: where each one is if the run seems stuck (docs/hil.md)")

@@ -1,7 +1,10 @@
 // vertebra learn: the robot learns to move. The simulator and one module node per joint (snake) or module
 // (multiped) run in one process over the in-process CAN bus, deterministic from --seed.
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <sstream>
 
@@ -10,6 +13,7 @@
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/learning/learn_runner.hpp"
 #include "sim_host/learning/profile_config.hpp"
+#include "sim_host/run_dir.hpp"
 
 namespace vertebra::sim::cli {
 namespace {
@@ -22,24 +26,44 @@ struct LearnCommand {
   bool progress = false;
   std::vector<std::string> kills;
   std::string images;
+  bool fresh_images = false;
 };
 
-learning::ModuleKill parse_kill(const std::string& text) {
-  // MODULE@SECONDS
+// MODULE@SECONDS. The syntax is checked here; whether MODULE is one of the robot's and SECONDS a finite time
+// >= 0 is said separately, naming the problem.
+learning::ModuleKill parse_kill(const std::string& text, int modules) {
   const auto at = text.find('@');
   learning::ModuleKill k;
-  try {
-    if (at == std::string::npos) throw std::invalid_argument("no @");
-    std::size_t used = 0;
-    k.module = std::stoi(text.substr(0, at), &used);
-    if (used != at) throw std::invalid_argument("module");
-    const std::string t = text.substr(at + 1);
-    k.time_s = std::stod(t, &used);
-    if (used != t.size() || k.time_s < 0.0 || k.module < 1) throw std::invalid_argument("time");
-  } catch (const std::exception&) {
-    throw CommandError("--kill: '" + text + "' is not MODULE@SECONDS (e.g. 3@120)");
+  bool syntax = at != std::string::npos && at > 0;
+  if (syntax) {
+    const std::string module = text.substr(0, at);
+    const std::string time = text.substr(at + 1);
+    syntax = module.find_first_not_of("0123456789") == std::string::npos && !time.empty();
+    char* end = nullptr;
+    if (syntax) {
+      errno = 0;
+      const unsigned long m = std::strtoul(module.c_str(), nullptr, 10);
+      k.module = errno == ERANGE || m > 1000000ul ? 1000000 : static_cast<int>(m);
+      k.time_s = std::strtod(time.c_str(), &end);
+      syntax = end != time.c_str() && *end == '\0';
+    }
+  }
+  if (!syntax) throw CommandError("--kill: '" + text + "' is not MODULE@SECONDS (e.g. 3@120)");
+  if (k.module < 1 || k.module > modules) {
+    throw CommandError("--kill " + text + ": module " + std::to_string(k.module) + " is not one of the robot's (1.." +
+                       std::to_string(modules) + ")");
+  }
+  if (!std::isfinite(k.time_s) || k.time_s < 0.0) {
+    throw CommandError("--kill " + text + ": the time must be a finite number of seconds >= 0");
   }
   return k;
+}
+
+// Image save failures in summary.json (run_learn counts them).
+int image_save_failures(const nlohmann::json& summary) {
+  const auto images = summary.find("images");
+  if (images == summary.end()) return 0;
+  return images->value("save_failures", 0);
 }
 
 void run_learn_command(const LearnCommand& cmd) {
@@ -53,10 +77,13 @@ void run_learn_command(const LearnCommand& cmd) {
   options.trajectory = !cmd.no_trajectory;
   options.progress = cmd.progress;
   options.images = cmd.images;
+  options.fresh_images = cmd.fresh_images;
   options.mission = mission_from_flags(cmd.mission);
   options.command_line = command_line();
-  prepare_out(cmd.run);
-  for (const std::string& k : cmd.kills) options.kills.push_back(parse_kill(k));
+  // --out is prepared (an earlier run's files refused, or removed with --overwrite) only once the images are
+  // known to be usable, so a refused run leaves --out as it was.
+  options.before_writing = [&cmd]() -> Result<void> { return prepare_run_dir(cmd.run.out, cmd.run.overwrite); };
+  for (const std::string& k : cmd.kills) options.kills.push_back(parse_kill(k, profile->modules));
   const auto start = std::chrono::steady_clock::now();
   auto summary = learning::run_learn(loaded, *profile, options);
   if (!summary) throw CommandError(summary.error().message);
@@ -64,7 +91,14 @@ void run_learn_command(const LearnCommand& cmd) {
   print_learning_summary(*summary, wall);
   std::printf("wrote %s/{log.csv,learning.csv,summary.json%s,rules/}\n", cmd.run.out.c_str(),
               cmd.no_trajectory ? "" : ",trajectory.bin");
-  if (!cmd.images.empty()) std::printf("learner images in %s/module_<i>.image\n", cmd.images.c_str());
+  if (cmd.images.empty()) return;
+  const int failures = image_save_failures(*summary);
+  if (failures > 0) {
+    std::fprintf(stderr, "%d learner image%s NOT saved in %s (summary.json: module_stats[].image.save_error)\n",
+                 failures, failures == 1 ? "" : "s", cmd.images.c_str());
+    throw ExitStatus{kExitImagesNotSaved};
+  }
+  std::printf("learner images in %s/module_<i>.image\n", cmd.images.c_str());
 }
 
 }  // namespace
@@ -73,6 +107,7 @@ void add_learn_command(CLI::App& app) {
   auto state = std::make_shared<LearnCommand>();
   CLI::App* cmd = app.add_subcommand("learn", "The robot learns to move: simulator and module nodes in one process");
   add_robot_flags(*cmd, state->robot);
+  state->robot.max_modules = learning::kMaxModules;
   add_run_flags(*cmd, state->run, 300.0, "Simulated seconds of learning");
   add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
@@ -80,8 +115,13 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--kill", state->kills, "Stop a module's node at a simulated time, MODULE@SECONDS (repeatable)");
   cmd->add_option("--images", state->images,
                   "Directory of the modules' learner images: each restores DIR/module_<i>.image if present and "
-                  "saves it (service kSaveRules) after the last cycle")
+                  "saves it (service kSaveRules, written atomically) after the last cycle; exit status 3 if a "
+                  "live module's image was not saved")
       ->type_name("DIR");
+  cmd->add_flag("--fresh-images", state->fresh_images,
+                "An image in --images that cannot be used (another robot profile or capacity, another module's, "
+                "corrupt) is moved aside to module_<i>.image.<why> and that module starts with no rules (without "
+                "this flag such a run is refused before it starts)");
   cmd->callback([state] { run_learn_command(*state); });
 }
 

@@ -7,6 +7,7 @@
 
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/learn_report.hpp"
+#include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/hil/sim_runner.hpp"
 #include "sim_host/learning/profile_config.hpp"
@@ -62,6 +63,11 @@ int run_sim_command(const SimCommand& cmd) {
     std::fprintf(stderr, "vertebra sim: interrupted; the files cover the cycles run\n");
     return kExitInterrupted;
   }
+  if (const auto images = summary->find("images"); images != summary->end() && images->value("save_failures", 0) > 0) {
+    std::fprintf(stderr, "vertebra sim: %d learner images NOT saved (summary.json: module_stats[].image.save_error)\n",
+                 images->value("save_failures", 0));
+    return kExitImagesNotSaved;
+  }
   return 0;
 }
 
@@ -73,17 +79,18 @@ void add_sim_command(CLI::App& app) {
                                             "`vertebra node` processes");
   cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
   add_robot_flags(*cmd, state->robot);
+  state->robot.max_modules = learning::kMaxModules;
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds of learning");
   add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--realtime", state->realtime, "Pace the cycles at wall-clock speed (to watch the bus with candump)");
   cmd->add_option("--timeout-ms", state->timeout_ms,
                   "Wall time a cycle waits for the modules; a module silent that long is failed and left limp")
-      ->check(CLI::Range(1.0, 600000.0))
+      ->check(cli_checks::finite_range(1.0, 600000.0))
       ->capture_default_str()
       ->type_name("MS");
   cmd->add_option("--startup-timeout", state->startup_timeout_s,
                   "Seconds to wait for every module node to answer before the first cycle")
-      ->check(CLI::Range(0.1, 3600.0))
+      ->check(cli_checks::finite_range(0.1, 3600.0))
       ->capture_default_str()
       ->type_name("S");
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");

@@ -5,6 +5,7 @@
 
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/gait_flags.hpp"
+#include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/gait_runner.hpp"
 #include "sim_host/plant.hpp"
@@ -94,7 +95,7 @@ void add_sweep_command(CLI::App& app) {
   add_gait_flags(*cmd, state->gait, true);
   add_run_flags(*cmd, state->run, 12.0, "Simulated seconds per grid point");
   cmd->add_option("--warmup", state->warmup, "Seconds at the start of each point left out of its score")
-      ->check(CLI::NonNegativeNumber)
+      ->check(cli_checks::finite_non_negative())
       ->capture_default_str();
   cmd->add_flag("--continuous", state->continuous,
                 "Update the targets every physics step (default: once per control period, as a controller does)");

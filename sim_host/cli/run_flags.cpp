@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/numbers.hpp"
 #include "sim_host/run_dir.hpp"
 
 namespace vertebra::sim::cli {
@@ -12,38 +13,34 @@ void add_robot_flags(CLI::App& command, RobotFlags& flags) {
       ->required()
       ->type_name("FILE");
   flags.segments_option =
-      command.add_option("--segments", flags.segments, "Segments of a snake / modules of a multiped (overrides the file)")
-          ->check(CLI::Range(1, 64))
+      command.add_option("--segments", flags.segments,
+                         "Segments of a snake / modules of a multiped (overrides the file; the range depends on the "
+                         "robot's kind and, for a learning run, on the module firmware's capacity)")
           ->type_name("N");
   flags.friction_option = command.add_option("--friction", flags.friction, "Ground friction model (overrides the file)")
                               ->check(CLI::IsMember({"anisotropic", "isotropic"}))
                               ->type_name("MODEL");
   flags.step_option = command.add_option("--step", flags.step, "Physics step in s (overrides world.step)")
-                          ->check(CLI::Range(1e-4, 0.02))
+                          ->check(cli_checks::finite_range(kStepRange.min, kStepRange.max))
                           ->type_name("S");
   flags.iterations_option =
       command.add_option("--solver-iterations", flags.solver_iterations, "QuickStep iterations (overrides the file)")
-          ->check(CLI::Range(1, 1000))
+          ->check(cli_checks::finite_range(kSolverIterationsRange.min, kSolverIterationsRange.max))
           ->type_name("N");
   flags.period_option = command.add_option("--period", flags.period, "Control period in s (overrides control.period)")
-                            ->check(CLI::Range(1e-4, 10.0))
+                            ->check(cli_checks::finite_range(kPeriodRange.min, kPeriodRange.max))
                             ->type_name("S");
 }
 
 void add_run_flags(CLI::App& command, RunFlags& flags, double default_seconds, const std::string& seconds_help) {
   flags.seconds = default_seconds;
   command.add_option("--seconds", flags.seconds, seconds_help)
-      ->check(CLI::Range(1e-3, 1e6))
+      ->check(cli_checks::finite_range(1e-3, 1e6))
       ->capture_default_str()
       ->type_name("T");
   // A leading '-' would wrap around to a huge unsigned seed: rejected instead.
   command.add_option("--seed", flags.seed, "Seed of the run (ODE's solver ordering), 0 .. 2^64-1")
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            return text.find_first_not_of("0123456789") == std::string::npos ? std::string()
-                                                                               : "not a non-negative integer: " + text;
-          },
-          "UINT64"))
+      ->check(cli_checks::unsigned_integer())
       ->capture_default_str()
       ->type_name("S");
   command.add_option("--out", flags.out, "Output directory (created if missing)")->required()->type_name("DIR");
@@ -59,7 +56,7 @@ void add_mission_flags(CLI::App& command, MissionFlags& flags) {
   flags.heading_option =
       command.add_option("--heading", flags.heading_deg,
                          "Goal direction: degrees counterclockwise from the initial heading (default 0: straight ahead)")
-          ->check(CLI::Range(-360.0, 360.0))
+          ->check(cli_checks::finite_range(-360.0, 360.0))
           ->type_name("DEG");
   flags.goal_option =
       command.add_option("--goal", flags.goal,
@@ -107,8 +104,11 @@ LoadedConfig load_robot(const RobotFlags& flags) {
   if (!loaded) throw CommandError(loaded.error().message);
   RobotConfig& c = loaded->robot;
   if (flags.segments_option->count() > 0) {
-    if (c.kind == RobotKind::kSnake && flags.segments < 2) {
-      throw CommandError("--segments " + std::to_string(flags.segments) + ": a snake needs at least 2 segments");
+    const IntRange range = module_count_range(c.kind, flags.max_modules);
+    if (flags.segments < range.min || flags.segments > range.max) {
+      throw CommandError("--segments " + std::to_string(flags.segments) + " is out of range [" +
+                         std::to_string(range.min) + ", " + std::to_string(range.max) + "] for a " +
+                         std::string(to_string(c.kind)) + module_count_note(c.kind, flags.max_modules));
     }
     c.set_module_count(flags.segments);
   }
@@ -118,8 +118,12 @@ LoadedConfig load_robot(const RobotFlags& flags) {
   if (flags.step_option->count() > 0) c.world.step = flags.step;
   if (flags.iterations_option->count() > 0) c.world.solver_iterations = flags.solver_iterations;
   if (flags.period_option->count() > 0) c.control.period = flags.period;
-  if (auto valid = validate(c); !valid) {
-    throw CommandError(flags.robot + " with the command-line overrides: " + valid.error().message);
+  if (auto valid = validate(c, flags.max_modules); !valid) {
+    const bool overridden = flags.segments_option->count() + flags.friction_option->count() +
+                                flags.step_option->count() + flags.iterations_option->count() +
+                                flags.period_option->count() > 0;
+    throw CommandError(flags.robot + (overridden ? " with the command-line overrides: " : ": ") +
+                       valid.error().message);
   }
   return std::move(*loaded);
 }

@@ -13,6 +13,7 @@
 #include "hal/host/socketcan_port.hpp"
 #include "protocol/ids.hpp"
 #include "sim_host/hil/status_file.hpp"
+#include "sim_host/learning/image_files.hpp"
 #include "sim_host/learning/learn_runner.hpp"
 
 namespace vertebra::sim::hil {
@@ -78,7 +79,23 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
   if (!options.image.empty()) store.emplace(options.image, app::kMaxImageSize<app::Cap>);
   Node node(node_port.value(), *joint, clock, store ? &*store : nullptr);
   const std::uint64_t seed = learning::module_seed(options.run_seed, options.module);
-  const app::NodeInitError e = node.init(profile, id, seed);
+  app::NodeInitError e = node.init(profile, id, seed);
+  std::string moved_aside;
+  if (e == app::NodeInitError::kOk && node.keeps_unusable_image()) {
+    // An image the node could not use is never overwritten by a later save-rules.
+    const std::string why = learning::restore_problem(node.restored(), *store);
+    if (!options.fresh_image) {
+      return Error{"node " + std::to_string(options.module) + ": the image " + options.image +
+                   " cannot be used: " + why + "; it is kept and the node did not start. Use another --image, or "
+                   "pass --fresh-image to move it aside and start with no rules"};
+    }
+    auto moved = learning::move_image_aside(options.image, learning::problem_suffix(node.restored()));
+    if (!moved) return Error{"node " + std::to_string(options.module) + ": " + moved.error().message};
+    moved_aside = *moved;
+    std::fprintf(stderr, "node %d: the image %s could not be used (%s): moved to %s; starting with no rules\n",
+                 options.module, options.image.c_str(), why.c_str(), moved_aside.c_str());
+    e = node.init(profile, id, seed);
+  }
   if (e != app::NodeInitError::kOk) {
     return Error{"module " + std::to_string(options.module) + ": " + init_error_text(e)};
   }
@@ -86,20 +103,9 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
     std::fprintf(stderr, "node %d: module %d of %d on %s, seed %llu\n", options.module, options.module,
                  profile.modules, options.iface.c_str(), static_cast<unsigned long long>(options.run_seed));
   }
-  if (store) {
-    // An image the node cannot use is not fatal (it starts with no rules), but it is always said.
-    const app::ImageResult& r = node.restored();
-    if (r.ok()) {
-      if (!options.quiet) {
-        std::fprintf(stderr, "node %d: restored %u rules and %u samples from %s\n", options.module,
-                     unsigned{r.rules}, unsigned{r.samples}, options.image.c_str());
-      }
-    } else if (r.error != app::ImageError::kEmpty) {
-      std::string why = app::to_string(r.error);
-      if (!store->last_error().empty()) why += " (" + store->last_error() + ")";
-      std::fprintf(stderr, "node %d: ignored the image %s: %s; starting with no rules\n", options.module,
-                   options.image.c_str(), why.c_str());
-    }
+  if (store && node.restored().ok() && !options.quiet) {
+    std::fprintf(stderr, "node %d: restored %u rules and %u samples from %s\n", options.module,
+                 unsigned{node.restored().rules}, unsigned{node.restored().samples}, options.image.c_str());
   }
 
   // The node's own port hears every frame (the firmware counts what it cannot use), but only a few of them

@@ -28,6 +28,10 @@ struct NodeOptions {
   // The module's persistent storage: its learner image (firmware/app/learner_image.hpp), restored at start when
   // the file is there, written on the service kSaveRules and removed on kEraseRules. "" for none (both refused).
   std::string image;
+  // An image the node cannot use (another profile, another module's, corrupt) is never overwritten: false, the
+  // node refuses to start and says why; true, it moves the file aside (FILE.<why>, image_files.hpp) and starts
+  // with no rules.
+  bool fresh_image = false;
   // Where the node keeps its cycle and state for a person or a test to read (status_file.hpp); "" for none.
   std::string status_file;
 };

@@ -216,6 +216,8 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   const hal::BusStats cycle_stats = tally.stats();
 
   std::vector<learning::ModuleReport> reports;
+  int images_saved = 0;
+  int save_failures = 0;
   for (int j = 1; j <= profile.modules; ++j) {
     const learning::ModuleView& view = plant_node.views()[static_cast<std::size_t>(j - 1)];
     learning::ReadoutOptions readout;
@@ -238,9 +240,11 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
                                           wait, readout);
       if (saved && saved->status == protocol::ServiceError::kOk) {
         report.stats["image"] = {{"saved_rules", saved->rule}};
+        ++images_saved;
       } else {
         const std::string why = saved ? std::string(protocol::to_string(saved->status)) : saved.error().message;
         report.stats["image"] = {{"save_error", why}};
+        ++save_failures;
         std::fprintf(stderr, "module %d: image not saved: %s\n", j, why.c_str());
       }
     }
@@ -273,6 +277,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
                           {"plant_send_dropped", pc.send_dropped},
                           {"plant_bus_errors", pc.bus_errors}};
   summary["interrupted"] = interrupted;
+  if (options.save_images) summary["images"] = {{"saved", images_saved}, {"save_failures", save_failures}};
   Result<void> closed = recorder.value()->finish();
   if (!closed) return closed.error();
   status.set(cycles_run, interrupted ? "interrupted" : "done");

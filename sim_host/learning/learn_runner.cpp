@@ -11,6 +11,7 @@
 #include "hal/host/file_storage.hpp"
 #include "hal/host/in_process_bus.hpp"
 #include "hal/host/simulated_joint_io.hpp"
+#include "sim_host/learning/image_files.hpp"
 #include "sim_host/learning/learning_log.hpp"
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/plant_node.hpp"
@@ -18,6 +19,7 @@
 #include "sim_host/learning/run_report.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/recorder.hpp"
+#include "sim_host/run_dir.hpp"
 
 namespace vertebra::sim::learning {
 
@@ -45,25 +47,19 @@ struct Module {
   std::unique_ptr<Joint> joint;
   std::unique_ptr<Node> node;
   double dies_at = -1.0;  // simulated time from which the node no longer runs (< 0: never)
+  std::string restore_error;  // why the image in the folder could not be used ("" when it could, or was none)
+  std::string moved_aside;    // where that image went (LearnOptions::fresh_images)
 };
 
 std::uint64_t to_us(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e6)); }
 
-// What a node made of its image at start, for summary.json (and a warning when it could not use it).
-nlohmann::json restore_summary(const Module& m, int module) {
+// What a node made of its image at start, for summary.json: exactly what is in its learner.
+nlohmann::json restore_summary(const Module& m) {
   const app::ImageResult& r = m.node->restored();
-  nlohmann::json j = {{"file", m.store->path()}, {"restored", r.ok()}, {"restored_rules", r.rules},
-                      {"restored_samples", r.samples}};
-  if (!r.ok() && r.error != app::ImageError::kEmpty) {
-    std::string why = app::to_string(r.error);
-    if (r.error == app::ImageError::kStorage && !m.store->last_error().empty()) why += ": " + m.store->last_error();
-    if (r.error == app::ImageError::kBadRule || r.error == app::ImageError::kBadSample) {
-      why += " (record " + std::to_string(r.index) + ")";
-    }
-    j["restore_error"] = why;
-    std::fprintf(stderr, "module %d: ignored its image %s: %s; it starts with no rules\n", module,
-                 m.store->path().c_str(), why.c_str());
-  }
+  nlohmann::json j = {{"file", m.store->path()}, {"restored", r.ok()}, {"restored_rules", r.ok() ? r.rules : 0},
+                      {"restored_samples", r.ok() ? r.samples : 0}};
+  if (!m.restore_error.empty()) j["restore_error"] = m.restore_error;
+  if (!m.moved_aside.empty()) j["moved_aside"] = m.moved_aside;
   return j;
 }
 }  // namespace
@@ -81,23 +77,17 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   if (!created) return created.error();
   Plant plant = std::move(created.value());
   plant.set_mission(options.mission);
-  RecorderOptions rec_options;
-  rec_options.trajectory = options.trajectory;
-  auto recorder = RunRecorder::open(options.out, plant, rec_options);
-  if (!recorder) return recorder.error();
-  auto log = LearningLog::open(options.out, profile.modules);
-  if (!log) return log.error();
 
   hal::InProcessBus bus;
   hal::ManualClock clock;
   Port& plant_port = bus.attach(kNodeQueue);
   PlantNode<Port> plant_node(plant, plant_port);
   if (!options.images.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(options.images, ec);
-    if (ec) return Error{"--images " + options.images + ": cannot create the directory: " + ec.message()};
+    // Checked now, so that images that could not be saved fail the run before it starts.
+    if (auto w = check_writable_dir(options.images, "--images"); !w) return w.error();
   }
   std::vector<Module> modules(profile.modules);
+  std::string refused;  // the images the run will not touch, one line each
   for (int j = 0; j < profile.modules; ++j) {
     const auto id = static_cast<std::uint8_t>(j + 1);
     Module& m = modules[static_cast<std::size_t>(j)];
@@ -106,7 +96,21 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
     }
     m.joint = std::make_unique<Joint>(bus.attach(16), id);
     m.node = std::make_unique<Node>(bus.attach(kNodeQueue), *m.joint, clock, m.store.get());
-    const app::NodeInitError e = m.node->init(profile, id, module_seed(options.seed, id));
+    app::NodeInitError e = m.node->init(profile, id, module_seed(options.seed, id));
+    if (e == app::NodeInitError::kOk && m.node->keeps_unusable_image()) {
+      // An image the module could not use is never overwritten: refuse, or move it aside and start afresh.
+      m.restore_error = restore_problem(m.node->restored(), *m.store);
+      if (!options.fresh_images) {
+        refused += "\n  module " + std::to_string(id) + ": " + m.store->path() + ": " + m.restore_error;
+      } else {
+        auto moved = move_image_aside(m.store->path(), problem_suffix(m.node->restored()));
+        if (!moved) return moved.error();
+        m.moved_aside = *moved;
+        std::fprintf(stderr, "module %d: its image %s could not be used (%s): moved to %s; it starts with no rules\n",
+                     id, m.store->path().c_str(), m.restore_error.c_str(), m.moved_aside.c_str());
+        e = m.node->init(profile, id, module_seed(options.seed, id));  // now with no image
+      }
+    }
     if (e != app::NodeInitError::kOk) {
       return Error{"module " + std::to_string(id) + " refused its profile (error " +
                    std::to_string(static_cast<int>(e)) + ")"};
@@ -115,6 +119,24 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
       if (k.module == id) m.dies_at = k.time_s;
     }
   }
+  if (!refused.empty()) {
+    return Error{"--images " + options.images + ": these learner images cannot be used, and are kept:" + refused +
+                 "\nNothing was run or written. Use another --images folder, or pass --fresh-images to move them "
+                 "aside (module_<i>.image.<why>) and start those modules with no rules"};
+  }
+
+  if (options.before_writing) {
+    if (auto ready = options.before_writing(); !ready) return ready.error();
+  }
+  auto staged = StagedRun::begin(options.out);
+  if (!staged) return staged.error();
+  const std::string& out = staged->dir();
+  RecorderOptions rec_options;
+  rec_options.trajectory = options.trajectory;
+  auto recorder = RunRecorder::open(out, plant, rec_options);
+  if (!recorder) return recorder.error();
+  auto log = LearningLog::open(out, profile.modules);
+  if (!log) return log.error();
 
   const double period = config.robot.control.period;
   const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
@@ -152,6 +174,10 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
                                  protocol::kFunctionMask};
   client.set_filters(&responses, 1);
   std::vector<ModuleReport> reports;
+  int images_saved = 0;
+  int save_failures = 0;
+  int moved_aside = 0;
+  int restored = 0;
   for (std::size_t j = 0; j < modules.size(); ++j) {
     Module& m = modules[j];
     const bool alive = m.dies_at < 0.0 || plant.time() < m.dies_at;
@@ -178,18 +204,26 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
                     {"malformed_frames", nc.malformed_frames},
                     {"unknown_frames", nc.unknown_frames}};
     if (m.store) {
-      nlohmann::json image = restore_summary(m, report.module);
+      nlohmann::json image = restore_summary(m);
       // Saved the way a service tool saves: the kSaveRules request over the bus.
-      auto saved = alive ? service_call(client, protocol::ServiceRequest::save_rules(static_cast<std::uint8_t>(j + 1)), wait)
-                         : Result<protocol::ServiceResponse>{Error{"the module's node is dead"}};
-      if (saved && saved->status == protocol::ServiceError::kOk) {
-        image["saved_rules"] = saved->rule;
+      if (!alive) {
+        image["save_skipped"] = "the module's node was stopped (--kill); its image is left as it was";
       } else {
-        std::string why = saved ? std::string(protocol::to_string(saved->status)) : saved.error().message;
-        if (saved && !m.store->last_error().empty()) why += ": " + m.store->last_error();
-        image["save_error"] = why;
-        std::fprintf(stderr, "module %d: image not saved: %s\n", report.module, why.c_str());
+        auto saved = service_call(client, protocol::ServiceRequest::save_rules(static_cast<std::uint8_t>(j + 1)), wait);
+        if (saved && saved->status == protocol::ServiceError::kOk) {
+          image["saved_rules"] = saved->rule;
+          image["saved_samples"] = n.learner().window_size();
+          ++images_saved;
+        } else {
+          std::string why = saved ? std::string(protocol::to_string(saved->status)) : saved.error().message;
+          if (saved && !m.store->last_error().empty()) why += ": " + m.store->last_error();
+          image["save_error"] = why;
+          ++save_failures;
+          std::fprintf(stderr, "module %d: image not saved: %s\n", report.module, why.c_str());
+        }
       }
+      if (!m.moved_aside.empty()) ++moved_aside;
+      if (m.node->restored().ok()) ++restored;
       report.stats["image"] = std::move(image);
     }
     reports.push_back(std::move(report));
@@ -203,10 +237,16 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   facts.track = recorder.value()->track();
   facts.command_line = options.command_line;
   Result<void> reported = report_run(recorder.value()->summary(), *log, config, profile, facts, plant_node.failures(),
-                                     cycle_stats, reports, options.out);
+                                     cycle_stats, reports, out);
   if (!reported) return reported.error();
+  if (!options.images.empty()) {
+    recorder.value()->summary()["images"] = {{"dir", options.images},     {"restored", restored},
+                                             {"moved_aside", moved_aside}, {"saved", images_saved},
+                                             {"save_failures", save_failures}};
+  }
   Result<void> closed = recorder.value()->finish();
   if (!closed) return closed.error();
+  if (auto committed = staged->commit(); !committed) return committed.error();
   return recorder.value()->summary_now();
 }
 

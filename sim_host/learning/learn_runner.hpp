@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,12 +34,22 @@ struct LearnOptions {
   // Directory of the modules' learner images (firmware/app/learner_image.hpp), "" for none. Each node restores
   // DIR/module_<i>.image at start when it is there, and is asked over the bus to save it after the last cycle.
   std::string images;
+  // An image in `images` that a module cannot use (another profile or capacity, another module's, corrupt):
+  // false, the run refuses before it starts and names them, and nothing is written; true, each is moved
+  // aside to module_<i>.image.<why> (image_files.hpp) and that module starts with no rules.
+  bool fresh_images = false;
+  // Called once the images are checked and before anything is written (the CLI prepares --out there), so a
+  // refused run leaves --out as it was.
+  std::function<Result<void>()> before_writing;
   Mission mission;                 // the goal and the reward (goal.hpp)
   std::string command_line;        // recorded in summary.json
 };
 
 // Runs and writes DIR/{log.csv,summary.json,trajectory.bin,learning.csv,rules/module_<i>.txt}. Returns the summary.
-// With LearnOptions::images, each module's entry in summary.json also says what it restored and saved.
+// The files are written in DIR/.incomplete-run/ and moved into DIR at the end (run_dir.hpp: StagedRun), so a
+// run that fails leaves none of them. With LearnOptions::images, each module's entry in summary.json also
+// says what it restored, moved aside and saved, and summary["images"] counts them: "save_failures" > 0 means
+// some live module's image was not saved (the CLI then exits non-zero).
 Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotProfile& profile,
                                  const LearnOptions& options);
 

@@ -16,6 +16,10 @@
 
 namespace vertebra::sim::learning {
 
+// The most modules a run of the module firmware drives (its capacity): `--segments` and robot.segments /
+// robot.modules of learn, hil, sim, node and credit are checked against it (robot_config.hpp: validate()).
+inline constexpr int kMaxModules = static_cast<int>(app::Cap::kNeurons);
+
 // The module profile for `loaded.robot` (its kind and module count, after command-line overrides), with the
 // file's [neurons] and [learner] tables applied. An Error lists every mistake with file, line and key.
 Result<app::RobotProfile> load_profile(const LoadedConfig& loaded);

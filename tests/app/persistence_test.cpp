@@ -132,9 +132,17 @@ void expect_fresh_start(hal::MemoryStorage& store, const RobotProfile& profile, 
   EXPECT_EQ(h.node().counters().storage_errors, 1u);
   EXPECT_EQ(h.node().learner().window_size(), 0u);
   EXPECT_EQ(h.node().common_rules() + h.node().specific_rules(), 0);
+  // It says it restored nothing, whatever it had read before the failure.
+  EXPECT_EQ(h.node().restored().rules, 0u);
+  EXPECT_EQ(h.node().restored().samples, 0u);
+  EXPECT_TRUE(h.node().keeps_unusable_image());
   // It still runs a cycle.
   const Sent s = h.cycle(module, 0, 0.0f, 0, true);
   EXPECT_EQ(s.motors.size(), 1u);
+  // And it does not overwrite the image it could not use.
+  const std::vector<std::uint8_t> kept = store.bytes();
+  EXPECT_EQ(ask(h, ServiceRequest::save_rules(module)).status, ServiceError::kNotPermitted);
+  EXPECT_EQ(store.bytes(), kept);
 }
 
 TEST(NodePersistence, AnUnusableImageIsCountedAndTheNodeStartsFresh) {
@@ -168,6 +176,53 @@ TEST(NodePersistence, AnUnusableImageIsCountedAndTheNodeStartsFresh) {
     store.fail_next(hal::StorageStatus::kIoError);
     expect_fresh_start(store, test_snake(), kModule, ImageError::kStorage);
   }
+}
+
+// A sample refused after every rule was restored: restored() says 0 rules, not the rules read before it.
+TEST(NodePersistence, AFailedRestoreReportsNothingRestored) {
+  hal::MemoryStorage store(kMaxImageSize<Cap>);
+  save_one(store);
+  std::vector<std::uint8_t>& b = store.bytes();
+  const std::size_t rules = static_cast<std::size_t>(b[12] | (b[13] << 8));
+  ASSERT_GT(rules, 0u);
+  const std::size_t first_sample = kImageHeaderSize + rules * kImageRuleSize<Cap>;
+  b[first_sample + 4 + Cap::kInputs] = 0x80;  // a sample flag bit that is never set
+  const std::uint32_t crc = hal::crc32(b.data(), b.size() - kImageTrailerSize);
+  for (std::size_t i = 0; i < 4; ++i) b[b.size() - 4 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+  Harness h(kModule, 1024, &store);
+  h.start(test_snake(), kModule);
+  EXPECT_EQ(h.node().restored().error, ImageError::kBadSample);
+  EXPECT_EQ(h.node().restored().rules, 0u);
+  EXPECT_EQ(h.node().restored().samples, 0u);
+  // Nothing of the image is in the learner: only the roots a fresh one starts with.
+  Harness fresh(kModule, 1024, nullptr);
+  fresh.start(test_snake(), kModule);
+  EXPECT_EQ(h.node().learner().rule_count(), fresh.node().learner().rule_count());
+  EXPECT_EQ(h.node().common_rules() + h.node().specific_rules(), 0);
+  EXPECT_EQ(h.node().learner().window_size(), 0u);
+}
+
+// An image the node could not use is kept until an explicit erase; then saving works again.
+TEST(NodePersistence, AnUnusableImageIsKeptUntilErased) {
+  hal::MemoryStorage store(kMaxImageSize<Cap>);
+  save_one(store);
+  store.bytes()[kImageHeaderSize + 2] ^= 0x04;  // a rule's byte: kBadCrc
+  const std::vector<std::uint8_t> original = store.bytes();
+  Harness h(kModule, 1024, &store);
+  h.start(test_snake(), kModule);
+  ASSERT_EQ(h.node().restored().error, ImageError::kBadCrc);
+  learn_snake_copying(h, 50);
+  EXPECT_EQ(ask(h, ServiceRequest::save_rules(kModule)).status, ServiceError::kNotPermitted);
+  EXPECT_EQ(store.bytes(), original);
+  EXPECT_TRUE(h.node().keeps_unusable_image());
+  EXPECT_EQ(ask(h, ServiceRequest::erase_rules(kModule)).status, ServiceError::kOk);
+  EXPECT_FALSE(h.node().keeps_unusable_image());
+  EXPECT_EQ(ask(h, ServiceRequest::save_rules(kModule)).status, ServiceError::kOk);
+  // A restart on the new image restores it.
+  Harness again(kModule, 1024, &store);
+  again.start(test_snake(), kModule);
+  EXPECT_TRUE(again.node().restored().ok());
+  EXPECT_FALSE(again.node().keeps_unusable_image());
 }
 
 TEST(NodePersistence, StorageFailuresAnswerStorageFailedAndKeepThePreviousImage) {

@@ -40,6 +40,9 @@ add_test(NAME rulemine.wrong_column_count COMMAND ${run} 2 "wrong_columns.csv:3:
          ${data}/wrong_columns.csv)
 add_test(NAME rulemine.bad_reward COMMAND ${run} 2 "bad_reward.csv:2:4: 'zero' is not a finite real"
          ${data}/bad_reward.csv)
+add_test(NAME rulemine.fewer_samples_than_min_support
+         COMMAND ${run} 2 "good.csv: 3 samples in the file, fewer than --min-support 5" ${data}/good.csv)
+add_test(NAME rulemine.reward_too_large COMMAND ${run} 2 "huge_reward.csv:3: reward 1e+300 is too large" ${data}/huge_reward.csv)
 add_test(NAME rulemine.header_only COMMAND ${run} 2 "no samples" ${data}/header_only.csv)
 add_test(NAME rulemine.missing_file COMMAND ${run} 2 "cannot open" ${data}/no_such_file.csv)
 add_test(NAME rulemine.bad_flag COMMAND ${run} 2 "--test" ${data}/good.csv --test chi2)

@@ -117,8 +117,8 @@ MineResult mine_planted(const MineOptions& options, std::uint32_t samples = 4000
   ParseError error;
   EXPECT_TRUE(parse_samples(csv, data, error)) << error.message;
   MineResult result;
-  std::string problem;
-  EXPECT_TRUE(mine_laws(data, options, result, problem)) << problem;
+  MineError problem;
+  EXPECT_TRUE(mine_laws(data, options, result, problem)) << problem.describe("planted");
   return result;
 }
 
@@ -171,21 +171,42 @@ TEST(RulemineEngine, OptionsChangeTheSearch) {
   EXPECT_LT(mine_planted(strict).laws.size(), mine_planted({}).laws.size());
 }
 
-TEST(RulemineEngine, BadWindowIsAnError) {
+TEST(RulemineEngine, BadWindowIsAnOptionErrorAndTooFewSamplesADataError) {
   std::stringstream csv("neuron,y,r\n1,0,1\n1,1,2\n");
   Dataset data;
   ParseError error;
   ASSERT_TRUE(parse_samples(csv, data, error));
   MineResult result;
-  std::string problem;
+  MineError problem;
   MineOptions options;
   options.window = 1;
   EXPECT_FALSE(mine_laws(data, options, result, problem));
-  EXPECT_NE(problem.find("--window"), std::string::npos);
+  EXPECT_FALSE(problem.data);
+  EXPECT_EQ(problem.describe("f.csv"), "bad option: --window 1 outside 2..65535");
   options.window = 0;
-  options.min_support = 3;  // more than the 2 samples
+  options.min_support = 3;  // more than the 2 samples: the file is too short
   EXPECT_FALSE(mine_laws(data, options, result, problem));
-  EXPECT_NE(problem.find("min support"), std::string::npos);
+  EXPECT_TRUE(problem.data);
+  EXPECT_EQ(problem.describe("f.csv").rfind("f.csv: 2 samples in the file, fewer than --min-support 3", 0), 0u)
+      << problem.describe("f.csv");
+}
+
+// Rewards outside what the fixed-point scale can hold are the data's fault, and the line of the largest says
+// where.
+TEST(RulemineEngine, RewardsTheScaleCannotHoldNameTheirLine) {
+  for (const char* text : {"neuron,y,r\n1,0,1\n1,1,1e300\n1,0,2\n", "neuron,y,r\n1,0,1e-40\n1,1,-2e-40\n"}) {
+    std::stringstream csv(text);
+    Dataset data;
+    ParseError error;
+    ASSERT_TRUE(parse_samples(csv, data, error)) << error.message;
+    MineResult result;
+    MineError problem;
+    EXPECT_FALSE(mine_laws(data, MineOptions{}, result, problem)) << text;
+    EXPECT_TRUE(problem.data);
+    EXPECT_EQ(problem.line, 3u) << text;
+    EXPECT_NE(problem.describe("f.csv").find("f.csv:3: reward"), std::string::npos) << problem.describe("f.csv");
+    EXPECT_NE(problem.message.find("fixed-point scale"), std::string::npos);
+  }
 }
 
 TEST(RulemineEngine, Json) {

@@ -1,7 +1,7 @@
 // `vertebra learn --images DIR` (LearnOptions::images): after the last cycle every module saves its learner
 // image through the service request, a second run restores them and starts from the saved rules and window,
-// a dead module's image is not saved, and an image that does not fit (corrupt, or another robot's) is named
-// in summary.json and ignored, the run going on without it.
+// a dead module's image is not saved, and an image that does not fit (corrupt, or another module's) is never
+// overwritten: the run is refused before it starts, or, with fresh_images, the image is moved aside.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -65,16 +65,33 @@ TEST(LearnerImages, SavedAfterTheRunAndRestoredByTheNext) {
   EXPECT_GT(laws_in_first_row(second_dir), 0.0);
 }
 
-TEST(LearnerImages, ADeadModuleSavesNothingAndABadImageIsNamedAndIgnored) {
+// A learning run of snake6 with `images`, returning the run's result (error included).
+Result<nlohmann::json> learn_with_images(const std::string& out, const std::string& images, bool fresh) {
+  const LoadedConfig config = shipped("snake6");
+  LearnOptions options;
+  options.seconds = 10.0;
+  options.seed = 6;
+  options.out = out;
+  options.trajectory = false;
+  options.images = images;
+  options.fresh_images = fresh;
+  return run_learn(config, profile_of(config), options);
+}
+
+TEST(LearnerImages, ADeadModuleSavesNothingAndABadImageIsKeptUntilMovedAside) {
   const std::string images = scratch_dir("images");
   const nlohmann::json first = learn("snake6", 10.0, 6, scratch_dir("first"), {{3, 5.0}}, images);
   ASSERT_FALSE(first.empty());
-  EXPECT_TRUE(image_of(first, 3).contains("save_error"));
+  EXPECT_TRUE(image_of(first, 3).contains("save_skipped")) << image_of(first, 3).dump();
+  EXPECT_FALSE(image_of(first, 3).contains("save_error"));
   EXPECT_FALSE(std::filesystem::exists(images + "/module_3.image"));
   ASSERT_TRUE(image_of(first, 2).contains("saved_rules"));
+  EXPECT_EQ(first.at("images").at("saved").get<int>(), 4);
+  EXPECT_EQ(first.at("images").at("save_failures").get<int>(), 0);
 
   // Module 1's file corrupted; module 2's replaced by module 4's (another module's image).
   const std::string one = images + "/module_1.image";
+  const std::string two = images + "/module_2.image";
   std::string bytes = vertebra::test::read_file(one);
   ASSERT_GT(bytes.size(), 40u);
   bytes[40] = static_cast<char>(bytes[40] ^ 0x20);
@@ -82,22 +99,54 @@ TEST(LearnerImages, ADeadModuleSavesNothingAndABadImageIsNamedAndIgnored) {
     std::ofstream out(one, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
-  std::filesystem::copy_file(images + "/module_4.image", images + "/module_2.image",
-                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(images + "/module_4.image", two, std::filesystem::copy_options::overwrite_existing);
+  const std::string corrupt = vertebra::test::read_file(one);
+  const std::string other = vertebra::test::read_file(two);
 
-  const nlohmann::json second = learn("snake6", 10.0, 6, scratch_dir("second"), {}, images);
-  ASSERT_FALSE(second.empty());
-  const nlohmann::json& m1 = image_of(second, 1);
+  // Without --fresh-images the run is refused before it starts: both images named, nothing touched.
+  const std::string refused_dir = scratch_dir("refused");
+  const auto refused = learn_with_images(refused_dir, images, false);
+  ASSERT_FALSE(refused.ok());
+  const std::string& why = refused.error().message;
+  EXPECT_NE(why.find("module 1: " + one + ": storage failed"), std::string::npos) << why;
+  EXPECT_NE(why.find("CRC"), std::string::npos) << why;
+  EXPECT_NE(why.find("module 2: " + two + ": image saved by another module"), std::string::npos) << why;
+  EXPECT_EQ(why.find("module 4:"), std::string::npos) << why;
+  EXPECT_NE(why.find("--fresh-images"), std::string::npos) << why;
+  EXPECT_EQ(vertebra::test::read_file(one), corrupt);
+  EXPECT_EQ(vertebra::test::read_file(two), other);
+  EXPECT_TRUE(std::filesystem::is_empty(refused_dir));
+
+  // With --fresh-images both are moved aside under a name that says why, and those modules start fresh.
+  const auto second = learn_with_images(scratch_dir("second"), images, true);
+  ASSERT_TRUE(second.ok()) << second.error().message;
+  EXPECT_EQ(vertebra::test::read_file(one + ".corrupt"), corrupt);
+  EXPECT_EQ(vertebra::test::read_file(two + ".other-module"), other);
+  const nlohmann::json& m1 = image_of(*second, 1);
   EXPECT_FALSE(m1.at("restored").get<bool>());
+  EXPECT_EQ(m1.at("restored_rules").get<int>(), 0);
   ASSERT_TRUE(m1.contains("restore_error")) << m1.dump();
   EXPECT_NE(m1.at("restore_error").get<std::string>().find("CRC"), std::string::npos) << m1.dump();
-  const nlohmann::json& m2 = image_of(second, 2);
+  EXPECT_EQ(m1.at("moved_aside").get<std::string>(), one + ".corrupt");
+  const nlohmann::json& m2 = image_of(*second, 2);
   ASSERT_TRUE(m2.contains("restore_error")) << m2.dump();
   EXPECT_NE(m2.at("restore_error").get<std::string>().find("another module"), std::string::npos) << m2.dump();
-  EXPECT_TRUE(image_of(second, 4).at("restored").get<bool>());
-  EXPECT_FALSE(image_of(second, 3).at("restored").get<bool>());  // none was saved
+  EXPECT_EQ(m2.at("moved_aside").get<std::string>(), two + ".other-module");
+  EXPECT_TRUE(image_of(*second, 4).at("restored").get<bool>());
+  EXPECT_FALSE(image_of(*second, 3).at("restored").get<bool>());  // none was saved
   // Every module saved at the end of the second run, the two that started fresh included.
-  for (int m = 1; m <= 5; ++m) EXPECT_TRUE(image_of(second, m).contains("saved_rules")) << m;
+  for (int m = 1; m <= 5; ++m) EXPECT_TRUE(image_of(*second, m).contains("saved_rules")) << m;
+  const nlohmann::json& counts = second->at("images");
+  EXPECT_EQ(counts.at("restored").get<int>(), 2);  // modules 4 and 5
+  EXPECT_EQ(counts.at("moved_aside").get<int>(), 2);
+  EXPECT_EQ(counts.at("saved").get<int>(), 5);
+  EXPECT_EQ(counts.at("save_failures").get<int>(), 0);
+
+  // A second --fresh-images run finds usable images everywhere and moves nothing.
+  const auto third = learn_with_images(scratch_dir("third"), images, true);
+  ASSERT_TRUE(third.ok()) << third.error().message;
+  EXPECT_EQ(third->at("images").at("moved_aside").get<int>(), 0);
+  EXPECT_EQ(third->at("images").at("restored").get<int>(), 5);
 }
 
 }  // namespace

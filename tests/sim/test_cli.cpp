@@ -78,7 +78,7 @@ TEST(Cli, FlagErrorsNameTheFlagAndExitWithTwo) {
       {base + "--seed 1.5", "--seed"},
       {base + "--friction sticky", "--friction"},
       {base + "--segments 0", "--segments"},
-      {base + "--segments 1", "--segments 1: a snake needs at least 2 segments"},
+      {base + "--segments 1", "--segments 1 is out of range [2, 64] for a snake"},
       {base + "--gait metachronal", "--gait metachronal does not drive a snake"},
       {base + "--gait crawl", "--gait"},
       {base + "--swing-amplitude 0.3", "--swing-amplitude is not a parameter of the serpenoid gait"},

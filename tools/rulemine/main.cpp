@@ -9,6 +9,7 @@
 #include "tools/rulemine/csv.hpp"
 #include "tools/rulemine/generate.hpp"
 #include "tools/rulemine/mine.hpp"
+#include "sim_host/cli/numbers.hpp"
 
 namespace {
 
@@ -32,34 +33,35 @@ int main(int argc, char** argv) {
   unsigned d_max = options.d_max;
   app.add_option("FILE", file, "sample CSV, - for standard input");
   app.add_option("--alpha", options.alpha, "significance level of each one-sided comparison")
-      ->check(CLI::Range(1e-6, 0.5))
+      ->check(vertebra::cli_checks::finite_range(1e-6, 0.5))
       ->capture_default_str();
   app.add_option("--min-support", options.min_support, "samples required in R and in S\\R")
-      ->check(CLI::Range(2, 65535))
+      ->check(vertebra::cli_checks::finite_range(2, 65535))
       ->capture_default_str();
   app.add_option("--d0", d0, "brute-force depth: rules shorter than d0 are refined whatever their status")
-      ->check(CLI::Range(1u, static_cast<unsigned>(MineCapacity::kPremise)))
+      ->check(vertebra::cli_checks::finite_range(1u, static_cast<unsigned>(MineCapacity::kPremise)))
       ->capture_default_str();
   app.add_option("--dmax", d_max, "longest premise, Y included")
-      ->check(CLI::Range(1u, static_cast<unsigned>(MineCapacity::kPremise)))
+      ->check(vertebra::cli_checks::finite_range(1u, static_cast<unsigned>(MineCapacity::kPremise)))
       ->capture_default_str();
   app.add_option("--window", options.window, "samples learnt from: the last N rows (0 = all)")
-      ->check(CLI::Range(0u, static_cast<unsigned>(MineCapacity::kWindow)))
+      ->check(vertebra::cli_checks::finite_range(0u, static_cast<unsigned>(MineCapacity::kWindow)))
       ->capture_default_str();
   app.add_option("--test", test, "law test: welch (t-test on means) or fisher (exact, reward above the mean)")
       ->check(CLI::IsMember({"welch", "fisher"}))
       ->capture_default_str();
   app.add_option("--max-slices", options.max_slices, "stop the search after this many slices")
-      ->check(CLI::Range(1u, 100000000u))
+      ->check(vertebra::cli_checks::finite_range(1u, 100000000u))
       ->capture_default_str();
   app.add_option("--digits", options.digits, "decimals of r in the text output")
-      ->check(CLI::Range(0, 9))
+      ->check(vertebra::cli_checks::finite_range(0, 9))
       ->capture_default_str();
   app.add_flag("--json", json, "machine-readable output");
   app.add_option("--seed", seed, "seed of the --generate dataset (the search itself is deterministic)")
+      ->check(vertebra::cli_checks::unsigned_integer())
       ->capture_default_str();
   app.add_option("--generate", generate, "write N samples of the planted demo world as CSV and exit")
-      ->check(CLI::Range(1u, 10000000u));
+      ->check(vertebra::cli_checks::finite_range(1u, 10000000u));
 
   try {
     app.parse(argc, argv);
@@ -106,9 +108,9 @@ int main(int argc, char** argv) {
   }
 
   MineResult result;
-  std::string problem;
+  MineError problem;
   if (!mine_laws(data, options, result, problem)) {
-    std::cerr << "rulemine: " << problem << "\n";
+    std::cerr << "rulemine: " << problem.describe(source) << "\n";
     return kBadInput;
   }
   std::cerr << "rulemine: " << result.samples << " samples, " << static_cast<int>(result.neurons)

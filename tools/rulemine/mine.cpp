@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -50,21 +52,65 @@ std::int16_t to_raw(double r, double scale) {
 
 double choose_scale(double max_abs) { return max_abs > 0.0 ? max_abs / 32767.0 : 1.0; }
 
-bool mine_laws(const Dataset& data, const MineOptions& options, MineResult& result, std::string& error) {
+std::string MineError::describe(const std::string& source) const {
+  if (!data) return "bad option: " + message;
+  return source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message;
+}
+
+bool mine_laws(const Dataset& data, const MineOptions& options, MineResult& result, MineError& error) {
   result = MineResult{};
+  error = MineError{};
   result.samples = data.rows.size();
   double max_abs = 0.0;
-  for (const Row& r : data.rows) max_abs = std::max(max_abs, std::fabs(r.reward));
-  // The float scale the learner stores is what every printed estimate uses.
-  result.scale = static_cast<double>(static_cast<float>(choose_scale(max_abs)));
+  std::size_t max_line = 0;
+  for (const Row& r : data.rows) {
+    if (std::fabs(r.reward) > max_abs) {
+      max_abs = std::fabs(r.reward);
+      max_line = r.line;
+    }
+  }
+  // The float scale the learner stores is what every printed estimate uses. Its largest |r| maps to 32767 raw
+  // units: a scale that is not a finite positive float (|r| near the double range, or so small that the scale
+  // underflows) cannot hold these rewards.
+  const double scale = choose_scale(max_abs);
+  const float scale_f = static_cast<float>(scale);
+  if (!(scale_f > 0.0f) || !std::isfinite(scale_f) || !std::isnormal(scale_f)) {
+    error.data = true;
+    error.line = max_line;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "reward %g is too %s for the learner's fixed-point scale (the largest |r| must lie in about "
+                  "[%g, %g])",
+                  max_abs, std::isfinite(scale_f) ? "small" : "large",
+                  static_cast<double>(std::numeric_limits<float>::min()) * 32767.0,
+                  static_cast<double>(std::numeric_limits<float>::max()) * 32767.0 / 2.0);
+    error.message = text;
+    return false;
+  }
+  result.scale = static_cast<double>(scale_f);
 
+  if (data.rows.size() < 2) {
+    error.data = true;
+    error.message = std::to_string(data.rows.size()) + " sample" + (data.rows.size() == 1 ? "" : "s") +
+                    ": at least 2 are needed";
+    return false;
+  }
   const std::size_t window = options.window == 0 ? std::min<std::size_t>(data.rows.size(), Cap::kWindow)
                                                  : options.window;
   if (window < 2 || window > Cap::kWindow) {
-    error = "--window " + std::to_string(window) + " outside 2.." + std::to_string(Cap::kWindow);
+    error.message = "--window " + std::to_string(window) + " outside 2.." + std::to_string(Cap::kWindow);
     return false;
   }
   result.window = std::min(window, data.rows.size());
+  if (options.min_support > result.window) {
+    // Not the option's fault alone: the file (or --window) gives fewer samples than one rule needs.
+    error.data = options.window == 0 || options.window >= data.rows.size();
+    error.message = std::to_string(result.window) + " samples" +
+                    (options.window != 0 && options.window < data.rows.size() ? " in --window" : " in the file") +
+                    ", fewer than --min-support " + std::to_string(options.min_support) +
+                    " (each rule needs that many samples in R and in S\\R)";
+    return false;
+  }
 
   LearnerParams params;
   params.alpha = options.alpha;
@@ -91,7 +137,7 @@ bool mine_laws(const Dataset& data, const MineOptions& options, MineResult& resu
   auto learner = std::make_unique<Learner<Cap>>();
   const ConfigStatus status = learner->configure(net, params, kAllNeurons);
   if (!status.ok()) {
-    error = std::string("bad option: ") + describe(status.error);
+    error.message = describe(status.error);
     return false;
   }
   for (const Row& r : data.rows) {
@@ -101,7 +147,9 @@ bool mine_laws(const Dataset& data, const MineOptions& options, MineResult& resu
     s.reward = to_raw(r.reward, result.scale);
     for (std::size_t k = 0; k < kMaxInputs; ++k) s.levels[k] = r.levels[k];
     if (learner->add_sample(s) != SampleStatus::kOk) {
-      error = "line " + std::to_string(r.line) + ": sample refused by the learner";
+      error.data = true;
+      error.line = r.line;
+      error.message = "sample refused by the learner";
       return false;
     }
   }

@@ -54,8 +54,18 @@ struct MineResult {
 // The raw-unit scale for rewards whose largest magnitude is max_abs: max |r| maps to 32767 (1 when all are 0).
 double choose_scale(double max_abs);
 
-// Returns false with a message (a bad option for this data) in `error`.
-bool mine_laws(const Dataset& data, const MineOptions& options, MineResult& result, std::string& error);
+// Why mine_laws() refused: a problem in the data (`data`; `line` names the row when one row is to blame, 0 for
+// the file as a whole) or in the options.
+struct MineError {
+  bool data = false;
+  std::size_t line = 0;
+  std::string message;
+  // "FILE:LINE: message" / "FILE: message" for a data problem, "bad option: message" for an option.
+  std::string describe(const std::string& source) const;
+};
+
+// Returns false with the problem in `error`.
+bool mine_laws(const Dataset& data, const MineOptions& options, MineResult& result, MineError& error);
 
 void write_text(std::ostream& out, const MineResult& result);
 void write_json(std::ostream& out, const MineResult& result, const MineOptions& options);
