@@ -173,8 +173,8 @@ IntRange module_count_range(RobotKind kind, int max_modules) {
 std::string module_count_note(RobotKind kind, int max_modules) {
   const IntRange full = kind == RobotKind::kSnake ? kSnakeSegments : kMultipedModules;
   if (module_count_range(kind, max_modules).max >= full.max) return {};
-  return " for a learning run: the module firmware runs at most " + std::to_string(max_modules) + " modules" +
-         (kind == RobotKind::kSnake ? " (one per joint)" : "");
+  return " (a run of the module firmware drives at most " + std::to_string(max_modules) + " modules" +
+         (kind == RobotKind::kSnake ? ", one per joint)" : ")");
 }
 
 Result<void> validate(const RobotConfig& c, int max_modules) {

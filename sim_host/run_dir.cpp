@@ -68,6 +68,17 @@ Result<StagedRun> StagedRun::begin(const std::string& out) {
   fs::remove_all(staging, ec);
   if (ec) return Error{staging.string() + ": cannot remove a killed run's files: " + ec.message()};
   if (auto w = check_writable_dir(out, "--out"); !w) return w.error();
+  // A name the run will write that is taken by something else (a folder called summary.json, a file called
+  // rules) would fail only at commit(), after the run: said now.
+  for (const char* name : kRunFiles) {
+    const std::string_view n(name);
+    if (n == "rules" || n == "images") continue;
+    const fs::path p = fs::path(out) / name;
+    const fs::file_status st = fs::symlink_status(p, ec);
+    if (fs::exists(st) && !fs::is_regular_file(st)) {
+      return Error{p.string() + ": not a regular file, so the run's " + std::string(n) + " cannot replace it"};
+    }
+  }
   // rules/ is kept when it holds other files (prepare_run_dir): then it must take the new ones.
   const fs::path rules = fs::path(out) / "rules";
   if (fs::exists(fs::symlink_status(rules, ec))) {

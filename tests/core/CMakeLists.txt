@@ -43,6 +43,8 @@ add_test(NAME rulemine.bad_reward COMMAND ${run} 2 "bad_reward.csv:2:4: 'zero' i
 add_test(NAME rulemine.fewer_samples_than_min_support
          COMMAND ${run} 2 "good.csv: 3 samples in the file, fewer than --min-support 5" ${data}/good.csv)
 add_test(NAME rulemine.reward_too_large COMMAND ${run} 2 "huge_reward.csv:3: reward 1e+300 is too large" ${data}/huge_reward.csv)
+add_test(NAME rulemine.nan_alpha COMMAND ${run} 2 "--alpha: 'nan' is not a finite number" ${data}/good.csv --alpha nan)
+add_test(NAME rulemine.negative_window COMMAND ${run} 2 "--window" ${data}/good.csv --window -1)
 add_test(NAME rulemine.header_only COMMAND ${run} 2 "no samples" ${data}/header_only.csv)
 add_test(NAME rulemine.missing_file COMMAND ${run} 2 "cannot open" ${data}/no_such_file.csv)
 add_test(NAME rulemine.bad_flag COMMAND ${run} 2 "--test" ${data}/good.csv --test chi2)

@@ -45,12 +45,24 @@ TEST(CliLearn, BadFlagsExitWithTwoAndNameTheFlag) {
       {base + "--seconds later", "--seconds"},
       {base + "--seed minus-one", "--seed"},
       {base + "--segments 0", "--segments"},
-      {base + "--segments 40", "24"},  // 39 joints: more modules than the firmware supports
+      // 39 joints: more modules than the firmware supports; the range says so, the same for flag and file.
+      {base + "--segments 40", "--segments 40 is out of range [2, 25] for a snake (a run of the module firmware "
+                               "drives at most 24 modules, one per joint)"},
       {base + "--kill 3", "--kill"},
       {base + "--kill x@2", "--kill"},
       {base + "--kill 3@soon", "--kill"},
       {base + "--kill 3@-1", "--kill"},
-      {base + "--kill 0@1", "--kill"},
+      {base + "--kill 0@1", "--kill 0@1: module 0 is not one of the robot's (1..5)"},
+      {base + "--kill 3@nan", "--kill 3@nan: the time must be a finite number"},
+      {base + "--kill 3@inf", "--kill 3@inf: the time must be a finite number"},
+      {base + "--seconds nan", "--seconds: 'nan' is not a finite number"},
+      {base + "--seconds inf", "--seconds: 'inf' is not a finite number"},
+      {base + "--seconds -inf", "--seconds"},
+      {base + "--step nan", "--step: 'nan' is not a finite number"},
+      {base + "--period nan", "--period: 'nan' is not a finite number"},
+      {base + "--period inf", "--period"},
+      {base + "--heading nan", "--heading"},
+      {base + "--seed 18446744073709551616", "--seed"},  // 2^64
       {base + "--kill 9@1", "9"},  // the snake has modules 1..5
       {base + "--friction sticky", "--friction"},
       {base + "--bogus", "--bogus"},
@@ -152,6 +164,116 @@ TEST(CliLearn, AKilledModuleIsReported) {
   const nlohmann::json s = nlohmann::json::parse(read_file(out + "/summary.json"));
   ASSERT_EQ(s["module_failures"].size(), 1u);
   EXPECT_EQ(s["module_failures"][0]["module"], 2);
+}
+
+// The robot file's own count is checked against the same range as --segments.
+TEST(CliLearn, TheFilesModuleCountIsCheckedLikeTheFlag) {
+  const std::string dir = scratch_dir();
+  std::string robot = read_file(source_path("configs/snake6.toml"));
+  const std::size_t at = robot.find("segments = 6");
+  ASSERT_NE(at, std::string::npos);
+  robot.replace(at, 12, "segments = 30");
+  const std::string file = write_file(dir, "snake30.toml", robot);
+  const Outcome o = vertebra("learn --robot " + file + " --seconds 1 --out " + dir + "/out");
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_TRUE(mentions(o, file + ": robot.segments = 30 is out of range [2, 25]")) << o.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/log.csv"));
+  // The simulator alone drives it.
+  const Outcome gait = vertebra("gait --robot " + file + " --seconds 0.2 --no-trajectory --out " + dir + "/gait");
+  EXPECT_EQ(gait.status, 0) << gait.output;
+}
+
+// Images of another robot are refused before the run and kept byte for byte; --fresh-images moves them aside
+// under a name that says why and the run goes on.
+TEST(CliLearn, ImagesOfAnotherRobotAreRefusedAndKept) {
+  const std::string dir = scratch_dir();
+  const std::string images = dir + "/images";
+  const Outcome snake = vertebra("learn --robot configs/snake6.toml --seconds 3 --no-trajectory --out " + dir +
+                                 "/snake --images " + images);
+  ASSERT_EQ(snake.status, 0) << snake.output;
+  const std::string one = images + "/module_1.image";
+  const std::string saved = read_file(one);
+  ASSERT_FALSE(saved.empty());
+
+  const std::string multiped = "learn --robot configs/multiped6.toml --seconds 2 --no-trajectory --out " + dir +
+                               "/multiped --images " + images;
+  const Outcome refused = vertebra(multiped);
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_TRUE(mentions(refused, "module 1: " + one + ": image saved under another robot profile")) << refused.output;
+  EXPECT_TRUE(mentions(refused, "--fresh-images")) << refused.output;
+  EXPECT_FALSE(mentions(refused, "module 6:")) << refused.output;  // none there: nothing to refuse
+  EXPECT_FALSE(mentions(refused, "net progress")) << refused.output;  // it did not run
+  EXPECT_EQ(read_file(one), saved);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/multiped/summary.json"));
+
+  const Outcome fresh = vertebra(multiped + " --fresh-images");
+  EXPECT_EQ(fresh.status, 0) << fresh.output;
+  // Said before the run's own report, not after it.
+  const std::size_t moved = fresh.output.find("moved to " + one + ".other-profile");
+  ASSERT_NE(moved, std::string::npos) << fresh.output;
+  EXPECT_LT(moved, fresh.output.find("net progress")) << fresh.output;
+  EXPECT_EQ(read_file(one + ".other-profile"), saved);
+  const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/multiped/summary.json"));
+  EXPECT_EQ(s["images"]["moved_aside"], 5);
+  EXPECT_EQ(s["images"]["saved"], 6);
+  EXPECT_EQ(s["module_stats"][0]["image"]["restored_rules"], 0);
+  EXPECT_EQ(s["module_stats"][0]["image"]["moved_aside"], one + ".other-profile");
+}
+
+// A learner image that cannot be saved makes the exit status 3, and the run says which one.
+TEST(CliLearn, AFailedImageSaveExitsWithThree) {
+  const std::string dir = scratch_dir();
+  const std::string images = dir + "/images";
+  // The save of module 1 writes module_1.image.tmp first: a folder of that name makes it fail (even as root).
+  std::filesystem::create_directories(images + "/module_1.image.tmp/taken");
+  const Outcome o = vertebra("learn --robot configs/snake6.toml --seconds 2 --no-trajectory --out " + dir +
+                             "/run --images " + images);
+  EXPECT_EQ(o.status, 3) << o.output;
+  EXPECT_TRUE(mentions(o, "module 1: image not saved")) << o.output;
+  EXPECT_TRUE(mentions(o, "1 learner image NOT saved")) << o.output;
+  EXPECT_FALSE(mentions(o, "learner images in")) << o.output;
+  const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/run/summary.json"));
+  EXPECT_EQ(s["images"]["save_failures"], 1);
+  EXPECT_EQ(s["images"]["saved"], 4);
+  EXPECT_TRUE(s["module_stats"][0]["image"].contains("save_error"));
+  EXPECT_FALSE(std::filesystem::exists(images + "/module_1.image"));
+  EXPECT_TRUE(std::filesystem::exists(images + "/module_2.image"));
+}
+
+// Outputs that cannot be written are found before the run, and the directory is left as it was.
+TEST(CliLearn, UnwritableOutputsFailBeforeTheRunAndLeaveNothing) {
+  const std::string dir = scratch_dir();
+  {
+    const std::string out = dir + "/a";
+    std::filesystem::create_directories(out);
+    write_file(out, "rules", "a file where the rule folder goes\n");
+    const Outcome o = vertebra("learn --robot configs/snake6.toml --seconds 1 --out " + out + " --overwrite");
+    // --overwrite removed the file called rules; the run then writes its folder.
+    EXPECT_EQ(o.status, 0) << o.output;
+    EXPECT_TRUE(std::filesystem::is_directory(out + "/rules"));
+  }
+  {
+    const std::string out = dir + "/b";
+    std::filesystem::create_directories(out + "/summary.json/taken");
+    const Outcome o = vertebra("learn --robot configs/snake6.toml --seconds 1 --out " + out + " --overwrite");
+    EXPECT_EQ(o.status, 2) << o.output;
+    EXPECT_TRUE(mentions(o, out + "/summary.json: not a regular file")) << o.output;
+    EXPECT_FALSE(mentions(o, "net progress")) << o.output;  // before the run
+    EXPECT_FALSE(std::filesystem::exists(out + "/log.csv"));
+    EXPECT_FALSE(std::filesystem::exists(out + "/.incomplete-run"));
+  }
+  {
+    const std::string out = dir + "/c";
+    std::filesystem::create_directories(out + "/rules/module_1.txt/taken");  // rules/ keeps other files
+    const Outcome o = vertebra("learn --robot configs/snake6.toml --seconds 1 --out " + out + " --overwrite");
+    EXPECT_NE(o.status, 0) << o.output;
+    EXPECT_TRUE(mentions(o, "module_1.txt")) << o.output;
+    // None of the run's files is left in OUT: no log.csv beside an old rules/.
+    for (const char* f : {"log.csv", "learning.csv", "summary.json", "trajectory.bin", ".incomplete-run"}) {
+      EXPECT_FALSE(std::filesystem::exists(out + "/" + f)) << f << "\n" << o.output;
+    }
+    EXPECT_FALSE(std::filesystem::exists(out + "/rules/module_2.txt")) << o.output;
+  }
 }
 
 }  // namespace

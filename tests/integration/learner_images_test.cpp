@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim_host/learning/image_files.hpp"
 #include "support.hpp"
 
 namespace vertebra::sim::learning::test {
@@ -147,6 +148,50 @@ TEST(LearnerImages, ADeadModuleSavesNothingAndABadImageIsKeptUntilMovedAside) {
   ASSERT_TRUE(third.ok()) << third.error().message;
   EXPECT_EQ(third->at("images").at("moved_aside").get<int>(), 0);
   EXPECT_EQ(third->at("images").at("restored").get<int>(), 5);
+}
+
+// Moving an image aside never replaces a file: the second one of the same kind gets ".2".
+TEST(LearnerImages, MovingAsideNeverReplacesAFile) {
+  const std::string dir = scratch_dir();
+  const std::string image = dir + "/module_1.image";
+  write_file(dir, "module_1.image", "first");
+  auto a = move_image_aside(image, "corrupt");
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  EXPECT_EQ(*a, image + ".corrupt");
+  write_file(dir, "module_1.image", "second");
+  auto b = move_image_aside(image, "corrupt");
+  ASSERT_TRUE(b.ok()) << b.error().message;
+  EXPECT_EQ(*b, image + ".corrupt.2");
+  EXPECT_EQ(read_file(image + ".corrupt"), "first");
+  EXPECT_EQ(read_file(image + ".corrupt.2"), "second");
+  EXPECT_FALSE(std::filesystem::exists(image));
+  EXPECT_FALSE(move_image_aside(image, "corrupt").ok());  // nothing there to move
+}
+
+// check_image() (what `vertebra hil` asks before it starts its nodes) agrees with a node's restore.
+TEST(LearnerImages, CheckImageSaysWhatANodeWouldMakeOfIt) {
+  const std::string images = scratch_dir("images");
+  ASSERT_FALSE(learn("snake6", 3.0, 2, scratch_dir("run"), {}, images).empty());
+  const app::RobotProfile snake = profile_of(shipped("snake6"));
+  const app::RobotProfile multiped = profile_of(shipped("multiped6"));
+  const std::string one = images + "/module_1.image";
+  EXPECT_TRUE(check_image(snake, 1, one).result.ok());
+  const ImageCheck other_module = check_image(snake, 2, one);
+  EXPECT_FALSE(other_module.usable());
+  EXPECT_EQ(problem_suffix(other_module.result), "other-module");
+  const ImageCheck other_robot = check_image(multiped, 1, one);
+  EXPECT_FALSE(other_robot.usable());
+  EXPECT_EQ(problem_suffix(other_robot.result), "other-profile");
+  EXPECT_NE(other_robot.problem.find("another robot profile"), std::string::npos) << other_robot.problem;
+  const ImageCheck none = check_image(snake, 1, images + "/module_9.image");
+  EXPECT_TRUE(none.usable());
+  EXPECT_EQ(none.result.error, app::ImageError::kEmpty);
+  std::string bytes = read_file(one);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 1);
+  write_file(images, "module_1.image", bytes);
+  const ImageCheck corrupt = check_image(snake, 1, one);
+  EXPECT_FALSE(corrupt.usable());
+  EXPECT_EQ(problem_suffix(corrupt.result), "corrupt");
 }
 
 }  // namespace
