@@ -57,6 +57,7 @@ class ModuleNode {
   ModuleNode(Port& port, Joint& joint, const Clock& clock, Store* store = nullptr)
       : port_(port), joint_(joint), clock_(clock), store_(store) {}
   ModuleNode(const ModuleNode&) = delete;
+  ~ModuleNode() = default;
   ModuleNode& operator=(const ModuleNode&) = delete;
 
   // Configures the node as module `module_id` (1..profile.modules) of the robot the profile describes.
@@ -548,6 +549,7 @@ class ModuleNode {
   }
 
   static std::int32_t ratio_to_raw(float x) {
+    // NOLINTNEXTLINE(bugprone-incorrect-roundings): x >= 0 (validated parameters), where +0.5 rounds to nearest.
     return static_cast<std::int32_t>(x * static_cast<float>(protocol::kRatioUnitsPerOne) + 0.5f);
   }
 
@@ -635,6 +637,7 @@ class ModuleNode {
     double var = (static_cast<double>(s.sum_sq) - n * mean * mean) / (n - 1.0);
     if (var < 0.0) var = 0.0;
     const double sd = std::sqrt(var);
+    // NOLINTNEXTLINE(bugprone-incorrect-roundings): sd >= 0, where +0.5 rounds to nearest.
     return sd >= 65535.0 ? std::uint16_t{65535} : static_cast<std::uint16_t>(sd + 0.5);
   }
 

@@ -363,7 +363,7 @@ class Learner {
     const Entry& e = table_[index];
     const std::uint8_t count = e.removable();
     double worst = 0.0;
-    for (std::uint8_t i = 0; i < (count == 0 ? 1 : count); ++i) {
+    for (std::uint8_t i = 0; i < (count == 0 ? std::uint8_t{1} : count); ++i) {
       const Stats rest = minus(count == 0 ? global_ : e.sub[i], e.own);
       const double p = law_.p_value(e.own, rest);
       if (p > worst) worst = p;

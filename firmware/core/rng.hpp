@@ -2,6 +2,7 @@
 // arithmetic suits a Cortex-M4; the state is the object's own, so two generators with one seed agree.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace vertebra::core {
@@ -12,7 +13,7 @@ class Rng {
 
   constexpr void reseed(std::uint64_t seed) {
     std::uint64_t z = seed;
-    for (int i = 0; i < 2; ++i) {
+    for (std::size_t i = 0; i < 2; ++i) {
       const std::uint64_t word = splitmix64(z);
       state_[2 * i] = static_cast<std::uint32_t>(word);
       state_[2 * i + 1] = static_cast<std::uint32_t>(word >> 32);

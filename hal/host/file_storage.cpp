@@ -28,7 +28,8 @@ std::uint32_t get_u32(const std::uint8_t* p) {
 
 struct FileCloser {
   void operator()(std::FILE* file) const {
-    if (file != nullptr) std::fclose(file);
+    // NOLINTNEXTLINE(cppcoreguidelines-owning-memory): this deleter is the FILE's owner (unique_ptr).
+    if (file != nullptr) (void)std::fclose(file);  // a read-only file: nothing to lose if close fails
   }
 };
 
@@ -95,6 +96,7 @@ StorageStatus FileStorage::commit() {
   // renamed over PATH, and the directory is flushed after the rename, so a crash or a power cut leaves either
   // the previous file or the new one, never a truncated one.
   const std::string temp = path_ + ".tmp";
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-vararg): POSIX's variadic open(), no other interface for fsync.
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return fail(StorageStatus::kIoError, "cannot create " + temp + ": " + errno_text());
   bool written = write_all(fd, header, kHeaderSize) && (size == 0 || write_all(fd, writing_.data(), size));
@@ -108,14 +110,15 @@ StorageStatus FileStorage::commit() {
     reason = errno_text();
   }
   if (!written) {
-    std::remove(temp.c_str());
+    (void)std::remove(temp.c_str());  // best effort: the error being reported is the write's
     return fail(StorageStatus::kIoError, "cannot write " + temp + ": " + reason);
   }
   if (std::rename(temp.c_str(), path_.c_str()) != 0) {
     reason = errno_text();
-    std::remove(temp.c_str());
+    (void)std::remove(temp.c_str());  // best effort: the error being reported is the write's
     return fail(StorageStatus::kIoError, "cannot replace the file: " + reason);
   }
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-vararg): POSIX's variadic open(), no other interface for fsync.
   const int dir = ::open(parent_of(path_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir >= 0) {
     // The rename is done; a directory that cannot be flushed (some file systems refuse) does not undo it.

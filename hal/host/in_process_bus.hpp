@@ -45,6 +45,7 @@ class InProcessPort {
   static constexpr std::uint8_t kMaxFilters = 16;
 
   InProcessPort(const InProcessPort&) = delete;
+  ~InProcessPort() = default;
   InProcessPort& operator=(const InProcessPort&) = delete;
 
   SendStatus send(const CanFrame& frame);
@@ -88,6 +89,7 @@ class InProcessBus {
 
   InProcessBus() = default;
   InProcessBus(const InProcessBus&) = delete;
+  ~InProcessBus() = default;
   InProcessBus& operator=(const InProcessBus&) = delete;
 
   // A new endpoint whose receive queue holds `queue_capacity` frames (>= 1, else std::invalid_argument).

@@ -18,7 +18,7 @@
 
 // ARPHRD_CAN from <linux/if_arp.h>, whose declarations clash with glibc's <net/if.h>.
 #ifndef ARPHRD_CAN
-#define ARPHRD_CAN 280
+#define ARPHRD_CAN 280  // NOLINT(cppcoreguidelines-macro-usage): the kernel header's own macro name
 #endif
 
 namespace vertebra::hal {
@@ -93,7 +93,7 @@ SocketCanOpenResult SocketCanPort::open(std::string_view interface_name, const S
 
   ifreq request{};
   std::memcpy(request.ifr_name, name.c_str(), name.size() + 1);
-  if (::ioctl(fd, SIOCGIFINDEX, &request) != 0) {
+  if (::ioctl(fd, SIOCGIFINDEX, &request) != 0) {  // NOLINT(cppcoreguidelines-pro-type-vararg): POSIX's variadic ioctl/open, no other interface
     const int error_number = errno;
     if (error_number == ENODEV) {
       return SocketCanOpenResult::failure("CAN interface " + quoted(name) + " does not exist");
@@ -103,7 +103,7 @@ SocketCanOpenResult SocketCanPort::open(std::string_view interface_name, const S
   }
   port.interface_index_ = request.ifr_ifindex;
 
-  if (::ioctl(fd, SIOCGIFHWADDR, &request) != 0) {
+  if (::ioctl(fd, SIOCGIFHWADDR, &request) != 0) {  // NOLINT(cppcoreguidelines-pro-type-vararg): POSIX's variadic ioctl/open, no other interface
     return SocketCanOpenResult::failure("cannot read the type of interface " + quoted(name) + " (" +
                                         system_error("SIOCGIFHWADDR", errno) + ")");
   }
@@ -111,7 +111,7 @@ SocketCanOpenResult SocketCanPort::open(std::string_view interface_name, const S
     return SocketCanOpenResult::failure("interface " + quoted(name) + " is not a CAN interface");
   }
 
-  if (::ioctl(fd, SIOCGIFFLAGS, &request) != 0) {
+  if (::ioctl(fd, SIOCGIFFLAGS, &request) != 0) {  // NOLINT(cppcoreguidelines-pro-type-vararg): POSIX's variadic ioctl/open, no other interface
     return SocketCanOpenResult::failure("cannot read the state of CAN interface " + quoted(name) + " (" +
                                         system_error("SIOCGIFFLAGS", errno) + ")");
   }
@@ -137,6 +137,7 @@ SocketCanOpenResult SocketCanPort::open(std::string_view interface_name, const S
   sockaddr_can address{};
   address.can_family = AF_CAN;
   address.can_ifindex = port.interface_index_;
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): bind() takes every address family as sockaddr.
   if (::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
     return SocketCanOpenResult::failure("cannot bind to CAN interface " + quoted(name) + " (" +
                                         system_error("bind", errno) + ")");
@@ -186,7 +187,7 @@ SendStatus SocketCanPort::send(const CanFrame& frame) {
   }
   can_frame kernel{};
   kernel.can_id = frame.id;
-  kernel.len = frame.length;
+  kernel.len = frame.length;  // NOLINT(cppcoreguidelines-pro-type-union-access): struct can_frame's own layout
   std::memcpy(kernel.data, frame.data, frame.length);
 
   for (;;) {
@@ -273,6 +274,7 @@ bool SocketCanPort::receive(CanFrame& out) {
       diagnostics_.last_error_class = kernel.can_id & CAN_ERR_MASK;
       continue;
     }
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-union-access): struct can_frame's own layout (len/can_dlc)
     if ((kernel.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG)) != 0 || kernel.len > protocol::kMaxDataLength) {
       ++diagnostics_.ignored_frames;
       continue;
@@ -284,8 +286,8 @@ bool SocketCanPort::receive(CanFrame& out) {
     }
     out = CanFrame{};
     out.id = id;
-    out.length = kernel.len;
-    std::memcpy(out.data, kernel.data, kernel.len);
+    out.length = kernel.len;  // NOLINT(cppcoreguidelines-pro-type-union-access): struct can_frame's layout
+    std::memcpy(out.data, kernel.data, kernel.len);  // NOLINT(cppcoreguidelines-pro-type-union-access): same
     ++counters_.received;
     return true;
   }
