@@ -159,7 +159,8 @@ Result<Trajectory> read_trajectory(const std::string& path) {
       if (std::fread(v, sizeof(float), 7, file) != 7) {
         return Error{path + ": truncated frame " + std::to_string(t.frames.size())};
       }
-      frame.poses.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5], v[6]}});
+      const auto d = [&v](int k) { return static_cast<double>(v[k]); };  // the file's floats, exactly
+      frame.poses.push_back({{d(0), d(1), d(2)}, {d(3), d(4), d(5), d(6)}});
     }
     t.frames.push_back(std::move(frame));
   }

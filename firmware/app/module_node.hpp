@@ -284,7 +284,7 @@ class ModuleNode {
     // Oldest first: a cycle whose horizon is complete enters the window.
     kept = 0;
     for (std::uint8_t i = 0; i < pending_count_; ++i) {
-      Pending& p = pending_[i];
+      const Pending& p = pending_[i];
       if (p.rewards >= profile_.reward_horizon) {
         add_to_window(p);
         continue;

@@ -12,7 +12,6 @@ namespace {
 
 constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln 2 split so that k * kLn2Hi is exact for |k| < 2^20
 constexpr double kLn2Lo = 1.90821492927058770002e-10;
-constexpr double kLn2 = 0.693147180559945309417;
 constexpr double kInvLn2 = 1.44269504088896340736;
 constexpr double kHalfLn2Pi = 0.918938533204672741780;  // ln(2 pi) / 2
 constexpr double kSqrtHalf = 0.707106781186547524401;
@@ -131,6 +130,7 @@ namespace {
 double beta_fraction(double a, double b, double x) {
   constexpr double kTiny = 1e-300;
   constexpr double kEps = 1e-15;
+  // cppcheck-suppress variableScope ; c carries the Lentz recurrence from one iteration to the next
   double c = 1.0;
   double d = 1.0 - (a + b) * x / (a + 1.0);
   if (d > -kTiny && d < kTiny) d = kTiny;

@@ -104,6 +104,8 @@ static_assert(CanPort<SocketCanPort>);
 // The outcome of SocketCanPort::open(): the port, or a message for a person saying what went wrong.
 class [[nodiscard]] SocketCanOpenResult {
  public:
+  // Implicit on purpose: open() returns the port itself on success, like a Result<T>.
+  // cppcheck-suppress noExplicitConstructor
   SocketCanOpenResult(SocketCanPort port) : state_(std::in_place_index<0>, std::move(port)) {}  // NOLINT
   static SocketCanOpenResult failure(std::string message) { return SocketCanOpenResult(std::move(message)); }
 

@@ -8,6 +8,7 @@
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/gait_runner.hpp"
 #include "sim_host/plant.hpp"
+#include "sim_host/run_dir.hpp"
 #include "sim_host/recorder.hpp"
 
 namespace vertebra::sim::cli {
@@ -31,6 +32,9 @@ void run_gait_command(const GaitCommand& cmd) {
   if (cmd.warmup >= cmd.run.seconds) throw CommandError("--warmup must be shorter than --seconds");
   const Mission mission = mission_from_flags(cmd.mission);
   prepare_out(cmd.run);
+  // Written in OUT/.incomplete-run/ and moved into OUT at the end: a failed run leaves none of its files.
+  auto staged = StagedRun::begin(cmd.run.out);
+  if (!staged) throw CommandError(staged.error().message);
 
   auto plant = Plant::create(loaded.robot, cmd.run.seed);
   if (!plant) throw CommandError(plant.error().message);
@@ -38,7 +42,7 @@ void run_gait_command(const GaitCommand& cmd) {
   RecorderOptions options;
   options.frame_rate = cmd.frame_rate;
   options.trajectory = !cmd.no_trajectory;
-  auto recorder = RunRecorder::open(cmd.run.out, *plant, options);
+  auto recorder = RunRecorder::open(staged->dir(), *plant, options);
   if (!recorder) throw CommandError(recorder.error().message);
   recorder.value()->summary()["command_line"] = command_line();
 
@@ -59,6 +63,7 @@ void run_gait_command(const GaitCommand& cmd) {
   extra["warmup_s"] = cmd.warmup;
   extra["speed_after_warmup_mps"] = result.measured_speed_mps;
   if (auto done = (*recorder)->finish(); !done) throw CommandError(done.error().message);
+  if (auto committed = staged->commit(); !committed) throw CommandError(committed.error().message);
 
   std::printf("%s, %s friction, %s\n", loaded.robot.name().c_str(),
               std::string(to_string(loaded.robot.friction.model)).c_str(), describe(gait).c_str());

@@ -9,6 +9,7 @@
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/gait_runner.hpp"
 #include "sim_host/plant.hpp"
+#include "sim_host/run_dir.hpp"
 #include "sim_host/recorder.hpp"
 #include "sim_host/sweep.hpp"
 
@@ -29,6 +30,9 @@ void run_sweep_command(const SweepCommand& cmd) {
   const SweepGrid grid = make_grid(cmd.gait, loaded.robot.kind);
   if (cmd.warmup >= cmd.run.seconds) throw CommandError("--warmup must be shorter than --seconds");
   prepare_out(cmd.run);
+  // Written in OUT/.incomplete-run/ and moved into OUT at the end: a failed run leaves none of its files.
+  auto staged = StagedRun::begin(cmd.run.out);
+  if (!staged) throw CommandError(staged.error().message);
 
   SweepOptions options;
   options.seconds = cmd.run.seconds;
@@ -55,10 +59,10 @@ void run_sweep_command(const SweepCommand& cmd) {
   // Record the best gait's run, so the directory holds the files every run leaves.
   auto plant = Plant::create(loaded.robot, options.seed);
   if (!plant) throw CommandError(plant.error().message);
-  if (auto written = write_sweep(cmd.run.out, loaded.robot, *result, options, plant->body_length()); !written) {
+  if (auto written = write_sweep(staged->dir(), loaded.robot, *result, options, plant->body_length()); !written) {
     throw CommandError(written.error().message);
   }
-  auto recorder = RunRecorder::open(cmd.run.out, *plant);
+  auto recorder = RunRecorder::open(staged->dir(), *plant);
   if (!recorder) throw CommandError(recorder.error().message);
   const Gait& gait = result->points[result->best].gait;
   GaitRunOptions run;
@@ -74,6 +78,7 @@ void run_sweep_command(const SweepCommand& cmd) {
   extra["warmup_s"] = options.warmup;
   extra["speed_after_warmup_mps"] = replay.measured_speed_mps;
   if (auto done = (*recorder)->finish(); !done) throw CommandError(done.error().message);
+  if (auto committed = staged->commit(); !committed) throw CommandError(committed.error().message);
 
   const double speed = result->points[result->best].speed_mps;
   std::printf("best: %.4f m/s (%.3f body lengths/s): %s\n", speed, speed / plant->body_length(),

@@ -5,6 +5,7 @@ add_executable(app_tests
   init_test.cpp
   profile_test.cpp
   cycle_test.cpp
+  cycle_wrap_test.cpp
   experience_test.cpp
   timeout_test.cpp
   bad_frames_test.cpp

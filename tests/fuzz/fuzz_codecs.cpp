@@ -25,9 +25,8 @@ int check(const CanFrame& frame) {
   const CodecResult r = decode(frame, message);
   if (static_cast<int>(r.status) > static_cast<int>(CodecStatus::kOutOfRange)) std::abort();
   if (!r.ok()) {
-    // A failed decode leaves the output as it was.
-    M untouched{};
-    if (std::memcmp(&untouched, &message, sizeof message) != 0) std::abort();
+    // A failed decode leaves the output as it was (compared field by field: a struct's padding is not).
+    if (!(message == M{})) std::abort();
     return 0;
   }
   CanFrame again;

@@ -1,6 +1,7 @@
 // Restoring a learner image (firmware/app/learner_image.hpp) from arbitrary bytes: the whole image is checked
 // before anything is restored, every failure has its ImageError, and nothing reads outside the blob. An
-// image that restores saves again to the identical bytes (the restore rebuilt the table and window exactly).
+// image that restores, and holds every rule the learner then has, saves again to the identical bytes (the
+// restore rebuilt the table and window exactly).
 // Input: [0] mode, then
 //   mode even: the blob itself, as the storage holds it;
 //   mode odd:  [1] rule count R (mod 64), then the body: a valid header for module 2 of the shipped snake
@@ -86,7 +87,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     return 0;
   }
-  if (r.rules != learner.rule_count() || r.samples != learner.window_size()) std::abort();
+  // The table holds what was restored, plus the roots a configured learner always has (an image may omit them).
+  if (r.rules > learner.rule_count() || r.samples != learner.window_size()) std::abort();
+  if (r.rules != learner.rule_count()) return 0;  // roots added: a re-save holds more than the image did
   hal::MemoryStorage again(app::kMaxImageSize<Cap>);
   const app::ImageResult saved = app::save_learner_image(learner, profile().fingerprint(), again);
   if (!saved.ok() || again.bytes() != blob) std::abort();

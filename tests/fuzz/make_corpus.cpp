@@ -111,7 +111,9 @@ void rule_record() {
     put_frame(seed, f);
   }
   write("fuzz_rule_record", "five_segments", seed);
-  write("fuzz_rule_record", "record_only", Bytes{7, 0, bytes.begin(), bytes.end()});
+  Bytes record = {7, 0};
+  record.insert(record.end(), bytes.begin(), bytes.end());
+  write("fuzz_rule_record", "record_only", record);
 }
 
 // Module 2 of the shipped 5-joint step-alphabet snake (the profile fuzz_learner_image restores under) after
