@@ -9,6 +9,7 @@
 //     the failure says where each process is, from their status files and /proc);
 //   - a simulator stopped (SIGSTOP) in the middle of a run is named as the stuck process, with its cycle and state,
 //     by the status files of `hil --status-dir`; resumed, the run finishes and every file says so;
+//   - an image a node cannot use is kept: `node` and `hil` refuse it, `--fresh-image` moves it aside;
 //   - a `vertebra node --image FILE` saves its learner image when asked with cansend, restores it when
 //     restarted, and removes it when asked to erase;
 //   - a missing interface is a clear error for node, sim and hil.
@@ -379,6 +380,72 @@ TEST(Hil, NodeSavesItsImageOnRequestAndRestoresItWhenRestarted) {
     ASSERT_TRUE(node.wait(10s));
     EXPECT_EQ(node.exit_code(), 0) << node.err();
   }
+}
+
+// An image the node cannot use (here module 2's, offered to module 3) is never overwritten: `node` refuses to
+// start and names it; with --fresh-image it moves the file aside and starts. `hil --images` refuses such a
+// folder before it starts any process.
+TEST(Hil, AnImageTheNodeCannotUseIsKept) {
+  const std::string dir = work_dir("kept_image");
+  const std::string image = dir + "/module_2.image";
+  std::remove(image.c_str());
+  auto opened = hal::SocketCanPort::open(kBus);
+  ASSERT_TRUE(opened.ok()) << opened.error();
+  hal::SocketCanPort& plant = opened.value();
+  {
+    Process node({kExe, "node", "--iface", kBus, "--id", std::to_string(kNode), "--robot", kSnake6, "--seed", "3",
+                  "--image", image},
+                 dir + "/save.out", dir + "/save.err");
+    ASSERT_TRUE(ping(plant)) << "the node never answered: " << node.err();
+    for (std::uint32_t k = 0; k < 12; ++k) ASSERT_TRUE(drive_cycle(plant, k, k == 0, k > 0).motor) << "cycle " << k;
+    ASSERT_EQ(shell("cansend " + std::string(kBus) + " 302#04"), 0);
+    const auto saved = await_response(plant, protocol::ServiceOp::kSaveRules);
+    ASSERT_TRUE(saved.has_value() && saved->status == protocol::ServiceError::kOk) << node.err();
+    node.signal(SIGTERM);
+    ASSERT_TRUE(node.wait(10s));
+  }
+  const std::string bytes = read_file(image);
+  ASSERT_FALSE(bytes.empty());
+  const std::vector<std::string> as_three = {kExe, "node", "--iface", kBus, "--id", "3", "--robot", kSnake6,
+                                             "--image", image};
+  EXPECT_EQ(run(as_three, dir, "refused", 60s), 2);
+  const std::string err = read_file(dir + "/refused.err");
+  EXPECT_NE(err.find(image + " cannot be used: image saved by another module"), std::string::npos) << err;
+  EXPECT_NE(err.find("--fresh-image"), std::string::npos) << err;
+  EXPECT_EQ(read_file(image), bytes);
+
+  // hil: module 1's image is module 2's. Refused before any process starts; nothing touched.
+  const std::string images = dir + "/images";
+  fs::create_directories(images);
+  fs::copy_file(image, images + "/module_1.image", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "1", "--out", dir + "/hil",
+                 "--images", images},
+                dir, "hil_refused", 60s),
+            2);
+  const std::string hil_err = read_file(dir + "/hil_refused.err");
+  EXPECT_NE(hil_err.find("module 1: " + images + "/module_1.image: image saved by another module"),
+            std::string::npos)
+      << hil_err;
+  EXPECT_EQ(read_file(dir + "/hil_refused.out").find("started "), std::string::npos);
+  EXPECT_EQ(read_file(images + "/module_1.image"), bytes);
+
+  std::vector<std::string> fresh = as_three;
+  fresh.emplace_back("--fresh-image");
+  {
+    Process node(fresh, dir + "/fresh.out", dir + "/fresh.err");
+    // Module 3 says it moved the image aside before it starts running (bounded wait).
+    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (node.err().find("starting with no rules") == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(50ms);
+    }
+    node.signal(SIGTERM);
+    ASSERT_TRUE(node.wait(10s));
+    EXPECT_EQ(node.exit_code(), 0) << node.err();
+    EXPECT_NE(node.err().find("moved to " + image + ".other-module"), std::string::npos) << node.err();
+  }
+  EXPECT_FALSE(fs::exists(image));
+  EXPECT_EQ(read_file(image + ".other-module"), bytes);
 }
 
 // --- Failure and errors -------------------------------------------------------------------------------------
