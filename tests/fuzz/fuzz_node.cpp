@@ -49,6 +49,9 @@ const app::RobotProfile& profile() {
   static const app::RobotProfile p = [] {
     app::RobotProfile r = app::snake_profile(kModules, 5, 0.8f);
     r.reward_horizon = 1;
+    // A smaller window and learning slice than the shipped profile's: the same code, many more inputs a second.
+    r.learner.window = 512;
+    r.learner.slice_budget = 1024;
     return r;
   }();
   return p;
