@@ -23,7 +23,9 @@ Sent full_cycle(Harness& h, std::uint32_t k, bool first) {
   h.poll();
   Sent sent = h.take();
   for (std::uint8_t j = 1; j <= kJoints; ++j) {
-    if (j != kModule) h.sample(j, k, static_cast<std::uint8_t>((k + j) % 5), snake_follower_levels(0));
+    if (j == kModule) continue;
+    // The head's SAMPLE carries its own delayed output and its bending angle; a follower's, its feeder's output.
+    h.sample(j, k, static_cast<std::uint8_t>((k + j) % 5), j == 1 ? snake_head_levels(0, 4) : snake_follower_levels(0));
   }
   h.poll();
   const Sent later = h.take();
@@ -60,6 +62,7 @@ TEST(NodeCycleWrap, ANodeRunsAcrossTheSixteenBitWrap) {
   EXPECT_EQ(c.missing_sensors, 0u);
   EXPECT_EQ(c.missed_decisions, 0u);
   EXPECT_EQ(c.malformed_frames, 0u);
+  EXPECT_EQ(c.rejected_samples, 0u);
 }
 
 // A SAMPLE of the cycle before, sent after the wrap, is late; so is one of cycle 65,535 sent in cycle 1 of the
