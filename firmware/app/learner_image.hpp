@@ -270,6 +270,10 @@ ImageResult load_learner_image(S& storage, std::uint32_t fingerprint, core::Lear
   }
 
   std::size_t offset = kImageHeaderSize;
+  // A root (a rule of Y alone) is in a configured learner already, so restore_rule() takes it and sets its law
+  // flag; in an image it appears once, like every rule. A second one is refused here (kDuplicate), so an image
+  // that restores is exactly the table the learner then has.
+  std::array<bool, 256> root_seen{};
   for (std::uint16_t i = 0; i < rules; ++i) {
     std::array<std::uint8_t, kImageRuleSize<Cap>> record{};
     if (!fetch(storage, offset, record.data(), record.size(), result)) return result;
@@ -279,9 +283,12 @@ ImageResult load_learner_image(S& storage, std::uint32_t fingerprint, core::Lear
     for (std::size_t k = 0; k < Cap::kInputs; ++k) premise.levels[k] = record[1 + k];
     premise.output = record[1 + Cap::kInputs];
     const std::uint8_t flags = record[2 + Cap::kInputs];
+    const bool root = premise.length() == 1;
     const core::RestoreStatus status =
-        (flags & ~kImageRuleLaw) != 0 ? core::RestoreStatus::kNotApplicable
-                                      : learner.restore_rule(premise, (flags & kImageRuleLaw) != 0);
+        (flags & ~kImageRuleLaw) != 0      ? core::RestoreStatus::kNotApplicable
+        : root && root_seen[premise.output] ? core::RestoreStatus::kDuplicate
+                                            : learner.restore_rule(premise, (flags & kImageRuleLaw) != 0);
+    if (root) root_seen[premise.output] = true;
     if (status != core::RestoreStatus::kOk) {
       result.error = ImageError::kBadRule;
       result.restore = status;

@@ -193,6 +193,26 @@ TEST_F(LearnerImage, EveryAlterationIsRefusedWithItsReason) {
   EXPECT_EQ(r.rules, source_->rule_count());
   EXPECT_EQ(r.samples, 3);
 
+  // The same root twice (the second in place of another root): refused, so that an image that restores is
+  // exactly the table the learner then has (the fuzzer found that it was taken).
+  std::vector<std::size_t> roots;
+  for (std::size_t i = 0; i < source_->rule_count(); ++i) {
+    const std::size_t at = kImageHeaderSize + i * kImageRuleSize<Cap>;
+    bool root = good_[at] == core::kNone;
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) root = root && good_[at + 1 + k] == core::kNone;
+    if (root) roots.push_back(i);
+  }
+  ASSERT_GE(roots.size(), 2u);
+  b = good_;
+  const std::size_t first = kImageHeaderSize + roots[0] * kImageRuleSize<Cap>;
+  const std::size_t second = kImageHeaderSize + roots[1] * kImageRuleSize<Cap>;
+  b[second + 1 + Cap::kInputs] = b[first + 1 + Cap::kInputs];  // the second root gets the first one's output
+  reseal(b);
+  r = load(b);
+  EXPECT_EQ(r.error, ImageError::kBadRule);
+  EXPECT_EQ(r.restore, core::RestoreStatus::kDuplicate);
+  EXPECT_EQ(r.index, roots[1]);
+
   // A learner whose d_max is now shorter than a saved law.
   RobotProfile shallow = test_snake();
   shallow.learner.d_max = 2;
