@@ -69,6 +69,7 @@ add_library(vertebra_learning STATIC
   learning/learning_log.cpp
   learning/decision_log.cpp
   learning/rule_text.cpp
+  learning/image_files.cpp
   learning/learn_runner.cpp
   learning/run_report.cpp
   learning/credit_probe.cpp

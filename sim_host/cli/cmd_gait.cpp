@@ -4,9 +4,11 @@
 
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/gait_flags.hpp"
+#include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/gait_runner.hpp"
 #include "sim_host/plant.hpp"
+#include "sim_host/run_dir.hpp"
 #include "sim_host/recorder.hpp"
 
 namespace vertebra::sim::cli {
@@ -30,6 +32,9 @@ void run_gait_command(const GaitCommand& cmd) {
   if (cmd.warmup >= cmd.run.seconds) throw CommandError("--warmup must be shorter than --seconds");
   const Mission mission = mission_from_flags(cmd.mission);
   prepare_out(cmd.run);
+  // Written in OUT/.incomplete-run/ and moved into OUT at the end: a failed run leaves none of its files.
+  auto staged = StagedRun::begin(cmd.run.out);
+  if (!staged) throw CommandError(staged.error().message);
 
   auto plant = Plant::create(loaded.robot, cmd.run.seed);
   if (!plant) throw CommandError(plant.error().message);
@@ -37,7 +42,7 @@ void run_gait_command(const GaitCommand& cmd) {
   RecorderOptions options;
   options.frame_rate = cmd.frame_rate;
   options.trajectory = !cmd.no_trajectory;
-  auto recorder = RunRecorder::open(cmd.run.out, *plant, options);
+  auto recorder = RunRecorder::open(staged->dir(), *plant, options);
   if (!recorder) throw CommandError(recorder.error().message);
   recorder.value()->summary()["command_line"] = command_line();
 
@@ -58,6 +63,7 @@ void run_gait_command(const GaitCommand& cmd) {
   extra["warmup_s"] = cmd.warmup;
   extra["speed_after_warmup_mps"] = result.measured_speed_mps;
   if (auto done = (*recorder)->finish(); !done) throw CommandError(done.error().message);
+  if (auto committed = staged->commit(); !committed) throw CommandError(committed.error().message);
 
   std::printf("%s, %s friction, %s\n", loaded.robot.name().c_str(),
               std::string(to_string(loaded.robot.friction.model)).c_str(), describe(gait).c_str());
@@ -78,19 +84,19 @@ void add_gait_command(CLI::App& app) {
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds");
   add_mission_flags(*cmd, state->mission);
   cmd->add_option("--warmup", state->warmup, "Seconds at the start left out of speed_after_warmup_mps")
-      ->check(CLI::NonNegativeNumber)
+      ->check(cli_checks::finite_non_negative())
       ->capture_default_str();
   cmd->add_flag("--continuous", state->continuous,
                 "Update the targets every physics step (default: once per control period, as a controller does)");
   cmd->add_option("--levels", state->levels,
                   "Round every target to this many levels in [-amplitude, amplitude], as a quantized controller "
                   "output would be (0: off)")
-      ->check(CLI::Range(0, 1000))
+      ->check(cli_checks::finite_range(0, 1000))
       ->check(CLI::Validator([](const std::string& text) { return text == "1" ? "one level cannot hold a wave" : ""; },
                              "0 OR 2..1000"))
       ->capture_default_str();
   cmd->add_option("--frame-rate", state->frame_rate, "Trajectory frames per simulated second")
-      ->check(CLI::Range(0.1, 1000.0))
+      ->check(cli_checks::finite_range(0.1, 1000.0))
       ->capture_default_str();
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
   cmd->callback([state] { run_gait_command(*state); });
