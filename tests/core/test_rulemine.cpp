@@ -97,6 +97,10 @@ TEST(RulemineCsv, EveryErrorNamesItsLineAndColumn) {
   EXPECT_EQ(e.column, 3u);
   e = parse_error("neuron,x1,y,r\n");
   EXPECT_NE(e.message.find("no samples"), std::string::npos);
+  EXPECT_EQ(e.line, 1u);
+  e = parse_error("neuron,x1,x2,y,r");  // no newline: there is no line 2 to name (found by fuzz_rulemine_csv)
+  EXPECT_NE(e.message.find("no samples"), std::string::npos);
+  EXPECT_EQ(e.line, 1u);
   e = parse_error("neuron,x1,x2,x3,x4,x5,x6,x7,x8,x9,y,r\n");
   EXPECT_NE(e.message.find("at most 8"), std::string::npos);
 

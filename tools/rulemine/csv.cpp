@@ -155,7 +155,9 @@ bool parse_samples(std::istream& in, Dataset& out, ParseError& error) {
     out.rows.push_back(row);
   }
   if (in.bad()) return fail(number, 0, "read error");
-  if (out.rows.empty()) return fail(number + 1, 0, "no samples after the header");
+  // Named at the last line read (the header, or a blank line after it): a line after it may not exist, as in
+  // a file whose header has no newline.
+  if (out.rows.empty()) return fail(number, 0, "no samples after the header");
   return true;
 }
 
