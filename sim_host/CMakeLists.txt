@@ -23,6 +23,7 @@ add_library(vertebra_sim STATIC
   snake.cpp
   multiped.cpp
   goal.cpp
+  turn_credit.cpp
   progress.cpp
   run_dir.cpp
   plant.cpp

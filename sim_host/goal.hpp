@@ -39,6 +39,10 @@ struct Goal {
 struct Mission {
   Goal goal;
   RewardKind reward = RewardKind::kGoal;
+  // Turn credit (turn_credit.hpp) on top of the goal reward: L in m (0: none), and the travel that defines the
+  // course, in control periods. kHeading pays none.
+  double turn_credit_m = 0.0;
+  int turn_window_periods = 6;
 };
 
 // The goal in world coordinates (z ignored), fixed at the start of a run.

@@ -6,6 +6,7 @@
 #include "sim_host/multiped.hpp"
 #include "sim_host/servo.hpp"
 #include "sim_host/snake.hpp"
+#include "sim_host/turn_credit.hpp"
 #include "sim_host/world.hpp"
 
 namespace vertebra::sim {
@@ -22,6 +23,7 @@ struct Plant::Impl {
   Vec3 last_heading{1.0, 0.0, 0.0};
   WorldGoal goal;
   RewardKind reward = RewardKind::kGoal;
+  TurnCredit turn_credit{0.0, 1};
 
   JointAngles actuator_angles(const Actuator& a) const {
     // Both angles from one relative rotation: cheaper than two dJointGetUniversalAngle1/2 calls.
@@ -137,6 +139,9 @@ bool Plant::limp(int joint) const {
 void Plant::set_mission(const Mission& mission) {
   impl_->goal = resolve_goal(mission.goal, impl_->com(), impl_->heading());
   impl_->reward = mission.reward;
+  impl_->turn_credit = TurnCredit(mission.reward == RewardKind::kGoal ? mission.turn_credit_m : 0.0,
+                                  mission.turn_window_periods);
+  impl_->turn_credit.reset(impl_->com());
 }
 
 const WorldGoal& Plant::goal() const { return impl_->goal; }
@@ -158,7 +163,12 @@ StepResult Plant::advance(double control_period) {
     physics_step();
     if (hook_) hook_(*this);
   }
-  return period_result(start, start_heading, steps * step);
+  StepResult result = period_result(start, start_heading, steps * step);
+  if (impl_->turn_credit.length_m() > 0.0) {
+    const Vec3 towards = goal_direction(impl_->goal, result.com, result.heading);
+    result.paid_mps += impl_->turn_credit.period(result.com, towards, result.period);
+  }
+  return result;
 }
 
 StepResult Plant::period_result(const Vec3& start, const Vec3& start_heading, double seconds) const {
@@ -170,6 +180,7 @@ StepResult Plant::period_result(const Vec3& start, const Vec3& start_heading, do
   result.heading_speed_mps = dot(result.com - start, result.heading) / result.period;
   result.goal_speed_mps = goal_progress(impl_->goal, start, result.com) / result.period;
   result.reward_mps = impl_->reward == RewardKind::kGoal ? result.goal_speed_mps : result.heading_speed_mps;
+  result.paid_mps = result.reward_mps;
   result.bearing_rad = sim::goal_bearing(impl_->goal, result.com, impl_->heading());
   result.goal_distance_m = goal_distance(impl_->goal, result.com);
   return result;

@@ -32,6 +32,7 @@ struct StepResult {
   double time = 0.0;               // s, simulated time at the end of the period
   double period = 0.0;             // s actually simulated (a whole number of physics steps)
   double reward_mps = 0.0;         // the plant's reward: goal_speed_mps or heading_speed_mps (goal.hpp)
+  double paid_mps = 0.0;           // what the modules are paid: reward_mps + the mission's turn credit
   double goal_speed_mps = 0.0;     // progress towards the goal over the period, / period
   double heading_speed_mps = 0.0;  // COM displacement projected on the heading at the period's start, / period
   double bearing_rad = 0.0;        // the goal's direction from the heading at the period's end, counterclockwise

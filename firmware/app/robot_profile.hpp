@@ -111,11 +111,26 @@ enum class AlphabetKind : std::uint8_t { kLevels = 0, kCycle, kStep };
 // kStep: the phase step that output d stands for, besides the wave's own: 0, +1, -1, +2, -2, ...
 constexpr int step_deviation(std::uint8_t d) { return d % 2 == 1 ? (d + 1) / 2 : -(d / 2); }
 
+// kStep with turns (RobotProfile::turn_outputs = 2): two outputs after the deviations, "turn left" and "turn
+// right". A neuron that outputs one skips a phase (deviation +1) while the phase it is at has a horizontal target
+// of that turn's sign, and continues the wave otherwise: the bend or leg stroke on one side is cut short, and the
+// body turns. Scripted on the head, each turns snake6 by about 15 rad and multiped6 by about 1 rad in 20 s
+// (tests/integration/turn_outputs_test.cpp). Learned, one rule "(bearing = left) & (y = turn left)" says when to
+// steer, where the plain deviations need one rule per phase and side.
+enum class Turn : std::uint8_t { kLeft = 0, kRight = 1 };
+
 struct RobotProfile {
   std::uint8_t modules = 0;  // neurons; module ids 1..modules
   std::uint8_t outputs = 0;  // output alphabet size
   AlphabetKind alphabet_kind = AlphabetKind::kLevels;
-  std::uint8_t phases = 0;   // kStep: the phases the alphabet lists (2..kOutputs; outputs <= phases)
+  std::uint8_t phases = 0;   // kStep: the phases the alphabet lists (2..kOutputs; deviations <= phases)
+  // kStep: 0, or 2 when the last two outputs are the turns (Turn); the deviations are the outputs before them.
+  std::uint8_t turn_outputs = 0;
+  std::int8_t turn_deviation = 0;  // the step a turn takes on its side: +1 skips, -1 would hold
+  // The sign of the horizontal target at which "turn left" takes its step, so that the body turns
+  // counterclockwise seen from above: it depends on how the body's joints are mounted (sim_host/snake.cpp,
+  // multiped.cpp), and a test fixes it.
+  std::int8_t left_sign = 1;
   std::array<hal::JointTargets, Cap::kOutputs> alphabet{};
   std::array<InputSpec, Cap::kInputs> inputs{};
   core::LearnerParams learner{};
@@ -191,9 +206,21 @@ struct RobotProfile {
     const std::size_t k = phase_slot(neuron);
     const std::uint8_t from = k == kNoSlot || levels[k] == core::kAbsent ? std::uint8_t{0} : levels[k];
     const int own = k != kNoSlot && inputs[k].source == InputSource::kOwnOutput ? 1 : 0;
-    const int deviation = step_deviation(y);
+    const int deviation = y < deviations() ? step_deviation(y) : turn_step(y - deviations(), from);
     const int p = phases;
     return static_cast<std::uint8_t>(((from + own + deviation) % p + p) % p);
+  }
+
+  // kStep: the outputs that are deviations (the rest are turns).
+  constexpr std::uint8_t deviations() const { return static_cast<std::uint8_t>(outputs - turn_outputs); }
+
+  // kStep: the deviation of turn `turn` (0 left, 1 right) taken at phase `from`: turn_deviation while that
+  // phase's target bends the joint to the turn's side, 0 (continue) while it bends the other way or not at all.
+  constexpr int turn_step(int turn, std::uint8_t from) const {
+    if (from >= phases) return 0;
+    const float h = alphabet[from].horizontal * static_cast<float>(left_sign);
+    const bool to_side = turn == static_cast<int>(Turn::kLeft) ? h > 0.0f : h < 0.0f;
+    return to_side ? turn_deviation : 0;
   }
 
   static constexpr float reward_scale() { return 1.0f / static_cast<float>(protocol::kSpeedUnitsPerMps); }
@@ -229,7 +256,10 @@ struct RobotProfile {
     if (outputs == 0) return ProfileError::kNoOutputs;
     if (outputs > Cap::kOutputs) return ProfileError::kTooManyOutputs;
     if (alphabet_kind == AlphabetKind::kStep) {
-      if (phases < 2 || phases > Cap::kOutputs || outputs > phases) return ProfileError::kBadPhases;
+      if (phases < 2 || phases > Cap::kOutputs || turn_outputs > outputs || deviations() > phases ||
+          (turn_outputs != 0 && turn_outputs != 2) || turn_deviation < -1 || turn_deviation > 1) {
+        return ProfileError::kBadPhases;
+      }
       for (std::uint8_t j = 0; j < modules; ++j) {
         if (phase_slot(j) == kNoSlot) return ProfileError::kBadPhases;
       }
@@ -448,19 +478,34 @@ constexpr RobotProfile snake_cycle_profile(std::uint8_t joints, std::uint8_t ste
   return p;
 }
 
+// RobotProfile::left_sign of the simulated bodies (tests/integration/turn_outputs_test.cpp drives each turn and
+// checks the way the body goes).
+inline constexpr std::int8_t kSnakeLeftSign = -1;
+inline constexpr std::int8_t kMultipedLeftSign = 1;
+
+// kStep: appends the two turn outputs (Turn) after the deviations, if the capacity has room for them.
+constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t left_sign) {
+  if (static_cast<std::size_t>(p.outputs) + 2 > Cap::kOutputs) return;
+  p.outputs = static_cast<std::uint8_t>(p.outputs + 2);
+  p.turn_outputs = 2;
+  p.turn_deviation = deviation;
+  p.left_sign = left_sign;
+}
+
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs
 // (AlphabetKind::kStep), and the seed's wiring read as phases: a follower's x1 is its feeder's last phase, the
 // head's x2 its own. The head keeps x3, its bending angle, in `angle_bins` bins over [-A, A] (0: none), and x4,
 // the goal bearing, in `bearing_bins` sectors (0: none).
 constexpr RobotProfile snake_step_profile(std::uint8_t joints, std::uint8_t steps = 6, std::uint8_t deviations = 5,
                                           float amplitude = 1.0f, std::uint8_t angle_bins = 0,
-                                          std::uint8_t bearing_bins = 3) {
+                                          std::uint8_t bearing_bins = 3, bool turns = false) {
   RobotProfile p = snake_cycle_profile(joints, steps, amplitude, angle_bins, bearing_bins);
   p.learner = step_learner();
   p.reward_horizon = kStepRewardHorizon;
   p.alphabet_kind = AlphabetKind::kStep;
   p.phases = steps;
   p.outputs = deviations <= steps ? deviations : steps;
+  if (turns) add_turns(p, +1, kSnakeLeftSign);
   return p;
 }
 
@@ -524,7 +569,7 @@ constexpr RobotProfile multiped_cycle_profile(std::uint8_t modules, std::uint8_t
 // cycle alphabet the leg's cell is only a delayed, quantized image of that phase.
 constexpr RobotProfile multiped_step_profile(std::uint8_t modules, std::uint8_t steps = 6, std::uint8_t deviations = 5,
                                              float swing = 1.2f, float lift = 0.2f, float lift_phase = 1.0472f,
-                                             std::uint8_t bearing_bins = 5) {
+                                             std::uint8_t bearing_bins = 5, bool turns = false) {
   RobotProfile p = multiped_cycle_profile(modules, steps, swing, lift, lift_phase);
   p.inputs = {};
   wire_snake(p);
@@ -534,6 +579,7 @@ constexpr RobotProfile multiped_step_profile(std::uint8_t modules, std::uint8_t 
   p.alphabet_kind = AlphabetKind::kStep;
   p.phases = steps;
   p.outputs = deviations <= steps ? deviations : steps;
+  if (turns) add_turns(p, +1, kMultipedLeftSign);
   return p;
 }
 

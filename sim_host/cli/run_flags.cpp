@@ -70,6 +70,13 @@ void add_mission_flags(CLI::App& command, MissionFlags& flags) {
                             ->check(CLI::IsMember({"goal", "heading"}))
                             ->capture_default_str()
                             ->type_name("KIND");
+  flags.turn_credit_option =
+      command.add_option("--turn-credit", flags.turn_credit_m,
+                         "Goal reward only: pay a change of course towards the goal when it is made, as much as "
+                         "travelling L metres more along the new course would earn (0: none; docs/learning.md)")
+          ->check(cli_checks::finite_range(0.0, 100.0))
+          ->capture_default_str()
+          ->type_name("L");
 }
 
 Mission mission_from_flags(const MissionFlags& flags) {
@@ -84,6 +91,7 @@ Mission mission_from_flags(const MissionFlags& flags) {
     m.goal = *g;
   }
   m.reward = parse_reward_kind(flags.reward).value_or(RewardKind::kGoal);
+  m.turn_credit_m = flags.turn_credit_m;
   return m;
 }
 
@@ -96,6 +104,11 @@ std::vector<std::string> mission_args(const MissionFlags& flags) {
     args.insert(args.end(), {"--heading", text});
   }
   if (flags.reward_option->count() > 0) args.insert(args.end(), {"--reward", flags.reward});
+  if (flags.turn_credit_option->count() > 0) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", flags.turn_credit_m);
+    args.insert(args.end(), {"--turn-credit", text});
+  }
   return args;
 }
 

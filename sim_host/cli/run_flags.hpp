@@ -44,12 +44,14 @@ struct MissionFlags {
   double heading_deg = 0.0;
   std::string goal;
   std::string reward = "goal";
+  double turn_credit_m = Mission{}.turn_credit_m;
   CLI::Option* heading_option = nullptr;
   CLI::Option* goal_option = nullptr;
   CLI::Option* reward_option = nullptr;
+  CLI::Option* turn_credit_option = nullptr;
 };
 
-// --heading, --goal (mutually exclusive), --reward.
+// --heading, --goal (mutually exclusive), --reward, --turn-credit.
 void add_mission_flags(CLI::App& command, MissionFlags& flags);
 // The mission the flags describe; throws CommandError naming the flag on a mistake.
 Mission mission_from_flags(const MissionFlags& flags);

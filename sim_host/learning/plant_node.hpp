@@ -157,7 +157,7 @@ class PlantNode {
       }
     }
     out.step = plant_.advance();
-    const double raw = std::round(out.step.reward_mps * protocol::kSpeedUnitsPerMps);
+    const double raw = std::round(out.step.paid_mps * protocol::kSpeedUnitsPerMps);
     const double clamped = raw > protocol::kMaxSpeedRaw ? protocol::kMaxSpeedRaw
                            : raw < -protocol::kMaxSpeedRaw ? -protocol::kMaxSpeedRaw
                                                            : raw;

@@ -42,6 +42,12 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     t.integer("deviations", deviations, 1, steps);
     return static_cast<std::uint8_t>(deviations);
   };
+  // The step alphabet's two turn outputs (robot_profile.hpp, Turn), after the deviations.
+  const auto read_turns = [&t]() {
+    bool turns = false;
+    t.boolean("turns", turns);
+    return turns;
+  };
   if (robot.kind == RobotKind::kSnake && phased) {
     const bool step = alphabet == "step";
     int steps = 6;
@@ -56,7 +62,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     const auto a = static_cast<float>(amplitude);
     const auto ab = static_cast<std::uint8_t>(bins);
     const auto bb = static_cast<std::uint8_t>(bearing_bins);
-    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb)
+    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns())
                    : app::snake_cycle_profile(n, s, a, ab, bb);
   } else if (robot.kind == RobotKind::kSnake) {
     int levels = 3;
@@ -87,7 +93,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
       t.integer("bearing_bins", bearing_bins, 0, max_bins);
       profile = app::multiped_step_profile(n, s, read_deviations(steps), static_cast<float>(swing),
                                            static_cast<float>(lift), static_cast<float>(lift_phase),
-                                           static_cast<std::uint8_t>(bearing_bins));
+                                           static_cast<std::uint8_t>(bearing_bins), read_turns());
     } else {
       int swing_bins = 3;
       int lift_bins = 3;
@@ -224,6 +230,7 @@ nlohmann::json profile_summary(const app::RobotProfile& profile) {
            {{"alphabet", kind(profile.alphabet_kind)},
             {"outputs", profile.outputs},
             {"phases", profile.phases},
+            {"turn_outputs", profile.turn_outputs},
             {"inputs", inputs}}}};
 }
 

@@ -10,7 +10,8 @@ add_executable(integration_tests
   credit_probe_test.cpp
   learns_to_move_test.cpp
   learner_images_test.cpp
-  decisions_test.cpp)
+  decisions_test.cpp
+  turn_outputs_test.cpp)
 target_link_libraries(integration_tests PRIVATE vertebra_learning GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE
   VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

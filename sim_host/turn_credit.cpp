@@ -1,0 +1,37 @@
+#include "sim_host/turn_credit.hpp"
+
+#include <algorithm>
+
+namespace vertebra::sim {
+
+TurnCredit::TurnCredit(double length_m, int window_periods)
+    : length_m_(length_m), ring_(static_cast<std::size_t>(std::max(1, window_periods))) {}
+
+void TurnCredit::reset(Vec3 com) {
+  std::fill(ring_.begin(), ring_.end(), com);
+  next_ = 0;
+  periods_ = 0;
+  started_ = true;
+  potential_ = 0.0;
+}
+
+double TurnCredit::period(Vec3 com, Vec3 goal_direction, double period_s) {
+  if (!started_) reset(com);
+  const Vec3 oldest = ring_[next_];  // window_periods ago, or the start
+  ring_[next_] = com;
+  next_ = (next_ + 1) % ring_.size();
+
+  Vec3 travel = com - oldest;
+  travel.z = 0.0;
+  const double distance = norm(travel);
+  const double potential = length_m_ * dot(travel, goal_direction) / std::max(distance, kMinTravelM);
+  const double before = potential_;
+  potential_ = potential;
+  if (periods_ < ring_.size()) {
+    ++periods_;
+    return 0.0;
+  }
+  return (potential - before) / period_s;
+}
+
+}  // namespace vertebra::sim
