@@ -73,7 +73,7 @@ void add_mission_flags(CLI::App& command, MissionFlags& flags) {
   flags.turn_credit_option =
       command.add_option("--turn-credit", flags.turn_credit_m,
                          "Goal reward only: pay a change of course towards the goal when it is made, as much as "
-                         "travelling L metres more along the new course would earn (0: none; docs/learning.md)")
+                         "travelling L metres more along the new course would earn (0: none; learning runs only; docs/learning.md)")
           ->check(cli_checks::finite_range(0.0, 100.0))
           ->capture_default_str()
           ->type_name("L");

@@ -58,6 +58,9 @@ void expect_same(const app::RobotProfile& got, const app::RobotProfile& expected
   EXPECT_EQ(got.alphabet_kind, expected.alphabet_kind);
   ASSERT_EQ(got.outputs, expected.outputs);
   EXPECT_EQ(got.phases, expected.phases);
+  EXPECT_EQ(got.turn_outputs, expected.turn_outputs);
+  EXPECT_EQ(got.turn_deviation, expected.turn_deviation);
+  EXPECT_EQ(got.left_sign, expected.left_sign);
   for (std::size_t y = 0; y < expected.target_count(); ++y) {
     EXPECT_FLOAT_EQ(got.alphabet[y].horizontal, expected.alphabet[y].horizontal) << y;
     EXPECT_FLOAT_EQ(got.alphabet[y].vertical, expected.alphabet[y].vertical) << y;
@@ -105,6 +108,28 @@ TEST(ProfileConfig, StepAlphabetKeys) {
   // More deviations than phases, and keys of another alphabet, are errors.
   expect_error_at(load(kSnake + "[neurons]\ncycle_steps = 4\ndeviations = 5\n"), 6, "neurons.deviations");
   EXPECT_FALSE(load(kMultiped + "[neurons]\nswing_bins = 3\n").ok);
+}
+
+TEST(ProfileConfig, TurnsAddTwoOutputsAfterTheDeviations) {
+  const Loaded snake = load(kSnake + "[neurons]\nturns = true\n");
+  ASSERT_TRUE(snake.ok) << snake.error;
+  expect_same(snake.profile, app::snake_step_profile(5, 6, 5, 1.0f, 0, 3, true));
+  EXPECT_EQ(snake.profile.outputs, 7);
+  EXPECT_EQ(snake.profile.deviations(), 5);
+  EXPECT_EQ(snake.profile.turn_outputs, 2);
+  const Loaded multiped = load(kMultiped + "[neurons]\nturns = true\ndeviations = 3\n");
+  ASSERT_TRUE(multiped.ok) << multiped.error;
+  expect_same(multiped.profile, app::multiped_step_profile(6, 6, 3, 1.2f, 0.2f, 1.0472f, 5, true));
+  EXPECT_EQ(multiped.profile.outputs, 5);
+  EXPECT_EQ(load(kSnake + "[neurons]\nturns = false\n").profile.turn_outputs, 0);
+  expect_error_at(load(kSnake + "[neurons]\nturns = 1\n"), 5, "neurons.turns", "expected a boolean");
+  // A turn continues the wave at a phase whose target bends the other way, and at one with no bend.
+  const app::RobotProfile p = snake.profile;
+  for (std::uint8_t from = 0; from < p.phases; ++from) {
+    const float h = p.alphabet[from].horizontal * static_cast<float>(p.left_sign);
+    EXPECT_EQ(p.turn_step(static_cast<int>(app::Turn::kLeft), from), h > 0.0f ? 1 : 0) << int{from};
+    EXPECT_EQ(p.turn_step(static_cast<int>(app::Turn::kRight), from), h < 0.0f ? 1 : 0) << int{from};
+  }
 }
 
 TEST(ProfileConfig, ModuleCountFollowsTheRobot) {
