@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "sim_host/gait.hpp"
+#include "sim_host/gait_runner.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/turn_credit.hpp"
-#include "tests/sim/support.hpp"
+#include "support.hpp"
 
 namespace vertebra::sim {
 namespace {
