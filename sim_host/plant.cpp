@@ -146,6 +146,7 @@ void Plant::set_mission(const Mission& mission) {
 
 const WorldGoal& Plant::goal() const { return impl_->goal; }
 RewardKind Plant::reward_kind() const { return impl_->reward; }
+double Plant::turn_credit_m() const { return impl_->turn_credit.length_m(); }
 double Plant::goal_bearing() const { return sim::goal_bearing(impl_->goal, impl_->com(), impl_->heading()); }
 
 void Plant::physics_step() {

@@ -78,6 +78,8 @@ class Plant {
   RewardKind reward_kind() const;
   // The goal's direction seen from the body's heading now, counterclockwise, in (-pi, pi].
   double goal_bearing() const;
+  // The turn credit's L in m that advance() pays (turn_credit.hpp): 0 without one, and under kHeading.
+  double turn_credit_m() const;
 
   // Steps the physics for `control_period` (rounded to whole steps, at least one) and returns the reward.
   StepResult advance(double control_period);

@@ -144,6 +144,7 @@ nlohmann::json RunRecorder::summary_now() const {
       {"path_speed_mps", net.path_speed_mps},
       {"net_window_s", net.window_s},
       {"reward", std::string(to_string(plant_.reward_kind()))},
+      {"turn_credit_m", plant_.turn_credit_m()},
       {"goal", goal_json},
       {"final_com", {com.x, com.y, com.z}},
       {"wall_seconds", wall},

@@ -20,9 +20,15 @@
 #include <cstddef>
 #include <vector>
 
+#include "sim_host/robot_config.hpp"
 #include "sim_host/vec3.hpp"
 
 namespace vertebra::sim {
+
+// The turn credit a learning run pays when --turn-credit is not given: 0.25 m for a multiped, whose turn outputs
+// it helps most (docs/learning.md, "Steering"), none for a snake, which did better without it.
+inline constexpr double kMultipedTurnCreditM = 0.25;
+constexpr double default_turn_credit_m(RobotKind kind) { return kind == RobotKind::kMultiped ? kMultipedTurnCreditM : 0.0; }
 
 class TurnCredit {
  public:

@@ -564,12 +564,13 @@ constexpr RobotProfile multiped_cycle_profile(std::uint8_t modules, std::uint8_t
 // The multiped with the step alphabet (the default): the cycle alphabet's leg path in `steps` phases,
 // `deviations` outputs, and the snake's phase wiring: a follower's x1 is the previous module's last phase (heard
 // in its SAMPLE), the head's x2 its own; x4 the head's goal bearing in `bearing_bins` sectors: 5 by default,
-// since with the snake's 3 the multiped held the goal's direction much less often (docs/learning.md). The seed's
+// since with the snake's 3 the multiped held the goal's direction much less often (docs/learning.md); and by
+// default the two turn outputs (Turn), with which it holds the goal's direction far more often. The seed's
 // multiped reads the previous module's leg angles instead: a step needs the phase it steps from, and with the
 // cycle alphabet the leg's cell is only a delayed, quantized image of that phase.
 constexpr RobotProfile multiped_step_profile(std::uint8_t modules, std::uint8_t steps = 6, std::uint8_t deviations = 5,
                                              float swing = 1.2f, float lift = 0.2f, float lift_phase = 1.0472f,
-                                             std::uint8_t bearing_bins = 5, bool turns = false) {
+                                             std::uint8_t bearing_bins = 5, bool turns = true) {
   RobotProfile p = multiped_cycle_profile(modules, steps, swing, lift, lift_phase);
   p.inputs = {};
   wire_snake(p);

@@ -39,7 +39,7 @@ void run_credit_command(const CreditCommand& cmd) {
   auto profile = learning::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
   learning::CreditOptions options = cmd.options;
-  options.mission = mission_from_flags(cmd.mission);
+  options.mission = mission_from_flags(cmd.mission, loaded.robot.kind);
   auto result = learning::run_credit_probe(loaded, *profile, options);
   if (!result) throw CommandError(result.error().message);
   if (cmd.json) {

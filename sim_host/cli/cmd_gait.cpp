@@ -30,7 +30,7 @@ void run_gait_command(const GaitCommand& cmd) {
   const LoadedConfig loaded = load_robot(cmd.robot);
   const Gait gait = make_gait(cmd.gait, loaded.robot.kind);
   if (cmd.warmup >= cmd.run.seconds) throw CommandError("--warmup must be shorter than --seconds");
-  const Mission mission = mission_from_flags(cmd.mission);
+  const Mission mission = mission_from_flags(cmd.mission, loaded.robot.kind);
   prepare_out(cmd.run);
   // Written in OUT/.incomplete-run/ and moved into OUT at the end: a failed run leaves none of its files.
   auto staged = StagedRun::begin(cmd.run.out);

@@ -118,7 +118,7 @@ void run_hil_command(const HilCommand& cmd) {
                      {kSelf, "sim", "--iface", cmd.iface, "--seconds", number(cmd.run.seconds), "--seed", seed, "--out",
                       cmd.run.out, "--timeout-ms", number(cmd.timeout_ms)}};
   sim.argv.insert(sim.argv.end(), robot.begin(), robot.end());
-  (void)mission_from_flags(cmd.mission);  // refused here, before any process starts
+  (void)mission_from_flags(cmd.mission, loaded.robot.kind);  // refused here, before any process starts
   const std::vector<std::string> mission = mission_args(cmd.mission);
   prepare_out(cmd.run);  // the simulator then finds --out clear
   sim.argv.insert(sim.argv.end(), mission.begin(), mission.end());

@@ -83,7 +83,7 @@ void run_learn_command(const LearnCommand& cmd) {
   options.progress = cmd.progress;
   options.images = cmd.images;
   options.fresh_images = cmd.fresh_images;
-  options.mission = mission_from_flags(cmd.mission);
+  options.mission = mission_from_flags(cmd.mission, loaded.robot.kind);
   options.command_line = command_line();
   // --out is prepared (an earlier run's files refused, or removed with --overwrite) only once the images are
   // known to be usable, so a refused run leaves --out as it was.

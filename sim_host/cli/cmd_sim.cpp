@@ -47,7 +47,7 @@ int run_sim_command(const SimCommand& cmd) {
   options.startup_timeout_s = cmd.startup_timeout_s;
   options.progress = cmd.progress;
   options.save_images = cmd.save_images;
-  options.mission = mission_from_flags(cmd.mission);
+  options.mission = mission_from_flags(cmd.mission, loaded.robot.kind);
   options.command_line = command_line();
   prepare_out(cmd.run);
   options.status_file = cmd.status_file;

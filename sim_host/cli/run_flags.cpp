@@ -5,6 +5,7 @@
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/numbers.hpp"
 #include "sim_host/run_dir.hpp"
+#include "sim_host/turn_credit.hpp"
 
 namespace vertebra::sim::cli {
 
@@ -73,13 +74,13 @@ void add_mission_flags(CLI::App& command, MissionFlags& flags) {
   flags.turn_credit_option =
       command.add_option("--turn-credit", flags.turn_credit_m,
                          "Goal reward only: pay a change of course towards the goal when it is made, as much as "
-                         "travelling L metres more along the new course would earn (0: none; learning runs only; docs/learning.md)")
+                         "travelling L metres more along the new course would earn (0: none; default 0.25 for a "
+                         "multiped, 0 for a snake; learning runs only; docs/learning.md)")
           ->check(cli_checks::finite_range(0.0, 100.0))
-          ->capture_default_str()
           ->type_name("L");
 }
 
-Mission mission_from_flags(const MissionFlags& flags) {
+Mission mission_from_flags(const MissionFlags& flags, RobotKind kind) {
   Mission m;
   if (flags.goal_option->count() > 0) {
     auto g = parse_goal_point(flags.goal);
@@ -91,7 +92,7 @@ Mission mission_from_flags(const MissionFlags& flags) {
     m.goal = *g;
   }
   m.reward = parse_reward_kind(flags.reward).value_or(RewardKind::kGoal);
-  m.turn_credit_m = flags.turn_credit_m;
+  m.turn_credit_m = flags.turn_credit_option->count() > 0 ? flags.turn_credit_m : default_turn_credit_m(kind);
   return m;
 }
 

@@ -44,7 +44,7 @@ struct MissionFlags {
   double heading_deg = 0.0;
   std::string goal;
   std::string reward = "goal";
-  double turn_credit_m = Mission{}.turn_credit_m;
+  double turn_credit_m = 0.0;  // used only when turn_credit_option was given
   CLI::Option* heading_option = nullptr;
   CLI::Option* goal_option = nullptr;
   CLI::Option* reward_option = nullptr;
@@ -53,8 +53,9 @@ struct MissionFlags {
 
 // --heading, --goal (mutually exclusive), --reward, --turn-credit.
 void add_mission_flags(CLI::App& command, MissionFlags& flags);
-// The mission the flags describe; throws CommandError naming the flag on a mistake.
-Mission mission_from_flags(const MissionFlags& flags);
+// The mission the flags describe for a robot of `kind` (whose turn credit, without --turn-credit, is
+// default_turn_credit_m(kind)); throws CommandError naming the flag on a mistake.
+Mission mission_from_flags(const MissionFlags& flags, RobotKind kind);
 // Exactly the mission flags given, to pass on to a child process.
 std::vector<std::string> mission_args(const MissionFlags& flags);
 

@@ -43,8 +43,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     return static_cast<std::uint8_t>(deviations);
   };
   // The step alphabet's two turn outputs (robot_profile.hpp, Turn), after the deviations.
-  const auto read_turns = [&t]() {
-    bool turns = false;
+  const auto read_turns = [&t](bool turns) {
     t.boolean("turns", turns);
     return turns;
   };
@@ -62,7 +61,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     const auto a = static_cast<float>(amplitude);
     const auto ab = static_cast<std::uint8_t>(bins);
     const auto bb = static_cast<std::uint8_t>(bearing_bins);
-    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns())
+    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns(false))
                    : app::snake_cycle_profile(n, s, a, ab, bb);
   } else if (robot.kind == RobotKind::kSnake) {
     int levels = 3;
@@ -93,7 +92,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
       t.integer("bearing_bins", bearing_bins, 0, max_bins);
       profile = app::multiped_step_profile(n, s, read_deviations(steps), static_cast<float>(swing),
                                            static_cast<float>(lift), static_cast<float>(lift_phase),
-                                           static_cast<std::uint8_t>(bearing_bins), read_turns());
+                                           static_cast<std::uint8_t>(bearing_bins), read_turns(true));
     } else {
       int swing_bins = 3;
       int lift_bins = 3;
