@@ -24,6 +24,31 @@ std::string_view type_name(toml::node_type type) {
   return "nothing";
 }
 
+// toml++'s description quotes the input it stopped at, which may hold a newline or another control character:
+// written as an escape, so the message stays one line that starts with file:line:column (found by
+// fuzz_robot_toml: "expected 'nan', saw 'n" followed by the input's newline).
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7F) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", u);
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 std::string format_number(double value) {
   char text[64];
   std::snprintf(text, sizeof text, "%.10g", value);
@@ -39,7 +64,7 @@ Result<std::shared_ptr<const toml::table>> parse_toml_file(const std::string& fi
     return std::make_shared<const toml::table>(toml::parse_file(file));
   } catch (const toml::parse_error& error) {
     return Error{format_config_error(position_of(error.source(), file), "",
-                                     std::string("TOML syntax error: ") + std::string(error.description()))};
+                                     "TOML syntax error: " + printable(error.description()))};
   }
 }
 

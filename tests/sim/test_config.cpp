@@ -118,6 +118,16 @@ TEST(Config, SyntaxErrorGivesTheLine) {
   EXPECT_NE(error.find("TOML syntax error"), std::string::npos) << error;
 }
 
+TEST(Config, ASyntaxErrorIsOneLineEvenWhenItQuotesANewline) {
+  // toml++ quotes what it stopped at; here "n" and the newline after it (found by fuzz_robot_toml).
+  const std::string path = write_file(scratch_dir(), "bad.toml", "[world]\nstep =n\n\n[robot]\n");
+  const std::string error = load_error(path);
+  EXPECT_NE(error.find(path + ":2:"), std::string::npos) << error;
+  EXPECT_NE(error.find("TOML syntax error"), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  EXPECT_NE(error.find("\\n"), std::string::npos) << error;  // the newline, written as an escape
+}
+
 TEST(Config, MissingRobotKind) {
   const std::string path = write_file(scratch_dir(), "bad.toml", "[robot]\nsegments = 6\n");
   EXPECT_NE(load_error(path).find("key 'robot.kind': missing"), std::string::npos);
