@@ -39,22 +39,16 @@ struct HilCommand {
   std::string status_dir;
 };
 
-std::string number(double v) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
 // --robot and exactly the overrides given here, so every child loads the same robot.
 std::vector<std::string> robot_args(const RobotFlags& f) {
   std::vector<std::string> args = {"--robot", f.robot};
   if (f.segments_option->count() > 0) args.insert(args.end(), {"--segments", std::to_string(f.segments)});
   if (f.friction_option->count() > 0) args.insert(args.end(), {"--friction", f.friction});
-  if (f.step_option->count() > 0) args.insert(args.end(), {"--step", number(f.step)});
+  if (f.step_option->count() > 0) args.insert(args.end(), {"--step", exact_arg(f.step)});
   if (f.iterations_option->count() > 0) {
     args.insert(args.end(), {"--solver-iterations", std::to_string(f.solver_iterations)});
   }
-  if (f.period_option->count() > 0) args.insert(args.end(), {"--period", number(f.period)});
+  if (f.period_option->count() > 0) args.insert(args.end(), {"--period", exact_arg(f.period)});
   return args;
 }
 
@@ -104,7 +98,7 @@ void run_hil_command(const HilCommand& cmd) {
   for (int j = 1; j <= profile->modules; ++j) {
     hil::ChildSpec node{"node " + std::to_string(j),
                         {kSelf, "node", "--iface", cmd.iface, "--id", std::to_string(j), "--seed", seed,
-                         "--cycle-timeout-ms", number(cmd.node_cycle_timeout_ms), "--quiet"}};
+                         "--cycle-timeout-ms", exact_arg(cmd.node_cycle_timeout_ms), "--quiet"}};
     node.argv.insert(node.argv.end(), robot.begin(), robot.end());
     if (!cmd.images.empty()) {
       node.argv.insert(node.argv.end(), {"--image", learning::image_path(cmd.images, j)});
@@ -115,8 +109,8 @@ void run_hil_command(const HilCommand& cmd) {
     nodes.push_back(std::move(node));
   }
   hil::ChildSpec sim{"sim",
-                     {kSelf, "sim", "--iface", cmd.iface, "--seconds", number(cmd.run.seconds), "--seed", seed, "--out",
-                      cmd.run.out, "--timeout-ms", number(cmd.timeout_ms)}};
+                     {kSelf, "sim", "--iface", cmd.iface, "--seconds", exact_arg(cmd.run.seconds), "--seed", seed, "--out",
+                      cmd.run.out, "--timeout-ms", exact_arg(cmd.timeout_ms)}};
   sim.argv.insert(sim.argv.end(), robot.begin(), robot.end());
   (void)mission_from_flags(cmd.mission, loaded.robot.kind);  // refused here, before any process starts
   const std::vector<std::string> mission = mission_args(cmd.mission);

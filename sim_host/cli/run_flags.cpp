@@ -99,18 +99,16 @@ Mission mission_from_flags(const MissionFlags& flags, RobotKind kind) {
 std::vector<std::string> mission_args(const MissionFlags& flags) {
   std::vector<std::string> args;
   if (flags.goal_option->count() > 0) args.insert(args.end(), {"--goal", flags.goal});
-  if (flags.heading_option->count() > 0) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.17g", flags.heading_deg);
-    args.insert(args.end(), {"--heading", text});
-  }
+  if (flags.heading_option->count() > 0) args.insert(args.end(), {"--heading", exact_arg(flags.heading_deg)});
   if (flags.reward_option->count() > 0) args.insert(args.end(), {"--reward", flags.reward});
-  if (flags.turn_credit_option->count() > 0) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.17g", flags.turn_credit_m);
-    args.insert(args.end(), {"--turn-credit", text});
-  }
+  if (flags.turn_credit_option->count() > 0) args.insert(args.end(), {"--turn-credit", exact_arg(flags.turn_credit_m)});
   return args;
+}
+
+std::string exact_arg(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
 }
 
 LoadedConfig load_robot(const RobotFlags& flags) {

@@ -58,6 +58,8 @@ void add_mission_flags(CLI::App& command, MissionFlags& flags);
 Mission mission_from_flags(const MissionFlags& flags, RobotKind kind);
 // Exactly the mission flags given, to pass on to a child process.
 std::vector<std::string> mission_args(const MissionFlags& flags);
+// A number as a child process's argument: every digit it needs to read back the same double.
+std::string exact_arg(double v);
 
 // --robot (required), --segments, --friction, --step, --solver-iterations, --period.
 void add_robot_flags(CLI::App& command, RobotFlags& flags);

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "sim_host/gaits.hpp"
+#include "sim_host/plant.hpp"
 #include "sim_host/robot_config.hpp"
 
 namespace vertebra::sim::test {
@@ -30,6 +32,14 @@ inline std::string scratch_dir() {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
+}
+
+// Every joint of `plant` set to `gait`'s targets at the plant's time now.
+inline void set_gait_targets(Plant& plant, const Gait& gait) {
+  for (int j = 0; j < plant.joint_count(); ++j) {
+    const JointAngles t = gait.target(j, plant.time());
+    plant.set_targets(j, t.h, t.v);
+  }
 }
 
 using vertebra::test::read_file;

@@ -83,10 +83,7 @@ TEST(Reward, IsTheComSpeedAlongTheStartHeadingWithTheHeadingReward) {
   plant->set_mission({Goal{}, RewardKind::kHeading});
   const Gait gait = Gait::defaults(GaitKind::kSerpenoid);
   for (int k = 0; k < 30; ++k) {
-    for (int j = 0; j < plant->joint_count(); ++j) {
-      const JointAngles t = gait.target(j, plant->time());
-      plant->set_targets(j, t.h, t.v);
-    }
+    test::set_gait_targets(*plant, gait);
     const Vec3 heading = plant->heading();
     const Vec3 start = plant->com();
     const StepResult step = plant->advance();
@@ -108,10 +105,7 @@ TEST(Reward, ByDefaultIsTheComSpeedAlongTheInitialHeading) {
   EXPECT_NEAR(dot(goal, initial), 1.0, 1e-12);
   const Gait gait = Gait::defaults(GaitKind::kSerpenoid);
   for (int k = 0; k < 30; ++k) {
-    for (int j = 0; j < plant->joint_count(); ++j) {
-      const JointAngles t = gait.target(j, plant->time());
-      plant->set_targets(j, t.h, t.v);
-    }
+    test::set_gait_targets(*plant, gait);
     const Vec3 start = plant->com();
     const StepResult step = plant->advance();
     const Vec3 d = step.com - start;
@@ -135,10 +129,7 @@ TEST(Reward, AGoalPointPaysTheSpeedOfApproachAndTheBearingPointsAtIt) {
   EXPECT_NEAR(start_distance, 3.0, 1e-9);
   const Gait gait = Gait::defaults(GaitKind::kSerpenoid);
   for (int k = 0; k < 20; ++k) {
-    for (int j = 0; j < plant->joint_count(); ++j) {
-      const JointAngles t = gait.target(j, plant->time());
-      plant->set_targets(j, t.h, t.v);
-    }
+    test::set_gait_targets(*plant, gait);
     const double before = goal_distance(plant->goal(), plant->com());
     const StepResult step = plant->advance();
     EXPECT_NEAR(step.reward_mps, (before - step.goal_distance_m) / 0.1, 1e-9);
@@ -173,10 +164,7 @@ TEST(GaitRunner, ContinuousTargetsArePaidForTheMission) {
     const Vec3 start_heading = plant->heading();
     const int steps = static_cast<int>(std::lround(0.1 / plant->step_size()));
     for (int s = 0; s < steps; ++s) {
-      for (int j = 0; j < plant->joint_count(); ++j) {
-        const JointAngles t = gait.target(j, plant->time());
-        plant->set_targets(j, t.h, t.v);
-      }
+      test::set_gait_targets(*plant, gait);
       plant->advance(plant->step_size());
     }
     const StepResult step = plant->period_result(start, start_heading, steps * plant->step_size());

@@ -62,11 +62,7 @@ TEST(TurnCredit, ABodyThatBarelyMovesIsPaidLittleForItsCourse) {
 }
 
 StepResult advance_serpenoid(Plant& plant) {
-  const Gait gait = Gait::defaults(GaitKind::kSerpenoid);
-  for (int j = 0; j < plant.joint_count(); ++j) {
-    const JointAngles t = gait.target(j, plant.time());
-    plant.set_targets(j, t.h, t.v);
-  }
+  test::set_gait_targets(plant, Gait::defaults(GaitKind::kSerpenoid));
   return plant.advance();
 }
 
