@@ -6,5 +6,6 @@ add_library(vertebra_protocol STATIC
   codec_service.cpp
   rule_record.cpp)
 add_library(vertebra::protocol ALIAS vertebra_protocol)
-target_include_directories(vertebra_protocol PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(vertebra_protocol PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${VERTEBRA_INSTALL_INCLUDEDIR}>)
 vertebra_firmware(vertebra_protocol)

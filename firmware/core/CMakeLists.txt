@@ -8,7 +8,8 @@ add_library(vertebra_core STATIC
   math.cpp
   stats.cpp
 )
-target_include_directories(vertebra_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(vertebra_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${VERTEBRA_INSTALL_INCLUDEDIR}>)
 target_compile_features(vertebra_core PUBLIC cxx_std_20)
 target_compile_options(vertebra_core PRIVATE -ffp-contract=off -fno-math-errno)
 vertebra_firmware(vertebra_core)

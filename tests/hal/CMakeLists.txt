@@ -20,12 +20,9 @@ vertebra_firmware(hal_firmware_interface_probe)
 target_sources(hal_tests PRIVATE firmware_interfaces_test.cpp $<TARGET_OBJECTS:hal_firmware_interface_probe>)
 
 # The interface and protocol headers compile for the Cortex-M4F with the firmware flags and no host header.
-find_program(VERTEBRA_ARM_CXX arm-none-eabi-g++)
-if(VERTEBRA_ARM_CXX)
-  add_test(NAME hal.interfaces_compile_for_cortex_m4
-           COMMAND ${CMAKE_COMMAND} -DCXX=${VERTEBRA_ARM_CXX} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware_headers.cmake)
-endif()
+vertebra_cross_test(NAME hal.interfaces_compile_for_cortex_m4
+                    COMMAND ${CMAKE_COMMAND} -DCXX=${VERTEBRA_ARM_CXX} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware_headers.cmake)
 
 # Benchmark of the codecs and the in-process bus (not a test; see docs/protocol.md for figures).
 find_package(benchmark QUIET)
