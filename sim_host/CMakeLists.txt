@@ -25,6 +25,7 @@ add_library(vertebra_sim STATIC
   goal.cpp
   turn_credit.cpp
   progress.cpp
+  run_progress.cpp
   run_dir.cpp
   plant.cpp
   gaits.cpp
@@ -36,7 +37,7 @@ add_library(vertebra_sim STATIC
 )
 target_include_directories(vertebra_sim PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(vertebra_sim vertebra_version)
-target_link_libraries(vertebra_sim PUBLIC PkgConfig::ODE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(vertebra_sim PUBLIC vertebra_core PkgConfig::ODE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_definitions(vertebra_sim PRIVATE VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vertebra_strict(vertebra_sim)
 
@@ -68,6 +69,7 @@ endif()
 add_library(vertebra_learning STATIC
   learning/profile_config.cpp
   learning/learning_log.cpp
+  learning/learning_progress.cpp
   learning/decision_log.cpp
   learning/rule_text.cpp
   learning/image_files.cpp

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "sim_host/progress.hpp"
+
 namespace vertebra::sim {
 namespace {
 
@@ -50,6 +52,7 @@ GaitRunResult run_gait(Plant& plant, const Gait& gait, const GaitRunOptions& opt
   GaitRunResult result;
   double measured_distance = 0.0;
   double measured_seconds = 0.0;
+  ComTrack track{period, {plant.com()}};
   for (long k = 0; k < periods; ++k) {
     StepResult step;
     if (options.continuous) {
@@ -59,6 +62,7 @@ GaitRunResult run_gait(Plant& plant, const Gait& gait, const GaitRunOptions& opt
       step = plant.advance(period);
     }
     if (options.recorder != nullptr) options.recorder->record(step);
+    track.points.push_back(step.com);
     result.distance_m += step.reward_mps * step.period;
     result.seconds += step.period;
     if (step.time - step.period - start >= options.warmup - 1e-9) {
@@ -68,6 +72,7 @@ GaitRunResult run_gait(Plant& plant, const Gait& gait, const GaitRunOptions& opt
   }
   result.speed_mps = result.seconds > 0.0 ? result.distance_m / result.seconds : 0.0;
   result.measured_speed_mps = measured_seconds > 0.0 ? measured_distance / measured_seconds : 0.0;
+  result.running_net_mps = net_progress(track, kRunningWindowS).net_speed_mps;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

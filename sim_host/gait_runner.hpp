@@ -24,6 +24,7 @@ struct GaitRunResult {
   double distance_m = 0.0;          // sum of reward x period (progress along the moving heading)
   double speed_mps = 0.0;           // distance_m / seconds
   double measured_speed_mps = 0.0;  // the same over the periods after `warmup`
+  double running_net_mps = 0.0;     // net progress over the last 10 s (progress.hpp, kRunningWindowS)
   double wall_seconds = 0.0;
 };
 

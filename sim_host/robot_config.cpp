@@ -163,28 +163,21 @@ Result<LoadedConfig> load_robot_config(const std::string& path) {
   return loaded;
 }
 
-IntRange module_count_range(RobotKind kind, int max_modules) {
-  // A snake of N segments has N - 1 jointed modules; a multiped's modules are its modules.
-  const bool snake = kind == RobotKind::kSnake;
-  const IntRange full = snake ? kSnakeSegments : kMultipedModules;
-  return {full.min, std::min(full.max, snake ? max_modules + 1 : max_modules)};
-}
+IntRange module_count_range(RobotKind kind) { return kind == RobotKind::kSnake ? kSnakeSegments : kMultipedModules; }
 
-std::string module_count_note(RobotKind kind, int max_modules) {
-  const IntRange full = kind == RobotKind::kSnake ? kSnakeSegments : kMultipedModules;
-  if (module_count_range(kind, max_modules).max >= full.max) return {};
-  return " (a run of the module firmware drives at most " + std::to_string(max_modules) + " modules" +
+std::string module_count_note(RobotKind kind) {
+  return " (the module firmware drives at most " + std::to_string(kMaxModules) + " modules" +
          (kind == RobotKind::kSnake ? ", one per joint)" : ")");
 }
 
-Result<void> validate(const RobotConfig& c, int max_modules) {
+Result<void> validate(const RobotConfig& c) {
   const bool snake = c.kind == RobotKind::kSnake;
-  const IntRange range = module_count_range(c.kind, max_modules);
+  const IntRange range = module_count_range(c.kind);
   const int value = snake ? c.snake.segments : c.multiped.modules;
   if (value < range.min || value > range.max) {
     return Error{std::string(snake ? "robot.segments" : "robot.modules") + " = " + std::to_string(value) +
                  " is out of range [" + std::to_string(range.min) + ", " + std::to_string(range.max) + "]" +
-                 module_count_note(c.kind, max_modules)};
+                 module_count_note(c.kind)};
   }
   if (!(c.world.step > 0.0) || !(c.control.period >= c.world.step)) {
     return Error{"control.period = " + number_text(c.control.period) + " must be at least world.step = " +

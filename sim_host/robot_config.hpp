@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "firmware/core/capacity.hpp"
 #include "sim_host/result.hpp"
 
 namespace toml {
@@ -29,8 +30,11 @@ struct RealRange {
   double min;
   double max;
 };
-inline constexpr IntRange kSnakeSegments{2, 64};    // robot.segments, --segments (the simulator's bound)
-inline constexpr IntRange kMultipedModules{1, 64};  // robot.modules, --segments
+// The module count is the module firmware's capacity (one neuron a module), for every command: a robot the
+// simulator builds can also learn. A snake of N segments has N - 1 jointed modules.
+inline constexpr int kMaxModules = static_cast<int>(core::NodeCapacity::kNeurons);  // 24
+inline constexpr IntRange kSnakeSegments{2, kMaxModules + 1};  // robot.segments, --segments
+inline constexpr IntRange kMultipedModules{1, kMaxModules};    // robot.modules, --segments
 inline constexpr RealRange kStepRange{1e-4, 0.02};  // world.step, --step (s)
 inline constexpr RealRange kPeriodRange{1e-4, 10.0};  // control.period, --period (s)
 inline constexpr IntRange kSolverIterationsRange{1, 1000};  // world.solver_iterations, --solver-iterations
@@ -131,15 +135,12 @@ inline constexpr std::string_view kReservedTables[] = {"learner", "neurons"};
 Result<LoadedConfig> load_robot_config(const std::string& path);
 
 // Checks the relations between keys, after command-line overrides (counts in range, the control period a whole
-// number of steps). Messages name the key. `max_modules`: the most modules (a snake's joints, a multiped's
-// modules) the run can drive; a learning run passes the module firmware's capacity (learning::kMaxModules),
-// which narrows kSnakeSegments and kMultipedModules, and the message says so.
-Result<void> validate(const RobotConfig& config, int max_modules = kMultipedModules.max);
+// number of steps). Messages name the key.
+Result<void> validate(const RobotConfig& config);
 
-// The range of robot.segments (snake) or robot.modules (multiped) for a run of at most `max_modules` modules,
-// and "" or why it is narrower than the simulator's (for messages).
-IntRange module_count_range(RobotKind kind, int max_modules = kMultipedModules.max);
-std::string module_count_note(RobotKind kind, int max_modules);
+// The range of robot.segments (snake) or robot.modules (multiped), and why it ends there (for messages).
+IntRange module_count_range(RobotKind kind);
+std::string module_count_note(RobotKind kind);
 
 // Physics steps per control period (period / step, rounded).
 int steps_per_period(const RobotConfig& config);

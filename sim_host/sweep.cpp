@@ -77,7 +77,7 @@ Result<SweepResult> run_sweep(const RobotConfig& config, const SweepGrid& grid, 
     result.points.push_back({gaits[i], r.measured_speed_mps});
     result.simulated_seconds += r.seconds;
     if (r.measured_speed_mps > result.points[result.best].speed_mps) result.best = i;
-    if (options.progress) options.progress(i, gaits.size(), gaits[i], r.measured_speed_mps);
+    if (options.progress) options.progress(i, gaits.size(), gaits[i], r);
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim_host/gait_runner.hpp"
 #include "sim_host/gaits.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
@@ -30,8 +31,8 @@ struct SweepOptions {
   double warmup = 2.0;    // s left out of the score
   std::uint64_t seed = 1;
   bool continuous = false;
-  // Called after every point (index, count, gait, speed): progress output.
-  std::function<void(std::size_t, std::size_t, const Gait&, double)> progress;
+  // Called after every point (index, count, gait, its run): progress output.
+  std::function<void(std::size_t, std::size_t, const Gait&, const GaitRunResult&)> progress;
 };
 
 struct SweepPoint {

@@ -4,7 +4,7 @@ if(CMAKE_CROSSCOMPILING)
 else()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  set(suites core protocol hal sim app integration vcan hil layering viz package)
+  set(suites core protocol hal sim app integration vcan hil layering viz package tools)
   # Host tests that cross-compile for the Cortex-M4F need arm-none-eabi-g++ (tools/install-deps --cross). Where it
   # is missing they are still listed, and ctest reports them skipped with this reason; the cross build itself
   # (preset cortex-m4) cannot be configured without it.

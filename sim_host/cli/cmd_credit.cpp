@@ -62,7 +62,6 @@ void add_credit_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "credit", "How far one module's decision moves its credited reward under a scripted wave (cycle alphabet)");
   add_robot_flags(*cmd, state->robot);
-  state->robot.max_modules = learning::kMaxModules;
   add_mission_flags(*cmd, state->mission);
   cmd->add_option("--head", state->options.head, "Probability the head follows the wave (else random)")
       ->check(cli_checks::finite_range(0.0, 1.0))

@@ -161,7 +161,6 @@ void add_hil_command(CLI::App& app) {
                                             "SocketCAN interface");
   cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
   add_robot_flags(*cmd, state->robot);
-  state->robot.max_modules = learning::kMaxModules;
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds of learning");
   add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--realtime", state->realtime, "Pace the simulator at wall-clock speed");
@@ -179,7 +178,9 @@ void add_hil_command(CLI::App& app) {
       ->capture_default_str()
       ->type_name("S");
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
-  cmd->add_flag("--progress", state->progress, "Simulator: a progress line every 10 simulated seconds");
+  cmd->add_flag("--progress", state->progress,
+                "On stderr: percentage done, time left, the 10 s mean of net progress and the rule counts over all "
+                "modules (a bar on a terminal, a line every 10 simulated seconds otherwise)");
   cmd->add_option("--images", state->images,
                   "Directory of the modules' learner images: node j runs with --image DIR/module_<j>.image (restored "
                   "at start) and the simulator asks every module to save it after the run")

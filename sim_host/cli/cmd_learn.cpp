@@ -128,11 +128,12 @@ void add_learn_command(CLI::App& app) {
   auto state = std::make_shared<LearnCommand>();
   CLI::App* cmd = app.add_subcommand("learn", "The robot learns to move: simulator and module nodes in one process");
   add_robot_flags(*cmd, state->robot);
-  state->robot.max_modules = learning::kMaxModules;
   add_run_flags(*cmd, state->run, 300.0, "Simulated seconds of learning");
   add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
-  cmd->add_flag("--progress", state->progress, "Print a progress line every 10 simulated seconds");
+  cmd->add_flag("--progress", state->progress,
+                "On stderr: percentage done, time left, the 10 s mean of net progress and the rule counts over all "
+                "modules (a bar on a terminal, a line every 10 simulated seconds otherwise)");
   cmd->add_flag("--view", state->view,
                 "Show the run live in a window (paced to the window's playback speed); closing the window ends the "
                 "view, not the run");

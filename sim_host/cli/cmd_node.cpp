@@ -51,7 +51,6 @@ void add_node_command(CLI::App& app) {
   cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
   cmd->add_option("--id", state->id, "Module id (1 = the head)")->required()->check(cli_checks::finite_range(1, 60))->type_name("N");
   add_robot_flags(*cmd, state->robot);
-  state->robot.max_modules = learning::kMaxModules;
   cmd->add_option("--seed", state->seed, "Seed of the run (the node's own seed is derived from it and --id, as in "
                                          "`vertebra learn`)")
       ->check(cli_checks::unsigned_integer())

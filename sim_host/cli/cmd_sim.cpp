@@ -79,7 +79,6 @@ void add_sim_command(CLI::App& app) {
                                             "`vertebra node` processes");
   cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
   add_robot_flags(*cmd, state->robot);
-  state->robot.max_modules = learning::kMaxModules;
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds of learning");
   add_mission_flags(*cmd, state->mission);
   cmd->add_flag("--realtime", state->realtime, "Pace the cycles at wall-clock speed (to watch the bus with candump)");
@@ -94,7 +93,9 @@ void add_sim_command(CLI::App& app) {
       ->capture_default_str()
       ->type_name("S");
   cmd->add_flag("--no-trajectory", state->no_trajectory, "Do not write trajectory.bin");
-  cmd->add_flag("--progress", state->progress, "Print a progress line every 10 simulated seconds");
+  cmd->add_flag("--progress", state->progress,
+                "On stderr: percentage done, time left, the 10 s mean of net progress and the rule counts over all "
+                "modules (a bar on a terminal, a line every 10 simulated seconds otherwise)");
   cmd->add_flag("--save-images", state->save_images,
                 "After the run, ask every module to save its learner image (nodes started with --image)");
   cmd->add_option("--status-file", state->status_file,

@@ -1,7 +1,9 @@
 // vertebra sweep: grid search over the robot's gait parameters; writes sweep.csv and best.json, and records a run
 // of the best gait (log.csv, summary.json, trajectory.bin) in the same directory.
+#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/gait_flags.hpp"
@@ -10,6 +12,7 @@
 #include "sim_host/gait_runner.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/run_dir.hpp"
+#include "sim_host/run_progress.hpp"
 #include "sim_host/recorder.hpp"
 #include "sim_host/sweep.hpp"
 
@@ -23,6 +26,7 @@ struct SweepCommand {
   double warmup = 2.0;
   bool continuous = false;
   bool quiet = false;
+  bool progress = false;
 };
 
 void run_sweep_command(const SweepCommand& cmd) {
@@ -40,11 +44,33 @@ void run_sweep_command(const SweepCommand& cmd) {
   options.seed = cmd.run.seed;
   options.continuous = cmd.continuous;
   double best = -1e9;
-  if (!cmd.quiet) {
-    options.progress = [&best](std::size_t i, std::size_t n, const Gait& gait, double speed) {
-      if (speed > best) {
-        best = speed;
-        std::printf("[%zu/%zu] best so far %.4f m/s: %s\n", i + 1, n, speed, describe(gait).c_str());
+  std::size_t best_index = 0;
+  std::optional<ProgressReport> progress;
+  if (cmd.progress) progress.emplace(stderr);
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (progress) {
+    // Every point: how far the sweep is, this gait's 10 s net progress and score, the best score so far.
+    options.progress = [&](std::size_t i, std::size_t n, const Gait&, const GaitRunResult& r) {
+      if (r.measured_speed_mps > best) {
+        best = r.measured_speed_mps;
+        best_index = i;
+      }
+      ProgressSnapshot s;
+      s.done = static_cast<double>(i + 1) / static_cast<double>(n);
+      s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      s.position = "gait " + std::to_string(i + 1) + " of " + std::to_string(n);
+      s.net_mps = r.running_net_mps;
+      char note[96];
+      std::snprintf(note, sizeof note, "score %.4f m/s, best %.4f m/s (gait %zu)", r.measured_speed_mps, best,
+                    best_index + 1);
+      s.note = note;
+      progress->update(s, true);
+    };
+  } else if (!cmd.quiet) {
+    options.progress = [&best](std::size_t i, std::size_t n, const Gait& gait, const GaitRunResult& r) {
+      if (r.measured_speed_mps > best) {
+        best = r.measured_speed_mps;
+        std::printf("[%zu/%zu] best so far %.4f m/s: %s\n", i + 1, n, best, describe(gait).c_str());
         std::fflush(stdout);
       }
     };
@@ -54,6 +80,7 @@ void run_sweep_command(const SweepCommand& cmd) {
               std::string(to_string(loaded.robot.friction.model)).c_str(), count,
               std::string(to_string(grid.kind)).c_str(), options.seconds, options.warmup);
   auto result = run_sweep(loaded.robot, grid, options);
+  if (progress) progress->finish();
   if (!result) throw CommandError(result.error().message);
 
   // Record the best gait's run, so the directory holds the files every run leaves.
@@ -105,6 +132,9 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_flag("--continuous", state->continuous,
                 "Update the targets every physics step (default: once per control period, as a controller does)");
   cmd->add_flag("--quiet", state->quiet, "Print only the result");
+  cmd->add_flag("--progress", state->progress,
+                "On stderr after every point: percentage done, time left, its 10 s net progress and score, the best "
+                "score so far (a bar on a terminal, a line each otherwise; replaces the best-so-far lines)");
   cmd->callback([state] { run_sweep_command(*state); });
 }
 

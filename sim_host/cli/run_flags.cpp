@@ -8,6 +8,9 @@
 #include "sim_host/turn_credit.hpp"
 
 namespace vertebra::sim::cli {
+namespace {
+std::string range_text(IntRange r) { return std::to_string(r.min) + ".." + std::to_string(r.max); }
+}  // namespace
 
 void add_robot_flags(CLI::App& command, RobotFlags& flags) {
   command.add_option("--robot", flags.robot, "Robot and world description (TOML), e.g. configs/snake6.toml")
@@ -15,8 +18,9 @@ void add_robot_flags(CLI::App& command, RobotFlags& flags) {
       ->type_name("FILE");
   flags.segments_option =
       command.add_option("--segments", flags.segments,
-                         "Segments of a snake / modules of a multiped (overrides the file; the range depends on the "
-                         "robot's kind and, for a learning run, on the module firmware's capacity)")
+                         "Segments of a snake, " + range_text(kSnakeSegments) + ", or modules of a multiped, " +
+                             range_text(kMultipedModules) + " (overrides the file; the module firmware drives at most " +
+                             std::to_string(kMaxModules) + " modules)")
           ->type_name("N");
   flags.friction_option = command.add_option("--friction", flags.friction, "Ground friction model (overrides the file)")
                               ->check(CLI::IsMember({"anisotropic", "isotropic"}))
@@ -116,11 +120,11 @@ LoadedConfig load_robot(const RobotFlags& flags) {
   if (!loaded) throw CommandError(loaded.error().message);
   RobotConfig& c = loaded->robot;
   if (flags.segments_option->count() > 0) {
-    const IntRange range = module_count_range(c.kind, flags.max_modules);
+    const IntRange range = module_count_range(c.kind);
     if (flags.segments < range.min || flags.segments > range.max) {
       throw CommandError("--segments " + std::to_string(flags.segments) + " is out of range [" +
                          std::to_string(range.min) + ", " + std::to_string(range.max) + "] for a " +
-                         std::string(to_string(c.kind)) + module_count_note(c.kind, flags.max_modules));
+                         std::string(to_string(c.kind)) + module_count_note(c.kind));
     }
     c.set_module_count(flags.segments);
   }
@@ -130,7 +134,7 @@ LoadedConfig load_robot(const RobotFlags& flags) {
   if (flags.step_option->count() > 0) c.world.step = flags.step;
   if (flags.iterations_option->count() > 0) c.world.solver_iterations = flags.solver_iterations;
   if (flags.period_option->count() > 0) c.control.period = flags.period;
-  if (auto valid = validate(c, flags.max_modules); !valid) {
+  if (auto valid = validate(c); !valid) {
     const bool overridden = flags.segments_option->count() + flags.friction_option->count() +
                                 flags.step_option->count() + flags.iterations_option->count() +
                                 flags.period_option->count() > 0;

@@ -28,9 +28,6 @@ struct RobotFlags {
   CLI::Option* step_option = nullptr;
   CLI::Option* iterations_option = nullptr;
   CLI::Option* period_option = nullptr;
-  // The most modules the command can drive: the simulator's 64, or for a command that runs the module
-  // firmware (learn, hil, node, credit) its capacity, learning::kMaxModules.
-  int max_modules = kMultipedModules.max;
 };
 
 struct RunFlags {

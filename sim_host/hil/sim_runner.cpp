@@ -4,18 +4,21 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "hal/host/socketcan_port.hpp"
 #include "sim_host/hil/bus_monitor.hpp"
 #include "sim_host/hil/status_file.hpp"
 #include "sim_host/learning/learning_log.hpp"
+#include "sim_host/learning/learning_progress.hpp"
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/plant_node.hpp"
 #include "sim_host/learning/rule_readout.hpp"
 #include "sim_host/learning/run_report.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/recorder.hpp"
+#include "sim_host/run_progress.hpp"
 
 namespace vertebra::sim::hil {
 namespace {
@@ -166,7 +169,10 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   std::uint32_t timed_out = 0;
   std::chrono::nanoseconds longest_wait{0};
   bool interrupted = false;
-  double next_progress = 10.0;
+  const double total_s = static_cast<double>(cycles) * period;
+  double next_progress = 10.0;  // the first plain progress line
+  std::optional<ProgressReport> progress;
+  if (options.progress) progress.emplace(stderr);
   for (std::uint32_t k = 0; k < cycles && !interrupted; ++k) {
     if (options.realtime) {
       const auto due = wall_start + seconds_to_ns(static_cast<double>(k) * period);
@@ -203,12 +209,15 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     recorder.value()->record(c.step);
     log->row(c.step.time, c, plant_node.views());
     cycles_run = k + 1;
-    if (options.progress && c.step.time >= next_progress) {
-      std::fprintf(stderr, "t=%6.1f s  speed %.3f m/s  rules: common %u specific %u\n", c.step.time,
-                   c.step.reward_mps, plant_node.views()[0].common_rules, plant_node.views()[0].specific_rules);
-      next_progress += 10.0;
+    if (progress) {
+      const bool milestone = learning::progress_milestone(c.step.time, total_s, period, next_progress);
+      const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+      progress->update(learning::learning_progress(c.step.time, total_s, wall_s, recorder.value()->track(),
+                                                   plant_node.views()),
+                       milestone);
     }
   }
+  if (progress) progress->finish();
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
   // STATUS error pages follow the summary a node sends last in a cycle: count the final cycle's too.
   status.set(cycles_run, "draining", Clock::now() + kMaxDrain);

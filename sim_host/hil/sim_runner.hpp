@@ -34,7 +34,7 @@ struct SimOptions {
   bool realtime = false;           // start cycle k at wall time k x period (else as fast as the nodes answer)
   double timeout_s = 1.0;          // wall time a cycle waits for the modules before failing the silent ones
   double startup_timeout_s = 10.0; // wall time to wait for every node to answer before cycle 0
-  bool progress = false;           // a line on stderr every 10 simulated seconds
+  bool progress = false;           // --progress on stderr (run_progress.hpp)
   // After the rule readout, ask every module to save its learner image (the service save-rules): for nodes
   // started with --image. summary.json's module_stats then say what each saved.
   bool save_images = false;

@@ -1,9 +1,11 @@
 #include "sim_host/learning/learn_runner.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <system_error>
 
 #include "firmware/app/module_node.hpp"
@@ -14,12 +16,14 @@
 #include "sim_host/learning/decision_log.hpp"
 #include "sim_host/learning/image_files.hpp"
 #include "sim_host/learning/learning_log.hpp"
+#include "sim_host/learning/learning_progress.hpp"
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/plant_node.hpp"
 #include "sim_host/learning/rule_readout.hpp"
 #include "sim_host/learning/run_report.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/recorder.hpp"
+#include "sim_host/run_progress.hpp"
 #include "sim_host/run_dir.hpp"
 
 namespace vertebra::sim::learning {
@@ -145,7 +149,11 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
   const std::uint64_t timeout_us = to_us(options.plant_timeout_s);
   const std::uint64_t poll_us = std::max<std::uint64_t>(1, to_us(options.poll_step_s));
-  double next_progress = 10.0;
+  const double total_s = static_cast<double>(cycles) * period;
+  double next_progress = 10.0;  // the first plain progress line
+  std::optional<ProgressReport> progress;
+  if (options.progress) progress.emplace(stderr);
+  const auto wall_start = std::chrono::steady_clock::now();
   std::vector<std::string> deciding(modules.size());
   if (options.observer != nullptr) options.observer->started(plant, options.mission);
   for (std::uint32_t k = 0; k < cycles; ++k) {
@@ -175,12 +183,14 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
       options.observer->decisions(deciding);
       options.observer->cycle(plant, c, plant_node.views());
     }
-    if (options.progress && c.step.time >= next_progress) {
-      std::fprintf(stderr, "t=%6.1f s  speed %.3f m/s  rules: common %u specific %u\n", c.step.time,
-                   c.step.reward_mps, plant_node.views()[0].common_rules, plant_node.views()[0].specific_rules);
-      next_progress += 10.0;
+    if (progress) {
+      const bool milestone = progress_milestone(c.step.time, total_s, period, next_progress);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      progress->update(learning_progress(c.step.time, total_s, wall, recorder.value()->track(), plant_node.views()),
+                       milestone);
     }
   }
+  if (progress) progress->finish();
 
   // The cycles' traffic only: the rule transfer below adds its own frames.
   const hal::BusStats cycle_stats = bus.stats();

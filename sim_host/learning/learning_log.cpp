@@ -90,18 +90,14 @@ LearningLog::~LearningLog() {
 }
 
 void LearningLog::row(double t, const CycleResult& cycle, const std::vector<ModuleView>& views) {
-  int common_sum = 0;
-  int specific_sum = 0;
   int randoms = 0;
-  for (const ModuleView& v : views) {
-    common_sum += v.common_rules;
-    specific_sum += v.specific_rules;
-    randoms += v.random_output ? 1 : 0;
-  }
+  for (const ModuleView& v : views) randoms += v.random_output ? 1 : 0;
   const double modules = views.empty() ? 1.0 : static_cast<double>(views.size());
-  const double common = common_sum / modules;
+  const RuleTotals totals = rule_totals(views);
+  const double common = totals.common_per_module;
+  const int specific_sum = totals.specific;
   const double random_share = randoms / modules;
-  if (!first_common_ && common_sum > 0) first_common_ = t;
+  if (!first_common_ && common > 0.0) first_common_ = t;
   if (!first_specific_ && specific_sum > 0) first_specific_ = t;
   common_final_ = common;
   specific_final_ = specific_sum;

@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim_host/learning/learning_progress.hpp"
 #include "sim_host/learning/plant_node.hpp"
 #include "sim_host/progress.hpp"
 #include "sim_host/reference_speeds.hpp"

@@ -16,9 +16,8 @@
 
 namespace vertebra::sim::learning {
 
-// The most modules a run of the module firmware drives (its capacity): `--segments` and robot.segments /
-// robot.modules of learn, hil, sim, node and credit are checked against it (robot_config.hpp: validate()).
-inline constexpr int kMaxModules = static_cast<int>(app::Cap::kNeurons);
+// robot_config.hpp bounds every robot by the module node's capacity: the node's and its own must agree.
+static_assert(kMaxModules == static_cast<int>(app::Cap::kNeurons));
 
 // The module profile for `loaded.robot` (its kind and module count, after command-line overrides), with the
 // file's [neurons] and [learner] tables applied. An Error lists every mistake with file, line and key.

@@ -46,7 +46,7 @@ TEST(CliLearn, BadFlagsExitWithTwoAndNameTheFlag) {
       {base + "--seed minus-one", "--seed"},
       {base + "--segments 0", "--segments"},
       // 39 joints: more modules than the firmware supports; the range says so, the same for flag and file.
-      {base + "--segments 40", "--segments 40 is out of range [2, 25] for a snake (a run of the module firmware "
+      {base + "--segments 40", "--segments 40 is out of range [2, 25] for a snake (the module firmware "
                                "drives at most 24 modules, one per joint)"},
       {base + "--kill 3", "--kill"},
       {base + "--kill x@2", "--kill"},
@@ -166,7 +166,7 @@ TEST(CliLearn, AKilledModuleIsReported) {
   EXPECT_EQ(s["module_failures"][0]["module"], 2);
 }
 
-// The robot file's own count is checked against the same range as --segments.
+// The robot file's own count is checked against the same range as --segments, by every command.
 TEST(CliLearn, TheFilesModuleCountIsCheckedLikeTheFlag) {
   const std::string dir = scratch_dir();
   std::string robot = read_file(source_path("configs/snake6.toml"));
@@ -176,11 +176,13 @@ TEST(CliLearn, TheFilesModuleCountIsCheckedLikeTheFlag) {
   const std::string file = write_file(dir, "snake30.toml", robot);
   const Outcome o = vertebra("learn --robot " + file + " --seconds 1 --out " + dir + "/out");
   EXPECT_EQ(o.status, 2) << o.output;
-  EXPECT_TRUE(mentions(o, file + ": robot.segments = 30 is out of range [2, 25]")) << o.output;
+  EXPECT_TRUE(mentions(o, "key 'robot.segments': 30 is out of range [2, 25]")) << o.output;
+  EXPECT_TRUE(mentions(o, file + ":")) << o.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out/log.csv"));
-  // The simulator alone drives it.
+  // The simulator alone refuses it too: one range for every command.
   const Outcome gait = vertebra("gait --robot " + file + " --seconds 0.2 --no-trajectory --out " + dir + "/gait");
-  EXPECT_EQ(gait.status, 0) << gait.output;
+  EXPECT_EQ(gait.status, 2) << gait.output;
+  EXPECT_TRUE(mentions(gait, "key 'robot.segments': 30 is out of range [2, 25]")) << gait.output;
 }
 
 // Images of another robot are refused before the run and kept byte for byte; --fresh-images moves them aside

@@ -307,10 +307,13 @@ TEST(ProfileConfig, RelationsBetweenKeysAreReported) {
 }
 
 TEST(ProfileConfig, TooManyModulesForTheFirmware) {
-  const Loaded l = load("[robot]\nkind = \"multiped\"\nmodules = 30\n");
-  ASSERT_FALSE(l.ok);
-  EXPECT_TRUE(mentions(l.error, l.path)) << l.error;
-  EXPECT_TRUE(mentions(l.error, "30 modules")) << l.error;
+  // The robot reader already bounds the count by the firmware's capacity.
+  const std::string path = write_file(scratch_dir(), "robot.toml", "[robot]\nkind = \"multiped\"\nmodules = 30\n");
+  auto config = load_robot_config(path);
+  ASSERT_FALSE(config.ok());
+  EXPECT_TRUE(mentions(config.error().message, path + ":3:")) << config.error().message;
+  EXPECT_TRUE(mentions(config.error().message, "key 'robot.modules': 30 is out of range [1, 24]"))
+      << config.error().message;
 }
 
 TEST(ProfileConfig, TheShippedFilesLoad) {

@@ -41,6 +41,16 @@ TEST(Cli, VersionNamesTheProjectVersionAndTheCommit) {
   const Outcome o = vertebra("--version");
   EXPECT_EQ(o.status, 0);
   EXPECT_TRUE(mentions(o, "vertebra 0.1.0 (")) << o.output;
+  // The commit the build was made from: the checkout's HEAD (the build regenerates the version every time).
+  const Outcome head = ::vertebra::test::run_shell(std::string("git -C ") + VERTEBRA_SOURCE_DIR +
+                                                 " rev-parse --short=12 HEAD 2>/dev/null");
+  if (head.status != 0) {
+    EXPECT_TRUE(mentions(o, "(unknown (not a git checkout))")) << o.output;
+    return;
+  }
+  const std::string commit = head.output.substr(0, head.output.find('\n'));
+  ASSERT_EQ(commit.size(), 12u) << head.output;
+  EXPECT_TRUE(mentions(o, commit)) << "HEAD is " << commit << ", --version says " << o.output;
 }
 
 TEST(Cli, AnOutputDirectoryWithAnEarlierRunIsRefusedUnlessOverwritten) {
@@ -85,7 +95,7 @@ TEST(Cli, FlagErrorsNameTheFlagAndExitWithTwo) {
       {base + "--seed 1.5", "--seed"},
       {base + "--friction sticky", "--friction"},
       {base + "--segments 0", "--segments"},
-      {base + "--segments 1", "--segments 1 is out of range [2, 64] for a snake"},
+      {base + "--segments 1", "--segments 1 is out of range [2, 25] for a snake"},
       {base + "--gait metachronal", "--gait metachronal does not drive a snake"},
       {base + "--gait crawl", "--gait"},
       {base + "--swing-amplitude 0.3", "--swing-amplitude is not a parameter of the serpenoid gait"},

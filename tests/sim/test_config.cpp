@@ -86,7 +86,7 @@ TEST(Config, OutOfRangeValueShowsTheRange) {
   const std::string path = write_file(scratch_dir(), "bad.toml", "[robot]\nkind = \"snake\"\nsegments = 100\n");
   const std::string error = load_error(path);
   EXPECT_NE(error.find(path + ":3:"), std::string::npos) << error;
-  EXPECT_NE(error.find("key 'robot.segments': 100 is out of range [2, 64]"), std::string::npos) << error;
+  EXPECT_NE(error.find("key 'robot.segments': 100 is out of range [2, 25]"), std::string::npos) << error;
 }
 
 TEST(Config, JointLimitMustStayWellInsideNinetyDegrees) {

@@ -46,7 +46,7 @@ TEST(Sweep, FindsTheMovingGaitAndWritesItsFiles) {
   options.seconds = 4.0;
   options.warmup = 1.0;
   int calls = 0;
-  options.progress = [&calls](std::size_t, std::size_t n, const Gait&, double) {
+  options.progress = [&calls](std::size_t, std::size_t n, const Gait&, const GaitRunResult&) {
     ++calls;
     EXPECT_EQ(n, 2u);
   };

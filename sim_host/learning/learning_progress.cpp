@@ -1,0 +1,43 @@
+#include "sim_host/learning/learning_progress.hpp"
+
+#include <cstdio>
+
+namespace vertebra::sim::learning {
+namespace {
+constexpr double kProgressEveryS = 10.0;  // simulated seconds between plain progress lines
+}  // namespace
+
+RuleTotals rule_totals(const std::vector<ModuleView>& views) {
+  RuleTotals totals;
+  int common_sum = 0;
+  for (const ModuleView& v : views) {
+    common_sum += v.common_rules;
+    totals.specific += v.specific_rules;
+  }
+  totals.modules = static_cast<int>(views.size());
+  totals.common_per_module = common_sum / (views.empty() ? 1.0 : static_cast<double>(views.size()));
+  return totals;
+}
+
+ProgressSnapshot learning_progress(double t, double total_s, double wall_s, const ComTrack& track,
+                                   const std::vector<ModuleView>& views) {
+  ProgressSnapshot s;
+  s.done = total_s > 0.0 ? t / total_s : 1.0;
+  s.wall_s = wall_s;
+  char position[64];
+  std::snprintf(position, sizeof position, "t=%.1f s of %g s", t, total_s);
+  s.position = position;
+  const NetProgress net = net_progress(track, kRunningWindowS);
+  if (net.window_s >= kRunningWindowS - 1e-9) s.net_mps = net.net_speed_mps;
+  s.rules = rule_totals(views);
+  return s;
+}
+
+bool progress_milestone(double t, double total_s, double period, double& next) {
+  const bool end = t >= total_s - period / 2.0;
+  if (t < next - 1e-9 && !end) return false;
+  while (next <= t + 1e-9) next += kProgressEveryS;
+  return true;
+}
+
+}  // namespace vertebra::sim::learning

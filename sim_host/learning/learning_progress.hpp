@@ -1,0 +1,25 @@
+// What `--progress` shows of a learning run (learn in process, sim over SocketCAN): run_progress.hpp's snapshot
+// from the simulated time, the centre of mass's track and every module's latest STATUS.
+#pragma once
+
+#include <vector>
+
+#include "sim_host/learning/plant_node.hpp"
+#include "sim_host/progress.hpp"
+#include "sim_host/run_progress.hpp"
+
+namespace vertebra::sim::learning {
+
+// The rule counts of one period over every module (learning.csv's common_rules and specific_rules).
+RuleTotals rule_totals(const std::vector<ModuleView>& views);
+
+// At simulated time `t` of a run of `total_s`, `wall_s` into it. The net figure is the 10 s mean of net progress
+// (kRunningWindowS), left out until the track is that long.
+ProgressSnapshot learning_progress(double t, double total_s, double wall_s, const ComTrack& track,
+                                   const std::vector<ModuleView>& views);
+
+// Whether a plain progress line is due after the period that ended at `t`: every 10 simulated seconds, and at
+// the end. `next` is the next such time, advanced past `t`.
+bool progress_milestone(double t, double total_s, double period, double& next);
+
+}  // namespace vertebra::sim::learning
