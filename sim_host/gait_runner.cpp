@@ -72,7 +72,8 @@ GaitRunResult run_gait(Plant& plant, const Gait& gait, const GaitRunOptions& opt
   }
   result.speed_mps = result.seconds > 0.0 ? result.distance_m / result.seconds : 0.0;
   result.measured_speed_mps = measured_seconds > 0.0 ? measured_distance / measured_seconds : 0.0;
-  result.running_net_mps = net_progress(track, kRunningWindowS).net_speed_mps;
+  const NetProgress net = net_progress(track, kRunningWindowS);
+  if (net.window_s >= kRunningWindowS - 1e-9) result.running_net_mps = net.net_speed_mps;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

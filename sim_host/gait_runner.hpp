@@ -5,6 +5,8 @@
 // repeats its head-side neighbour one period late: the learner's wiring).
 #pragma once
 
+#include <optional>
+
 #include "sim_host/gaits.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/recorder.hpp"
@@ -24,7 +26,8 @@ struct GaitRunResult {
   double distance_m = 0.0;          // sum of reward x period (progress along the moving heading)
   double speed_mps = 0.0;           // distance_m / seconds
   double measured_speed_mps = 0.0;  // the same over the periods after `warmup`
-  double running_net_mps = 0.0;     // net progress over the last 10 s (progress.hpp, kRunningWindowS)
+  // Net progress over the last 10 s (progress.hpp, kRunningWindowS); none for a run shorter than that.
+  std::optional<double> running_net_mps;
   double wall_seconds = 0.0;
 };
 

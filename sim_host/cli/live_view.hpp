@@ -15,7 +15,7 @@ namespace vertebra::sim::cli {
 bool viewer_built();
 inline constexpr const char* kNoViewer =
     "this vertebra was built without the viewer (configured with VERTEBRA_VIEWER=OFF, or OpenGL, EGL, GLFW, "
-    "Dear ImGui or ffmpeg's libraries were missing); run tools/install-deps, then configure and build again";
+    "Dear ImGui or ffmpeg's libraries were missing); run tools/install-deps --viewer, then configure and build again";
 
 // Runs `learn` (which must pass the observer on to run_learn) on a worker thread and shows it in a window titled
 // after `out_dir`; returns when both the run and the window are done. An exception thrown by `learn` is rethrown

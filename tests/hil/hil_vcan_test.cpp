@@ -90,7 +90,7 @@ TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
   fs::remove_all(hil_images);
   fs::remove_all(learn_images);
   const int hil = run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", seconds, "--seed", seed, "--out",
-                       hil_out, "--images", hil_images},
+                       hil_out, "--images", hil_images, "--progress"},
                       dir, "hil");
   std::this_thread::sleep_for(200ms);  // candump's last lines
   candump->signal(SIGINT);
@@ -100,10 +100,24 @@ TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
   ASSERT_EQ(hil, 0) << read_file(dir + "/hil.out") << read_file(dir + "/hil.err");
 
   ASSERT_EQ(run({kExe, "learn", "--robot", kSnake6, "--seconds", seconds, "--seed", seed, "--out", learn_out,
-                 "--images", learn_images},
+                 "--images", learn_images, "--progress"},
                 dir, "learn"),
             0)
       << read_file(dir + "/learn.err");
+
+  // --progress (stderr is a file: plain lines) shows the same figures in both runs, past the time left.
+  for (const char* at : {"t=10.0 s of 20 s   50%", "t=20.0 s of 20 s  100%"}) {
+    std::string figures[2];
+    const std::string errs[2] = {read_file(dir + "/hil.err"), read_file(dir + "/learn.err")};
+    for (int r = 0; r < 2; ++r) {
+      const std::size_t line = errs[r].find(at);
+      ASSERT_NE(line, std::string::npos) << at << " in\n" << errs[r];
+      const std::size_t net = errs[r].find("  net ", line);
+      figures[r] = errs[r].substr(net, errs[r].find('\n', net) - net);
+    }
+    EXPECT_EQ(figures[0], figures[1]) << at;
+    EXPECT_NE(figures[0].find("rules: common "), std::string::npos) << figures[0];
+  }
 
   // Same seed, same frames in the same order at every node: the same learning, byte for byte.
   const std::string hil_learning = read_file(hil_out + "/learning.csv");

@@ -18,3 +18,9 @@ target_compile_definitions(sim_tests PRIVATE
 add_dependencies(sim_tests vertebra)
 vertebra_strict(sim_tests)
 gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim)
+
+# Every key the robot-file readers accept is documented in a key table of the docs.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME sim.config_keys_documented
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/config_keys_documented.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim.config_keys_documented PROPERTIES LABELS sim)

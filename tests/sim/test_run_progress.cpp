@@ -88,7 +88,7 @@ TEST(RunProgress, OnATerminalABarIsRedrawnInPlace) {
 
 TEST(RunProgress, SweepPrintsALineForEveryPoint) {
   const std::string out = test::scratch_dir() + "/sweep";
-  const ::vertebra::test::Outcome o = ::vertebra::test::vertebra("sweep --robot configs/snake6.toml --seconds 1 --warmup 0.5 "
+  const ::vertebra::test::Outcome o = ::vertebra::test::vertebra("sweep --robot configs/snake6.toml --seconds 10 --warmup 0.5 "
                                          "--amplitude 0.6 --frequency 1 --phase-lag 0.5,1 --vertical-amplitude 0 "
                                          "--progress --out " + out);
   ASSERT_EQ(o.status, 0) << o.output;
