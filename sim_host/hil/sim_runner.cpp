@@ -18,7 +18,6 @@
 #include "sim_host/learning/run_report.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/recorder.hpp"
-#include "sim_host/run_progress.hpp"
 
 namespace vertebra::sim::hil {
 namespace {
@@ -169,10 +168,8 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   std::uint32_t timed_out = 0;
   std::chrono::nanoseconds longest_wait{0};
   bool interrupted = false;
-  const double total_s = static_cast<double>(cycles) * period;
-  double next_progress = 10.0;  // the first plain progress line
-  std::optional<ProgressReport> progress;
-  if (options.progress) progress.emplace(stderr);
+  std::optional<learning::LearningProgress> progress;
+  if (options.progress) progress.emplace(static_cast<double>(cycles) * period, period);
   for (std::uint32_t k = 0; k < cycles && !interrupted; ++k) {
     if (options.realtime) {
       const auto due = wall_start + seconds_to_ns(static_cast<double>(k) * period);
@@ -209,13 +206,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     recorder.value()->record(c.step);
     log->row(c.step.time, c, plant_node.views());
     cycles_run = k + 1;
-    if (progress) {
-      const bool milestone = learning::progress_milestone(c.step.time, total_s, period, next_progress);
-      const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-      progress->update(learning::learning_progress(c.step.time, total_s, wall_s, recorder.value()->track(),
-                                                   plant_node.views()),
-                       milestone);
-    }
+    if (progress) progress->cycle(c.step.time, recorder.value()->track(), plant_node.views());
   }
   if (progress) progress->finish();
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();

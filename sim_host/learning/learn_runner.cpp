@@ -1,6 +1,5 @@
 #include "sim_host/learning/learn_runner.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -23,7 +22,6 @@
 #include "sim_host/learning/run_report.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/recorder.hpp"
-#include "sim_host/run_progress.hpp"
 #include "sim_host/run_dir.hpp"
 
 namespace vertebra::sim::learning {
@@ -149,11 +147,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
   const std::uint64_t timeout_us = to_us(options.plant_timeout_s);
   const std::uint64_t poll_us = std::max<std::uint64_t>(1, to_us(options.poll_step_s));
-  const double total_s = static_cast<double>(cycles) * period;
-  double next_progress = 10.0;  // the first plain progress line
-  std::optional<ProgressReport> progress;
-  if (options.progress) progress.emplace(stderr);
-  const auto wall_start = std::chrono::steady_clock::now();
+  std::optional<LearningProgress> progress;
+  if (options.progress) progress.emplace(static_cast<double>(cycles) * period, period);
   std::vector<std::string> deciding(modules.size());
   if (options.observer != nullptr) options.observer->started(plant, options.mission);
   for (std::uint32_t k = 0; k < cycles; ++k) {
@@ -183,12 +178,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
       options.observer->decisions(deciding);
       options.observer->cycle(plant, c, plant_node.views());
     }
-    if (progress) {
-      const bool milestone = progress_milestone(c.step.time, total_s, period, next_progress);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-      progress->update(learning_progress(c.step.time, total_s, wall, recorder.value()->track(), plant_node.views()),
-                       milestone);
-    }
+    if (progress) progress->cycle(c.step.time, recorder.value()->track(), plant_node.views());
   }
   if (progress) progress->finish();
 

@@ -33,11 +33,17 @@ ProgressSnapshot learning_progress(double t, double total_s, double wall_s, cons
   return s;
 }
 
-bool progress_milestone(double t, double total_s, double period, double& next) {
-  const bool end = t >= total_s - period / 2.0;
-  if (t < next - 1e-9 && !end) return false;
-  while (next <= t + 1e-9) next += kProgressEveryS;
-  return true;
+LearningProgress::LearningProgress(double total_s, double period)
+    : total_s_(total_s), period_(period), next_line_s_(kProgressEveryS), start_(std::chrono::steady_clock::now()),
+      report_(stderr) {}
+
+void LearningProgress::cycle(double t, const ComTrack& track, const std::vector<ModuleView>& views) {
+  // Period ends accumulate rounding (99 x 0.1 may be 9.9999...): a line is due within 1e-9 s of its time.
+  const bool end = t >= total_s_ - period_ / 2.0;
+  const bool line = end || t >= next_line_s_ - 1e-9;
+  while (next_line_s_ <= t + 1e-9) next_line_s_ += kProgressEveryS;
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  report_.update(learning_progress(t, total_s_, wall_s, track, views), line);
 }
 
 }  // namespace vertebra::sim::learning

@@ -2,6 +2,7 @@
 // from the simulated time, the centre of mass's track and every module's latest STATUS.
 #pragma once
 
+#include <chrono>
 #include <vector>
 
 #include "sim_host/learning/plant_node.hpp"
@@ -18,8 +19,20 @@ RuleTotals rule_totals(const std::vector<ModuleView>& views);
 ProgressSnapshot learning_progress(double t, double total_s, double wall_s, const ComTrack& track,
                                    const std::vector<ModuleView>& views);
 
-// Whether a plain progress line is due after the period that ended at `t`: every 10 simulated seconds, and at
-// the end. `next` is the next such time, advanced past `t`.
-bool progress_milestone(double t, double total_s, double period, double& next);
+// A learning run's `--progress` on stderr: cycle() after every control period, with a plain line due every 10
+// simulated seconds and at the end (run_progress.hpp); the wall time counts from construction.
+class LearningProgress {
+ public:
+  LearningProgress(double total_s, double period);
+  void cycle(double t, const ComTrack& track, const std::vector<ModuleView>& views);
+  void finish() { report_.finish(); }
+
+ private:
+  double total_s_;
+  double period_;
+  double next_line_s_;
+  std::chrono::steady_clock::time_point start_;
+  ProgressReport report_;
+};
 
 }  // namespace vertebra::sim::learning
