@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -41,16 +42,18 @@ TEST(Cli, VersionNamesTheProjectVersionAndTheCommit) {
   const Outcome o = vertebra("--version");
   EXPECT_EQ(o.status, 0);
   EXPECT_TRUE(mentions(o, "vertebra 0.1.0 (")) << o.output;
-  // The commit the build was made from: the checkout's HEAD (the build regenerates the version every time).
-  const Outcome head = ::vertebra::test::run_shell(std::string("git -C ") + VERTEBRA_SOURCE_DIR +
-                                                 " rev-parse --short=12 HEAD 2>/dev/null");
-  if (head.status != 0) {
+  const std::string git = std::string("git -C ") + VERTEBRA_SOURCE_DIR + " ";
+  if (::vertebra::test::run_shell(git + "rev-parse HEAD >/dev/null 2>&1").status != 0) {
     EXPECT_TRUE(mentions(o, "(unknown (not a git checkout))")) << o.output;
     return;
   }
-  const std::string commit = head.output.substr(0, head.output.find('\n'));
-  ASSERT_EQ(commit.size(), 12u) << head.output;
-  EXPECT_TRUE(mentions(o, commit)) << "HEAD is " << commit << ", --version says " << o.output;
+  // The commit the build was made from: 12 hex digits (after a tag's "-g" when there is one), a commit of this
+  // checkout's history, HEAD itself or, when HEAD moved on since the build, one of its ancestors.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(o.output, m, std::regex("[( g]([0-9a-f]{12})(-dirty)?\\)"))) << o.output;
+  const std::string commit = m[1];
+  EXPECT_EQ(::vertebra::test::run_shell(git + "merge-base --is-ancestor " + commit + " HEAD").status, 0)
+      << commit << " (from --version: " << o.output << ") is not HEAD or one of its ancestors";
 }
 
 TEST(Cli, AnOutputDirectoryWithAnEarlierRunIsRefusedUnlessOverwritten) {
