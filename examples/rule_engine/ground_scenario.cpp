@@ -32,8 +32,9 @@ vertebra::core::NetworkConfig<Cap> network() {
   return net;
 }
 
-// The deciding rule in the form the module node serves it (firmware/app/module_node.hpp: rule_bytes()).
-vertebra::protocol::RuleBytes record_of(const vertebra::core::Decision<Cap>& d) {
+// The deciding rule in the form the module node serves it (firmware/app/module_node.hpp: rule_bytes()); false
+// when a field is out of the record's range.
+bool record_of(const vertebra::core::Decision<Cap>& d, vertebra::protocol::RuleBytes& bytes) {
   vertebra::protocol::RuleRecord rec;
   rec.neuron = d.premise.specific() ? static_cast<std::uint8_t>(d.premise.neuron + 1) : vertebra::protocol::kRuleCommon;
   rec.output = d.premise.output;
@@ -43,9 +44,7 @@ vertebra::protocol::RuleBytes record_of(const vertebra::core::Decision<Cap>& d) 
   rec.estimate = static_cast<std::int16_t>(d.stats.n == 0 ? 0 : d.stats.sum / static_cast<std::int32_t>(d.stats.n));
   rec.support = d.stats.n;
   rec.law = d.law;
-  vertebra::protocol::RuleBytes bytes{};
-  vertebra::protocol::encode_rule_record(rec, bytes);
-  return bytes;
+  return vertebra::protocol::encode_rule_record(rec, bytes).ok();
 }
 
 Learner<Cap> g_learner;  // 20 KiB or so: static, as on a module
@@ -80,7 +79,7 @@ Outcome train_and_ask(std::uint32_t cycles, std::uint64_t seed) {
   for (std::uint8_t g = 0; g < kGrounds; ++g) {
     Answer& a = out.on[g];
     a.decision = neuron.step(g_learner, {static_cast<float>(g)}, rng).decision;
-    a.record = record_of(a.decision);
+    a.recorded = record_of(a.decision, a.record);
     a.record_crc = vertebra::hal::crc32(a.record.data(), a.record.size());
   }
   return out;

@@ -21,6 +21,7 @@ inline constexpr std::uint8_t kGrounds = 2;
 
 struct Answer {
   vertebra::core::Decision<Cap> decision;  // the step chosen and the rule that chose it
+  bool recorded = false;                   // the rule fits the bus's rule record (encode_rule_record accepted it)
   vertebra::protocol::RuleBytes record{};  // that rule as the module would send it over CAN (rule_record.hpp)
   std::uint32_t record_crc = 0;            // CRC-32 of the record (hal/crc32.hpp), as a stored image checks it
 };

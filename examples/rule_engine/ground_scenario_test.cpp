@@ -32,6 +32,7 @@ int main() {
     check(a.decision.output == best[g], "the best step for the ground");
     check(a.decision.law && !a.decision.random, "chosen by a law");
     check(a.decision.premise.levels[0] == g, "the law names the ground");
+    check(a.recorded, "the rule fits the bus's rule record");
     vertebra::protocol::RuleRecord decoded;
     check(vertebra::protocol::decode_rule_record(a.record, decoded).ok(), "the rule record decodes");
     check(decoded.output == best[g] && decoded.inputs[0] == g && decoded.law, "the record says what was learned");
