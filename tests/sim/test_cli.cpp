@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -41,6 +42,18 @@ TEST(Cli, VersionNamesTheProjectVersionAndTheCommit) {
   const Outcome o = vertebra("--version");
   EXPECT_EQ(o.status, 0);
   EXPECT_TRUE(mentions(o, "vertebra 0.1.0 (")) << o.output;
+  const std::string git = std::string("git -C ") + VERTEBRA_SOURCE_DIR + " ";
+  if (::vertebra::test::run_shell(git + "rev-parse HEAD >/dev/null 2>&1").status != 0) {
+    EXPECT_TRUE(mentions(o, "(unknown (not a git checkout))")) << o.output;
+    return;
+  }
+  // The commit the build was made from: 12 hex digits (after a tag's "-g" when there is one), a commit of this
+  // checkout's history, HEAD itself or, when HEAD moved on since the build, one of its ancestors.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(o.output, m, std::regex("[( g]([0-9a-f]{12})(-dirty)?\\)"))) << o.output;
+  const std::string commit = m[1];
+  EXPECT_EQ(::vertebra::test::run_shell(git + "merge-base --is-ancestor " + commit + " HEAD").status, 0)
+      << commit << " (from --version: " << o.output << ") is not HEAD or one of its ancestors";
 }
 
 TEST(Cli, AnOutputDirectoryWithAnEarlierRunIsRefusedUnlessOverwritten) {
@@ -85,7 +98,7 @@ TEST(Cli, FlagErrorsNameTheFlagAndExitWithTwo) {
       {base + "--seed 1.5", "--seed"},
       {base + "--friction sticky", "--friction"},
       {base + "--segments 0", "--segments"},
-      {base + "--segments 1", "--segments 1 is out of range [2, 64] for a snake"},
+      {base + "--segments 1", "--segments 1 is out of range [2, 25] for a snake"},
       {base + "--gait metachronal", "--gait metachronal does not drive a snake"},
       {base + "--gait crawl", "--gait"},
       {base + "--swing-amplitude 0.3", "--swing-amplitude is not a parameter of the serpenoid gait"},
