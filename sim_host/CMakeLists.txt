@@ -25,6 +25,9 @@ add_library(vertebra_sim STATIC
   goal.cpp
   turn_credit.cpp
   progress.cpp
+  recent_track.cpp
+  net_speed_watch.cpp
+  speed_series.cpp
   run_dir.cpp
   plant.cpp
   gaits.cpp

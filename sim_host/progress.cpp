@@ -4,16 +4,12 @@
 #include <cmath>
 
 namespace vertebra::sim {
-namespace {
 
 double planar_distance(Vec3 a, Vec3 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-// Periods in `seconds`, at least 1.
 std::size_t periods_in(double seconds, double period) {
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(seconds / period)));
 }
-
-}  // namespace
 
 NetProgress net_progress(const ComTrack& track, double window) {
   NetProgress p;

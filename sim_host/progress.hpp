@@ -7,6 +7,7 @@
 // Horizontal (x, y) only: bobbing up and down is not progress.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -17,7 +18,14 @@ namespace vertebra::sim {
 inline constexpr double kNetWindowS = 60.0;      // the headline window: the last minute of a run
 inline constexpr double kRunningWindowS = 10.0;  // the running figure that the time-to-X figures watch
 
-// The centre of mass at t = 0 and at the end of every control period, `period` apart.
+// The horizontal distance between two points.
+double planar_distance(Vec3 a, Vec3 b);
+
+// The whole periods in `seconds`, at least 1: the span of a window in periods.
+std::size_t periods_in(double seconds, double period);
+
+// The centre of mass at t = 0 and at the end of every control period, `period` apart: a whole run's track, as a
+// finished run's log.csv gives it (a running run keeps only its end: recent_track.hpp).
 struct ComTrack {
   double period = 0.1;
   std::vector<Vec3> points;  // points[0] at t = 0, points[i] at t = i x period

@@ -22,10 +22,8 @@ RunRecorder::RunRecorder(std::string dir, Plant& plant)
       plant_(plant),
       start_time_(plant.time()),
       start_com_(plant.com()),
-      wall_start_(std::chrono::steady_clock::now()) {
-  track_.period = plant.config().control.period;
-  track_.points.push_back(start_com_);
-}
+      track_(start_com_, plant.config().control.period),
+      wall_start_(std::chrono::steady_clock::now()) {}
 
 Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const std::string& out_dir, Plant& plant,
                                                        RecorderOptions options) {
@@ -70,8 +68,7 @@ RunRecorder::~RunRecorder() {
 void RunRecorder::record(const StepResult& period) {
   distance_ += period.reward_mps * period.period;
   seconds_ = period.time - start_time_;
-  track_.period = period.period;
-  track_.points.push_back(period.com);
+  track_.add(period.com, period.period);
   if (plant_.goal().kind == Goal::Kind::kPoint) {
     if (closest_goal_m_ < 0.0 || period.goal_distance_m < closest_goal_m_) {
       closest_goal_m_ = period.goal_distance_m;
@@ -107,7 +104,7 @@ nlohmann::json RunRecorder::summary_now() const {
   const Vec3 com = plant_.com();
   const Vec3 d = com - start_com_;
   const double speed = seconds_ > 0.0 ? distance_ / seconds_ : 0.0;
-  const NetProgress net = net_progress(track_);
+  const NetProgress net = track_.net_progress();
   const WorldGoal& goal = plant_.goal();
   nlohmann::json goal_json = {{"kind", goal.kind == Goal::Kind::kDirection ? "direction" : "point"}};
   if (goal.kind == Goal::Kind::kDirection) {

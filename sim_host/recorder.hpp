@@ -22,6 +22,7 @@
 
 #include "sim_host/plant.hpp"
 #include "sim_host/progress.hpp"
+#include "sim_host/recent_track.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/trajectory.hpp"
 
@@ -55,8 +56,8 @@ class RunRecorder {
 
   const std::string& directory() const { return dir_; }
   double distance_m() const { return distance_; }
-  // The centre of mass at the start and after every recorded period.
-  const ComTrack& track() const { return track_; }
+  // The net progress over the last minute of the recorded periods (progress.hpp).
+  NetProgress net_progress() const { return track_.net_progress(); }
   double seconds() const { return seconds_; }
 
  private:
@@ -69,7 +70,7 @@ class RunRecorder {
   nlohmann::json extra_ = nlohmann::json::object();
   double start_time_ = 0.0;
   Vec3 start_com_;
-  ComTrack track_;
+  RecentTrack track_;                     // the centre of mass over the last minute
   double closest_goal_m_ = -1.0;          // a goal point's closest approach so far (< 0: none yet)
   double closest_goal_time_s_ = 0.0;
   std::optional<double> goal_reached_s_;  // first time within kGoalReachedRadiusM

@@ -142,7 +142,11 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   rec_options.trajectory = options.trajectory;
   auto recorder = RunRecorder::open(options.out, plant, rec_options);
   if (!recorder) return recorder.error();
-  auto log = learning::LearningLog::open(options.out, profile.modules);
+  learning::LearningStart learning_start;
+  learning_start.period = config.robot.control.period;
+  learning_start.com = plant.com();
+  learning_start.reference = learning::load_run_reference(config);
+  auto log = learning::LearningLog::open(options.out, profile.modules, learning_start);
   if (!log) return log.error();
 
   Result<void> ready = wait_for_nodes(port, profile.modules, options, stop, status);
@@ -258,7 +262,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   facts.seconds = static_cast<double>(cycles_run) * period;
   facts.period = period;
   facts.body_length = plant.body_length();
-  facts.track = recorder.value()->track();
+  facts.net = recorder.value()->net_progress();
   facts.command_line = options.command_line;
   nlohmann::json& summary = recorder.value()->summary();
   Result<void> reported = learning::report_run(summary, *log, config, profile, facts, plant_node.failures(),

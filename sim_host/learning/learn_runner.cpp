@@ -136,7 +136,11 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   rec_options.trajectory = options.trajectory;
   auto recorder = RunRecorder::open(out, plant, rec_options);
   if (!recorder) return recorder.error();
-  auto log = LearningLog::open(out, profile.modules);
+  LearningStart learning_start;
+  learning_start.period = config.robot.control.period;
+  learning_start.com = plant.com();
+  learning_start.reference = load_run_reference(config);
+  auto log = LearningLog::open(out, profile.modules, learning_start);
   if (!log) return log.error();
   auto decisions = DecisionLog::open(out, profile.modules);
   if (!decisions) return decisions.error();
@@ -251,7 +255,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   facts.seconds = static_cast<double>(cycles) * period;
   facts.period = period;
   facts.body_length = plant.body_length();
-  facts.track = recorder.value()->track();
+  facts.net = recorder.value()->net_progress();
   facts.command_line = options.command_line;
   Result<void> reported = report_run(recorder.value()->summary(), *log, config, profile, facts, plant_node.failures(),
                                      cycle_stats, reports, out);

@@ -1,43 +1,36 @@
 #include "sim_host/learning/learning_log.hpp"
 
-#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "sim_host/recorder.hpp"
 
 namespace vertebra::sim::learning {
+namespace {
 
-LearningMetrics compute_metrics(const std::vector<double>& speeds, double period) {
-  LearningMetrics m;
-  if (speeds.empty() || !(period > 0.0)) return m;
-  const auto n = speeds.size();
-  const auto last = std::min<std::size_t>(n, static_cast<std::size_t>(std::llround(60.0 / period)));
-  double sum = 0.0;
-  for (std::size_t i = n - last; i < n; ++i) sum += speeds[i];
-  m.final_speed_mps = sum / static_cast<double>(last);
-  m.final_window_s = static_cast<double>(last) * period;
-  if (m.final_speed_mps > 0.0) {
-    const auto w = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(10.0 / period)));
-    double running = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      running += speeds[i];
-      if (i >= w) running -= speeds[i - w];
-      if (i + 1 >= w && running / static_cast<double>(w) >= 0.8 * m.final_speed_mps) {
-        m.time_to_80pct_s = static_cast<double>(i + 1) * period;
-        break;
-      }
-    }
-  }
-  return m;
+constexpr double kLastS = 60.0;  // random_share_last_60s
+
+std::optional<double> positive_net_speed(const std::optional<ReferenceSpeed>& reference) {
+  if (reference && reference->net_speed_mps && *reference->net_speed_mps > 0.0) return reference->net_speed_mps;
+  return std::nullopt;
 }
 
-Result<LearningLog> LearningLog::open(const std::string& dir, int modules) {
+// The speeds that time_to_half_reference_s and time_to_80pct_reference_s wait for, in that order.
+std::vector<double> reference_targets(const std::optional<double>& reference_net) {
+  if (!reference_net) return {};
+  return {0.5 * *reference_net, 0.8 * *reference_net};
+}
+
+}  // namespace
+
+Result<LearningLog> LearningLog::open(const std::string& dir, int modules, const LearningStart& start) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   const std::string path = (std::filesystem::path(dir) / "learning.csv").string();
-  std::FILE* f = std::fopen(path.c_str(), "w");
+  File f(std::fopen(path.c_str(), "w"));
   if (f == nullptr) return Error{"cannot write " + path + ": " + std::strerror(errno)};
   std::string header = "t,speed_mps,reward,common_rules,specific_rules,random_share";
   for (int i = 1; i <= modules; ++i) {
@@ -47,47 +40,19 @@ Result<LearningLog> LearningLog::open(const std::string& dir, int modules) {
     }
   }
   header += "\n";
-  std::fputs(header.c_str(), f);
-  return LearningLog(f, path, modules);
+  std::fputs(header.c_str(), f.get());
+  return LearningLog(std::move(f), path, start);
 }
 
-LearningLog::LearningLog(std::FILE* file, std::string path, int modules)
-    : file_(file), path_(std::move(path)), modules_(modules) {}
-
-LearningLog::LearningLog(LearningLog&& o) noexcept
-    : file_(std::exchange(o.file_, nullptr)),
-      path_(std::move(o.path_)),
-      modules_(o.modules_),
-      failed_(o.failed_),
-      speeds_(std::move(o.speeds_)),
-      heading_speeds_(std::move(o.heading_speeds_)),
-      random_share_(std::move(o.random_share_)),
-      first_common_(o.first_common_),
-      first_specific_(o.first_specific_),
-      common_final_(o.common_final_),
-      specific_final_(o.specific_final_) {}
-
-LearningLog& LearningLog::operator=(LearningLog&& o) noexcept {
-  if (this != &o) {
-    if (file_ != nullptr) std::fclose(file_);
-    file_ = std::exchange(o.file_, nullptr);
-    path_ = std::move(o.path_);
-    modules_ = o.modules_;
-    failed_ = o.failed_;
-    speeds_ = std::move(o.speeds_);
-    heading_speeds_ = std::move(o.heading_speeds_);
-    random_share_ = std::move(o.random_share_);
-    first_common_ = o.first_common_;
-    first_specific_ = o.first_specific_;
-    common_final_ = o.common_final_;
-    specific_final_ = o.specific_final_;
-  }
-  return *this;
-}
-
-LearningLog::~LearningLog() {
-  if (file_ != nullptr) std::fclose(file_);
-}
+LearningLog::LearningLog(File file, std::string path, const LearningStart& start)
+    : file_(std::move(file)),
+      path_(std::move(path)),
+      reference_(start.reference),
+      reference_net_(positive_net_speed(start.reference)),
+      reference_times_(start.com, start.period, reference_targets(reference_net_)),
+      reward_(start.period),
+      heading_(start.period),
+      random_share_(start.period > 0.0 ? static_cast<std::size_t>(std::llround(kLastS / start.period)) : 0) {}
 
 void LearningLog::row(double t, const CycleResult& cycle, const std::vector<ModuleView>& views) {
   int common_sum = 0;
@@ -105,9 +70,10 @@ void LearningLog::row(double t, const CycleResult& cycle, const std::vector<Modu
   if (!first_specific_ && specific_sum > 0) first_specific_ = t;
   common_final_ = common;
   specific_final_ = specific_sum;
-  speeds_.push_back(cycle.step.reward_mps);
-  heading_speeds_.push_back(cycle.step.heading_speed_mps);
-  random_share_.push_back(random_share);
+  reward_.add(cycle.step.reward_mps);
+  heading_.add(cycle.step.heading_speed_mps);
+  random_share_.add(random_share);
+  reference_times_.add(cycle.step.com, cycle.step.period);
   if (file_ == nullptr) return;
   std::string line;
   append_csv_number(line, t);
@@ -126,32 +92,27 @@ void LearningLog::row(double t, const CycleResult& cycle, const std::vector<Modu
     line.append(",").append(std::to_string(v.output));
   }
   line += '\n';
-  if (std::fputs(line.c_str(), file_) < 0) failed_ = true;
+  if (std::fputs(line.c_str(), file_.get()) < 0) failed_ = true;
 }
 
-Result<void> LearningLog::finish(nlohmann::json& summary, double period, double body_length, const ComTrack& track,
-                                 const std::optional<ReferenceSpeed>& reference) {
-  if (file_ != nullptr) {
-    if (std::fclose(file_) != 0) failed_ = true;
-    file_ = nullptr;
-  }
+Result<void> LearningLog::finish(nlohmann::json& summary, double body_length, const NetProgress& net) {
+  if (file_ != nullptr && std::fclose(file_.release()) != 0) failed_ = true;
   const auto json_or_null = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
-  const NetProgress net = net_progress(track);
   nlohmann::json ref = nullptr;
   std::optional<double> ref_net;
-  if (reference) {
-    ref_net = reference->net_speed_mps;
-    ref = {{"gait", reference->gait}, {"speed_mps", reference->speed_mps}, {"net_speed_mps", json_or_null(ref_net)}};
+  if (reference_) {
+    ref_net = reference_->net_speed_mps;
+    ref = {{"gait", reference_->gait}, {"speed_mps", reference_->speed_mps}, {"net_speed_mps", json_or_null(ref_net)}};
   }
   summary["reference"] = ref;
   summary["reference_net_speed_mps"] = json_or_null(ref_net);
-  if (ref_net && *ref_net > 0.0) {
-    summary["fraction_of_reference"] = net.net_speed_mps / *ref_net;
-    summary["time_to_half_reference_s"] = json_or_null(time_to_net_speed(track, 0.5 * *ref_net));
-    summary["time_to_80pct_reference_s"] = json_or_null(time_to_net_speed(track, 0.8 * *ref_net));
+  if (reference_net_) {
+    summary["fraction_of_reference"] = net.net_speed_mps / *reference_net_;
+    summary["time_to_half_reference_s"] = json_or_null(reference_times_.first_time(0));
+    summary["time_to_80pct_reference_s"] = json_or_null(reference_times_.first_time(1));
   } else {
-    const std::string why = reference ? "the reference gait has no net speed (regenerate it: tools/sweep-reference)"
-                                      : "no reference gait for this body (configs/reference_speeds.toml)";
+    const std::string why = reference_ ? "the reference gait has no net speed (regenerate it: tools/sweep-reference)"
+                                       : "no reference gait for this body (configs/reference_speeds.toml)";
     summary["fraction_of_reference"] = nullptr;
     summary["time_to_half_reference_s"] = nullptr;
     summary["time_to_80pct_reference_s"] = nullptr;
@@ -159,8 +120,8 @@ Result<void> LearningLog::finish(nlohmann::json& summary, double period, double 
   }
   summary["net_speed_body_lengths_per_s"] = body_length > 0.0 ? net.net_speed_mps / body_length : 0.0;
 
-  const LearningMetrics reward = compute_metrics(speeds_, period);
-  const LearningMetrics heading = compute_metrics(heading_speeds_, period);
+  const SpeedFigures reward = reward_.figures();
+  const SpeedFigures heading = heading_.figures();
   summary["reward_speed_mps"] = reward.final_speed_mps;
   summary["heading_speed_mps"] = heading.final_speed_mps;
   summary["heading_time_to_80pct_own_s"] = json_or_null(heading.time_to_80pct_s);
@@ -170,9 +131,8 @@ Result<void> LearningLog::finish(nlohmann::json& summary, double period, double 
   summary["first_common_rule_s"] = json_or_null(first_common_);
   summary["first_specific_rule_s"] = json_or_null(first_specific_);
   double rs = 0.0;
-  const auto last = std::min<std::size_t>(random_share_.size(), static_cast<std::size_t>(std::llround(60.0 / period)));
-  for (std::size_t i = random_share_.size() - last; i < random_share_.size(); ++i) rs += random_share_[i];
-  summary["random_share_last_60s"] = last > 0 ? rs / static_cast<double>(last) : 0.0;
+  for (std::size_t k = 0; k < random_share_.size(); ++k) rs += random_share_.from_oldest(k);
+  summary["random_share_last_60s"] = random_share_.size() > 0 ? rs / static_cast<double>(random_share_.size()) : 0.0;
   if (failed_) return Error{"writing " + path_ + " failed"};
   return {};
 }

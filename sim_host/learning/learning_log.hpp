@@ -12,14 +12,17 @@
 //   60 s, which the recorder reports as net_speed_mps, over the reference gait's net speed),
 //   time_to_half_reference_s and time_to_80pct_reference_s (the first time the net speed over the preceding 10 s
 //   reaches 50% / 80% of the reference's net speed; null when never);
-// - from the per-period speeds: reward_speed_mps (the mean reward over the last 60 s) and heading_speed_mps (the
-//   mean speed along the body's heading, the seed's measure, which a circling robot scores on), with
-//   heading_time_to_80pct_own_s (the first time its 10 s running mean reaches 80% of the run's own final
+// - from the per-period speeds (speed_series.hpp): reward_speed_mps (the mean reward over the last 60 s) and
+//   heading_speed_mps (the mean speed along the body's heading, the seed's measure, which a circling robot scores
+//   on), with heading_time_to_80pct_own_s (the first time its 10 s running mean reaches 80% of the run's own final
 //   heading speed);
 // - rule counts, first_common_rule_s / first_specific_rule_s, random_share_last_60s.
+// Every figure is computed as the rows come, in memory that does not grow with the run, so a run of days costs
+// what a run of minutes does; the one exception is named in speed_series.hpp (the record highs of a 10 s mean).
 #pragma once
 
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,46 +30,48 @@
 #include <nlohmann/json.hpp>
 
 #include "sim_host/learning/plant_node.hpp"
+#include "sim_host/net_speed_watch.hpp"
 #include "sim_host/progress.hpp"
+#include "sim_host/recent_values.hpp"
 #include "sim_host/reference_speeds.hpp"
 #include "sim_host/result.hpp"
+#include "sim_host/speed_series.hpp"
+#include "sim_host/vec3.hpp"
 
 namespace vertebra::sim::learning {
 
-struct LearningMetrics {
-  double final_speed_mps = 0.0;
-  double final_window_s = 0.0;
-  std::optional<double> time_to_80pct_s;
-  std::optional<double> first_common_rule_s;
-  std::optional<double> first_specific_rule_s;
-  double random_share_last_60s = 0.0;
+// What the metrics need to know before the first row.
+struct LearningStart {
+  double period = 0.1;                      // the control period, s
+  Vec3 com;                                 // the centre of mass at t = 0
+  std::optional<ReferenceSpeed> reference;  // the reference gait for this body, if there is one
 };
-
-// The metrics of a speed series sampled every `period` seconds (speeds[i] covers [i*period, (i+1)*period]).
-LearningMetrics compute_metrics(const std::vector<double>& speeds, double period);
 
 class LearningLog {
  public:
-  static Result<LearningLog> open(const std::string& dir, int modules);
-  LearningLog(LearningLog&&) noexcept;
-  LearningLog& operator=(LearningLog&&) noexcept;
-  ~LearningLog();
+  static Result<LearningLog> open(const std::string& dir, int modules, const LearningStart& start);
 
   void row(double t, const CycleResult& cycle, const std::vector<ModuleView>& views);
-  // Metrics over the rows written so far and the run's track, into `summary`; closes the file. `reference` is
-  // the reference gait for this body, if there is one.
-  Result<void> finish(nlohmann::json& summary, double period, double body_length, const ComTrack& track,
-                      const std::optional<ReferenceSpeed>& reference);
+  // The metrics of the rows written so far into `summary`, `net` being the run's net progress over the last 60 s
+  // (the recorder's); closes the file.
+  Result<void> finish(nlohmann::json& summary, double body_length, const NetProgress& net);
 
  private:
-  LearningLog(std::FILE* file, std::string path, int modules);
-  std::FILE* file_ = nullptr;
+  struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  using File = std::unique_ptr<std::FILE, FileCloser>;
+
+  LearningLog(File file, std::string path, const LearningStart& start);
+  File file_;
   std::string path_;
-  int modules_ = 0;
   bool failed_ = false;
-  std::vector<double> speeds_;          // the reward
-  std::vector<double> heading_speeds_;  // along the body's heading
-  std::vector<double> random_share_;
+  std::optional<ReferenceSpeed> reference_;
+  std::optional<double> reference_net_;  // the reference's net speed, when it is positive
+  NetSpeedWatch reference_times_;        // when the 10 s net speed reached 50% and 80% of reference_net_
+  SpeedSeries reward_;
+  SpeedSeries heading_;
+  RecentValues<double> random_share_;    // the last 60 s
   std::optional<double> first_common_;
   std::optional<double> first_specific_;
   double common_final_ = 0.0;

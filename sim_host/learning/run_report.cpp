@@ -4,9 +4,17 @@
 
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/rule_text.hpp"
-#include "sim_host/reference_speeds.hpp"
 
 namespace vertebra::sim::learning {
+
+std::optional<ReferenceSpeed> load_run_reference(const LoadedConfig& config) {
+  auto ref = load_reference_speed(default_reference_speeds_path(config.robot), config.robot);
+  if (!ref) {
+    std::fprintf(stderr, "no reference speed: %s\n", ref.error().message.c_str());
+    return std::nullopt;
+  }
+  return ref.value();
+}
 
 nlohmann::json bus_summary(const hal::BusStats& stats, double seconds) {
   nlohmann::json by_type = nlohmann::json::object();
@@ -33,14 +41,7 @@ Result<void> report_run(nlohmann::json& summary, LearningLog& log, const LoadedC
   summary["control_period_s"] = facts.period;
   summary["command_line"] = facts.command_line;
   summary["profile"] = profile_summary(profile);
-  std::optional<ReferenceSpeed> reference;
-  auto ref = load_reference_speed(default_reference_speeds_path(config.robot), config.robot);
-  if (ref) {
-    reference = ref.value();
-  } else {
-    std::fprintf(stderr, "no reference speed: %s\n", ref.error().message.c_str());
-  }
-  Result<void> finished = log.finish(summary, facts.period, facts.body_length, facts.track, reference);
+  Result<void> finished = log.finish(summary, facts.body_length, facts.net);
   if (!finished) return finished.error();
 
   nlohmann::json failed = nlohmann::json::array();

@@ -15,6 +15,8 @@
 #include "protocol/rule_record.hpp"
 #include "sim_host/learning/learning_log.hpp"
 #include "sim_host/learning/plant_node.hpp"
+#include "sim_host/progress.hpp"
+#include "sim_host/reference_speeds.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
@@ -34,9 +36,13 @@ struct RunFacts {
   double seconds = 0.0;    // simulated seconds of the cycles run
   double period = 0.0;     // control period, s
   double body_length = 0.0;
-  ComTrack track;          // the centre of mass over the run (the recorder's)
+  NetProgress net;         // over the last minute of the run (the recorder's)
   std::string command_line;
 };
+
+// The reference gait for the run's body (configs/reference_speeds.toml), loaded before the run so the learning
+// metrics can watch for fractions of its speed as the run goes; none, said on stderr, when it cannot be loaded.
+std::optional<ReferenceSpeed> load_run_reference(const LoadedConfig& config);
 
 // `seconds` of bus traffic: frames (in all and per message type), frames/s, worst-case bits (with stuffing) and
 // the load they make at 500 kbit/s and 1 Mbit/s (protocol/bus_load.hpp).

@@ -8,6 +8,7 @@ add_executable(sim_tests
   test_sweep.cpp
   test_cli.cpp
   test_progress.cpp
+  test_streaming_progress.cpp
   test_turn_credit.cpp
 )
 target_link_libraries(sim_tests PRIVATE vertebra_cli GTest::gtest_main)
