@@ -50,7 +50,7 @@ LearningLog::LearningLog(File file, std::string path, const LearningStart& start
       reference_(start.reference),
       reference_net_(positive_net_speed(start.reference)),
       reference_times_(start.com, start.period, reference_targets(reference_net_)),
-      reward_(start.period),
+      reward_(start.period, TimeTo80pct::kNotWanted),  // the summary has the heading speed's only
       heading_(start.period),
       random_share_(start.period > 0.0 ? static_cast<std::size_t>(std::llround(kLastS / start.period)) : 0) {}
 
