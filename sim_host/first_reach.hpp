@@ -5,7 +5,7 @@
 // whatever came before it was below X. So the record highs and their times answer the question exactly for
 // every X, and nothing else needs keeping. They are not bounded in number as a window is, but they grow only
 // when the series beats its best so far, not with its length: a speed that levels off, however long the run,
-// adds a record rarely, and a record a period at most.
+// adds one rarely, and never more than one a period.
 #pragma once
 
 #include <cstddef>
