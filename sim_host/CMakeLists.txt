@@ -26,6 +26,9 @@ add_library(vertebra_sim STATIC
   turn_credit.cpp
   progress.cpp
   run_progress.cpp
+  recent_track.cpp
+  net_speed_watch.cpp
+  speed_series.cpp
   run_dir.cpp
   plant.cpp
   gaits.cpp

@@ -14,9 +14,9 @@ namespace vertebra::sim::learning {
 // The rule counts of one period over every module (learning.csv's common_rules and specific_rules).
 RuleTotals rule_totals(const std::vector<ModuleView>& views);
 
-// At simulated time `t` of a run of `total_s`, `wall_s` into it. The net figure is the 10 s mean of net progress
-// (kRunningWindowS), left out until the track is that long.
-ProgressSnapshot learning_progress(double t, double total_s, double wall_s, const ComTrack& track,
+// At simulated time `t` of a run of `total_s`, `wall_s` into it. `net`: the net progress over the last 10 s
+// (kRunningWindowS) of the centre of mass's track, left out until the track is that long.
+ProgressSnapshot learning_progress(double t, double total_s, double wall_s, const NetProgress& net,
                                    const std::vector<ModuleView>& views);
 
 // A learning run's `--progress` on stderr: cycle() after every control period, with a plain line due every 10
@@ -24,7 +24,8 @@ ProgressSnapshot learning_progress(double t, double total_s, double wall_s, cons
 class LearningProgress {
  public:
   LearningProgress(double total_s, double period);
-  void cycle(double t, const ComTrack& track, const std::vector<ModuleView>& views);
+  // `net`: as for learning_progress(), e.g. RunRecorder::net_progress(kRunningWindowS).
+  void cycle(double t, const NetProgress& net, const std::vector<ModuleView>& views);
   void finish() { report_.finish(); }
 
  private:
