@@ -33,6 +33,7 @@ add_library(vertebra_sim STATIC
   recorder.cpp
   sweep.cpp
   reference_speeds.cpp
+  body_signature.cpp
 )
 target_include_directories(vertebra_sim PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(vertebra_sim vertebra_version)

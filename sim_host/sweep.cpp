@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim_host/body_signature.hpp"
 #include "sim_host/gait_runner.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/recorder.hpp"
@@ -119,7 +120,7 @@ Result<void> write_sweep(const std::string& dir, const RobotConfig& config, cons
   const SweepPoint& best = result.points[result.best];
   nlohmann::json parameters = nlohmann::json::object();
   for (std::size_t p = 0; p < params.size(); ++p) parameters[std::string(params[p].name)] = best.gait.values[p];
-  const nlohmann::json json = {
+  nlohmann::json json = {
       {"robot", config.name()},
       {"friction", std::string(to_string(config.friction.model))},
       {"gait", std::string(to_string(kind))},
@@ -137,6 +138,9 @@ Result<void> write_sweep(const std::string& dir, const RobotConfig& config, cons
       {"wall_seconds", result.wall_seconds},
       {"config", config.source},
   };
+  nlohmann::json body = nlohmann::json::object();
+  for (const auto& [name, value] : body_signature(config)) body[name] = value;
+  json["body"] = body;
   const std::string json_path = dir + "/best.json";
   std::ofstream out(json_path);
   out << json.dump(2) << '\n';

@@ -1,5 +1,6 @@
-// vertebra plot: a run's learning curves and its centre of mass's path as PNG and SVG, or the benchmark's figure
-// from tools/bench-learning's bench.json (sim_host/viz/run_plots.hpp, docs/viewer.md).
+// vertebra plot: a run's learning curves and its centre of mass's path as PNG and SVG, or a benchmark's figure
+// from tools/bench-learning's bench.json or tools/bench-scaling's scaling.json (sim_host/viz/run_plots.hpp,
+// scaling_plot.hpp, docs/viewer.md).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -8,6 +9,7 @@
 #include "sim_host/cli/app.hpp"
 #include "sim_host/viz/chart.hpp"
 #include "sim_host/viz/run_plots.hpp"
+#include "sim_host/viz/scaling_plot.hpp"
 
 namespace vertebra::sim::cli {
 namespace {
@@ -15,6 +17,7 @@ namespace {
 struct PlotCommand {
   std::string run_dir;
   std::string bench;
+  std::string scaling;
   std::string out;
   int width = 900;
 };
@@ -33,7 +36,17 @@ std::string out_dir(const std::string& flag, const std::string& fallback) {
 }
 
 void run_plot_command(const PlotCommand& cmd) {
-  if (cmd.run_dir.empty() == cmd.bench.empty()) throw CommandError("give a RUN_DIR or --bench FILE (one of them)");
+  const int given = static_cast<int>(!cmd.run_dir.empty()) + static_cast<int>(!cmd.bench.empty()) +
+                    static_cast<int>(!cmd.scaling.empty());
+  if (given != 1) throw CommandError("give a RUN_DIR, --bench FILE or --scaling FILE (one of them)");
+  if (!cmd.scaling.empty()) {
+    auto figure = viz::scaling_figure(cmd.scaling, cmd.width);
+    if (!figure) throw CommandError(figure.error().message);
+    const std::string parent = std::filesystem::path(cmd.scaling).parent_path().string();
+    const std::string dir = out_dir(cmd.out, parent.empty() ? "." : parent);
+    save(*figure, (std::filesystem::path(dir) / "scaling").string());
+    return;
+  }
   if (!cmd.bench.empty()) {
     auto figure = viz::bench_figure(cmd.bench, cmd.width);
     if (!figure) throw CommandError(figure.error().message);
@@ -58,7 +71,9 @@ void add_plot_command(CLI::App& app) {
       "plot", "Plot a run (learning curves, the centre of mass's path) or a benchmark as PNG and SVG");
   cmd->add_option("RUN_DIR", state->run_dir, "A run's output directory (log.csv, learning.csv, summary.json)");
   cmd->add_option("--bench", state->bench, "tools/bench-learning's bench.json instead of a run")->type_name("FILE");
-  cmd->add_option("--out", state->out, "Output directory (default: RUN_DIR/plots, or bench.json's directory)")
+  cmd->add_option("--scaling", state->scaling, "tools/bench-scaling's scaling.json instead of a run")->type_name("FILE");
+  cmd->add_option("--out", state->out,
+                  "Output directory (default: RUN_DIR/plots, or the directory of bench.json or scaling.json)")
       ->type_name("DIR");
   cmd->add_option("--width", state->width, "Figure width in pixels")->check(CLI::Range(320, 4000))->capture_default_str();
   cmd->callback([state] { run_plot_command(*state); });

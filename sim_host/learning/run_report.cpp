@@ -1,6 +1,7 @@
 #include "sim_host/learning/run_report.hpp"
 
 #include <cstdio>
+#include <string>
 
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/rule_text.hpp"
@@ -34,14 +35,19 @@ Result<void> report_run(nlohmann::json& summary, LearningLog& log, const LoadedC
   summary["command_line"] = facts.command_line;
   summary["profile"] = profile_summary(profile);
   std::optional<ReferenceSpeed> reference;
+  std::string why_no_reference;
   auto ref = load_reference_speed(default_reference_speeds_path(config.robot), config.robot);
   if (ref) {
-    reference = ref.value();
+    reference = ref->reference;
+    why_no_reference = ref->why_none;
   } else {
     std::fprintf(stderr, "no reference speed: %s\n", ref.error().message.c_str());
+    why_no_reference = ref.error().message;
   }
   Result<void> finished = log.finish(summary, facts.period, facts.body_length, facts.track, reference);
   if (!finished) return finished.error();
+  // The log knows only that there is none; the lookup knows why (no entry for this size, another body).
+  if (!reference && !why_no_reference.empty()) summary["no_fraction_because"] = why_no_reference;
 
   nlohmann::json failed = nlohmann::json::array();
   for (const FailureEvent& f : failures) {

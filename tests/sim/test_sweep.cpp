@@ -70,6 +70,12 @@ TEST(Sweep, FindsTheMovingGaitAndWritesItsFiles) {
   EXPECT_EQ(best["gait"], "serpenoid");
   EXPECT_DOUBLE_EQ(best["parameters"]["amplitude"].get<double>(), 0.8);
   EXPECT_DOUBLE_EQ(best["speed_mps"].get<double>(), result->points[1].speed_mps);
+  // The body it ran on, in full, so that configs/reference_speeds.toml can say what its speeds hold for.
+  ASSERT_TRUE(best["body"].is_object());
+  BodySignature recorded;
+  for (const auto& [key, value] : best["body"].items()) recorded.emplace_back(key, value.get<double>());
+  EXPECT_EQ(recorded.size(), body_signature(config).size());
+  EXPECT_EQ(body_difference(recorded, config), "");
 }
 
 TEST(Sweep, RejectsTheOtherRobotsGait) {
@@ -78,27 +84,78 @@ TEST(Sweep, RejectsTheOtherRobotsGait) {
   EXPECT_NE(result.error().message.find("metachronal"), std::string::npos);
 }
 
-TEST(ReferenceSpeeds, ShippedFileHasEveryRobotAndFriction) {
-  for (const char* robot : {"snake6", "multiped6"}) {
-    for (FrictionModel model : {FrictionModel::kAnisotropic, FrictionModel::kIsotropic}) {
-      RobotConfig config = test::shipped(robot);
-      config.friction.model = model;
-      const std::string path = default_reference_speeds_path(config);
-      auto reference = load_reference_speed(path, config);
-      ASSERT_TRUE(reference.ok()) << reference.error().message;
-      ASSERT_TRUE(reference->has_value()) << robot << " " << to_string(model);
-      EXPECT_GT((*reference)->speed_mps, 0.0);
-      EXPECT_EQ((*reference)->gait, std::string(to_string(gait_for(config.kind))));
+TEST(ReferenceSpeeds, ShippedFileHasEverySizeAndFriction) {
+  // The sizes the scaling benchmark measures (tools/bench-scaling), on both friction models.
+  const std::pair<const char*, std::vector<int>> sizes[] = {{"snake6", {4, 6, 8, 12, 16, 24}},
+                                                            {"multiped6", {4, 6, 8, 12}}};
+  for (const auto& [robot, counts] : sizes) {
+    for (int count : counts) {
+      for (FrictionModel model : {FrictionModel::kAnisotropic, FrictionModel::kIsotropic}) {
+        RobotConfig config = test::shipped(robot);
+        config.set_module_count(count);
+        config.friction.model = model;
+        auto lookup = load_reference_speed(default_reference_speeds_path(config), config);
+        ASSERT_TRUE(lookup.ok()) << lookup.error().message;
+        ASSERT_TRUE(lookup->reference.has_value()) << config.name() << " " << to_string(model) << ": "
+                                                   << lookup->why_none;
+        EXPECT_GT(lookup->reference->speed_mps, 0.0);
+        ASSERT_TRUE(lookup->reference->net_speed_mps.has_value());
+        EXPECT_GT(*lookup->reference->net_speed_mps, 0.0);
+        EXPECT_EQ(lookup->reference->gait, std::string(to_string(gait_for(config.kind))));
+      }
     }
   }
 }
 
-TEST(ReferenceSpeeds, UnknownRobotHasNone) {
+TEST(ReferenceSpeeds, UnmeasuredSizeHasNoneAndSaysWhy) {
   RobotConfig config = test::shipped("snake6");
   config.set_module_count(13);
-  auto reference = load_reference_speed(default_reference_speeds_path(config), config);
-  ASSERT_TRUE(reference.ok());
-  EXPECT_FALSE(reference->has_value());
+  auto lookup = load_reference_speed(default_reference_speeds_path(config), config);
+  ASSERT_TRUE(lookup.ok());
+  EXPECT_FALSE(lookup->reference.has_value());
+  EXPECT_NE(lookup->why_none.find("no reference gait for snake13.anisotropic"), std::string::npos) << lookup->why_none;
+}
+
+TEST(ReferenceSpeeds, AnotherBodyOfTheSameSizeHasNoneAndTheDifferenceIsNamed) {
+  RobotConfig config = test::shipped("snake6");
+  config.snake.segment_length = 0.12;
+  auto lookup = load_reference_speed(default_reference_speeds_path(config), config);
+  ASSERT_TRUE(lookup.ok());
+  EXPECT_FALSE(lookup->reference.has_value());
+  EXPECT_NE(lookup->why_none.find("measured on another body: segment_length 0.12 (the reference was measured with 0.1)"),
+            std::string::npos)
+      << lookup->why_none;
+
+  RobotConfig weak = test::shipped("multiped6");
+  weak.servo.max_torque = 0.5;
+  lookup = load_reference_speed(default_reference_speeds_path(weak), weak);
+  ASSERT_TRUE(lookup.ok());
+  EXPECT_FALSE(lookup->reference.has_value());
+  EXPECT_NE(lookup->why_none.find("servo_max_torque 0.5"), std::string::npos) << lookup->why_none;
+
+  RobotConfig slippery = test::shipped("snake6");
+  slippery.friction.mu_across = 0.8;
+  lookup = load_reference_speed(default_reference_speeds_path(slippery), slippery);
+  ASSERT_TRUE(lookup.ok());
+  EXPECT_NE(lookup->why_none.find("mu_across 0.8"), std::string::npos) << lookup->why_none;
+}
+
+TEST(ReferenceSpeeds, AnEntryWithoutABodyIsNotTrusted) {
+  const std::string path =
+      test::write_file(test::scratch_dir(), "ref.toml", "[snake6.anisotropic]\ngait = \"serpenoid\"\nspeed_mps = 0.5\n");
+  auto lookup = load_reference_speed(path, test::shipped("snake6"));
+  ASSERT_TRUE(lookup.ok()) << lookup.error().message;
+  EXPECT_FALSE(lookup->reference.has_value());
+  EXPECT_NE(lookup->why_none.find("does not record gravity"), std::string::npos) << lookup->why_none;
+}
+
+TEST(ReferenceSpeeds, ASignatureMatchesItsOwnBodyAndNoOther) {
+  const RobotConfig config = test::shipped("snake6");
+  const BodySignature body = body_signature(config);
+  EXPECT_EQ(body_difference(body, config), "");
+  RobotConfig other = config;
+  other.control.period = 0.05;
+  EXPECT_NE(body_difference(body, other).find("control_period 0.05"), std::string::npos);
 }
 
 TEST(ReferenceSpeeds, MalformedEntryIsReported) {
@@ -108,6 +165,13 @@ TEST(ReferenceSpeeds, MalformedEntryIsReported) {
   ASSERT_FALSE(reference.ok());
   EXPECT_NE(reference.error().message.find(path + ":3:"), std::string::npos) << reference.error().message;
   EXPECT_NE(reference.error().message.find("snake6.anisotropic.speed_mps"), std::string::npos);
+
+  const std::string bad_body = test::write_file(test::scratch_dir(), "ref2.toml",
+                                                "[snake6.anisotropic]\nspeed_mps = 0.5\nbody = { gravity = \"down\" }\n");
+  reference = load_reference_speed(bad_body, test::shipped("snake6"));
+  ASSERT_FALSE(reference.ok());
+  EXPECT_NE(reference.error().message.find("snake6.anisotropic.body.gravity"), std::string::npos)
+      << reference.error().message;
 }
 
 }  // namespace

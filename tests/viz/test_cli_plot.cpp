@@ -74,5 +74,32 @@ TEST(CliPlot, BenchReportWithAMissingRunNamesIt) {
   EXPECT_TRUE(o.mentions("default/seed7")) << o.output;
 }
 
+TEST(CliPlot, ScalingReportGivesOneFigure) {
+  // tools/bench-scaling's scaling.json: one row per robot and size.
+  const std::string out = scratch_dir();
+  write_file(out, "scaling.json", R"({"seeds": 10, "seconds": 600, "rows": [
+      {"robot": "snake", "size": 6, "modules": 5, "net_fraction_median": 0.64, "net_fraction_q1": 0.32,
+       "net_fraction_q3": 0.84, "time_to_half_median_s": 10, "common_rules_per_module": 1.5,
+       "specific_rules_per_module": 0.2, "bus_load_1mbit": 0.03},
+      {"robot": "snake", "size": 12, "modules": 11, "net_fraction_median": 0.4, "net_fraction_q1": 0.2,
+       "net_fraction_q3": 0.6, "time_to_half_median_s": null, "common_rules_per_module": 1.2,
+       "specific_rules_per_module": 0.1, "bus_load_1mbit": 0.06}]})");
+  const Outcome o = vertebra("plot --scaling " + out + "/scaling.json");
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_TRUE(is_png(out + "/scaling.png"));
+  EXPECT_TRUE(is_svg(out + "/scaling.svg"));
+}
+
+TEST(CliPlot, ScalingReportWithAMissingFigureNamesTheRowAndKey) {
+  const std::string out = scratch_dir();
+  write_file(out, "scaling.json", R"({"rows": [{"robot": "snake", "modules": 5}]})");
+  const Outcome o = vertebra("plot --scaling " + out + "/scaling.json");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_TRUE(o.mentions("row 0: \"net_fraction_median\" missing")) << o.output;
+  const Outcome both = vertebra("plot --scaling " + out + "/scaling.json --bench " + out + "/scaling.json");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_TRUE(both.mentions("one of them")) << both.output;
+}
+
 }  // namespace
 }  // namespace vertebra::viz::test
