@@ -85,12 +85,14 @@ TEST(Sweep, RejectsTheOtherRobotsGait) {
 }
 
 TEST(ReferenceSpeeds, ShippedFileHasEverySizeAndFriction) {
-  // The sizes the scaling benchmark measures (tools/bench-scaling), on both friction models.
+  // The sizes the scaling benchmark measures (tools/bench-scaling) on the robot files' anisotropic friction, and
+  // the 6s on isotropic friction too (tools/sweep-reference's default set).
   const std::pair<const char*, std::vector<int>> sizes[] = {{"snake6", {4, 6, 8, 12, 16, 24}},
                                                             {"multiped6", {4, 6, 8, 12}}};
   for (const auto& [robot, counts] : sizes) {
     for (int count : counts) {
       for (FrictionModel model : {FrictionModel::kAnisotropic, FrictionModel::kIsotropic}) {
+        if (model == FrictionModel::kIsotropic && count != 6) continue;
         RobotConfig config = test::shipped(robot);
         config.set_module_count(count);
         config.friction.model = model;
