@@ -147,7 +147,9 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   learning::LearningStart learning_start;
   learning_start.period = config.robot.control.period;
   learning_start.com = plant.com();
-  learning_start.reference = learning::load_run_reference(config);
+  const ReferenceLookup reference = learning::load_run_reference(config);
+  learning_start.reference = reference.reference;
+  learning_start.no_reference_because = reference.why_none;
   auto log = learning::LearningLog::open(options.out, profile.modules, learning_start);
   if (!log) return log.error();
 

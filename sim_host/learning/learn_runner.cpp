@@ -141,7 +141,9 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   LearningStart learning_start;
   learning_start.period = config.robot.control.period;
   learning_start.com = plant.com();
-  learning_start.reference = load_run_reference(config);
+  const ReferenceLookup reference = load_run_reference(config);
+  learning_start.reference = reference.reference;
+  learning_start.no_reference_because = reference.why_none;
   auto log = LearningLog::open(out, profile.modules, learning_start);
   if (!log) return log.error();
   auto decisions = DecisionLog::open(out, profile.modules);

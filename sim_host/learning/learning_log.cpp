@@ -48,6 +48,7 @@ LearningLog::LearningLog(File file, std::string path, const LearningStart& start
     : file_(std::move(file)),
       path_(std::move(path)),
       reference_(start.reference),
+      no_reference_because_(start.no_reference_because),
       reference_net_(positive_net_speed(start.reference)),
       reference_times_(start.com, start.period, reference_targets(reference_net_)),
       reward_(start.period, TimeTo80pct::kNotWanted),  // the summary has the heading speed's only
@@ -107,8 +108,9 @@ Result<void> LearningLog::finish(nlohmann::json& summary, double body_length, co
     summary["time_to_half_reference_s"] = json_or_null(reference_times_.first_time(0));
     summary["time_to_80pct_reference_s"] = json_or_null(reference_times_.first_time(1));
   } else {
-    const std::string why = reference_ ? "the reference gait has no net speed (regenerate it: tools/sweep-reference)"
-                                       : "no reference gait for this body (configs/reference_speeds.toml)";
+    std::string why = reference_ ? "the reference gait has no net speed (regenerate it: tools/sweep-reference)"
+                                 : "no reference gait for this body (configs/reference_speeds.toml)";
+    if (!reference_ && !no_reference_because_.empty()) why = no_reference_because_;
     summary["fraction_of_reference"] = nullptr;
     summary["time_to_half_reference_s"] = nullptr;
     summary["time_to_80pct_reference_s"] = nullptr;

@@ -46,6 +46,7 @@ struct LearningStart {
   double period = 0.1;                      // the control period, s
   Vec3 com;                                 // the centre of mass at t = 0
   std::optional<ReferenceSpeed> reference;  // the reference gait for this body, if there is one
+  std::string no_reference_because;         // if there is none: why (no entry for this size, another body)
 };
 
 class LearningLog {
@@ -68,6 +69,7 @@ class LearningLog {
   std::string path_;
   bool failed_ = false;
   std::optional<ReferenceSpeed> reference_;
+  std::string no_reference_because_;
   std::optional<double> reference_net_;  // the reference's net speed, when it is positive
   NetSpeedWatch reference_times_;        // when the 10 s net speed reached 50% and 80% of reference_net_
   SpeedSeries reward_;

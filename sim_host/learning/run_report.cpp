@@ -1,17 +1,18 @@
 #include "sim_host/learning/run_report.hpp"
 
 #include <cstdio>
+#include <string>
 
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/rule_text.hpp"
 
 namespace vertebra::sim::learning {
 
-std::optional<ReferenceSpeed> load_run_reference(const LoadedConfig& config) {
+ReferenceLookup load_run_reference(const LoadedConfig& config) {
   auto ref = load_reference_speed(default_reference_speeds_path(config.robot), config.robot);
   if (!ref) {
     std::fprintf(stderr, "no reference speed: %s\n", ref.error().message.c_str());
-    return std::nullopt;
+    return {std::nullopt, ref.error().message};
   }
   return ref.value();
 }

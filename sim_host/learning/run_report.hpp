@@ -42,7 +42,7 @@ struct RunFacts {
 
 // The reference gait for the run's body (configs/reference_speeds.toml), loaded before the run so the learning
 // metrics can watch for fractions of its speed as the run goes; none, said on stderr, when it cannot be loaded.
-std::optional<ReferenceSpeed> load_run_reference(const LoadedConfig& config);
+ReferenceLookup load_run_reference(const LoadedConfig& config);
 
 // `seconds` of bus traffic: frames (in all and per message type), frames/s, worst-case bits (with stuffing) and
 // the load they make at 500 kbit/s and 1 Mbit/s (protocol/bus_load.hpp).
