@@ -19,6 +19,7 @@
 #include "hal/crc32.hpp"
 #include "hal/flash.hpp"
 #include "hal/storage.hpp"
+#include "protocol/little_endian.hpp"
 
 namespace vertebra::hal {
 
@@ -94,10 +95,10 @@ class TwoSectorStorage {
     }
     crc_.add_u32(static_cast<std::uint32_t>(length));
     std::array<std::uint8_t, kHeaderSize> header{};
-    put_u32(&header[0], kMagic);
-    put_u32(&header[4], sequence_);
-    put_u32(&header[8], static_cast<std::uint32_t>(length));
-    put_u32(&header[12], crc_.value());
+    protocol::le::put_u32(&header[0], kMagic);
+    protocol::le::put_u32(&header[4], sequence_);
+    protocol::le::put_u32(&header[8], static_cast<std::uint32_t>(length));
+    protocol::le::put_u32(&header[12], crc_.value());
     return flash_.program(first_ + target_, 0, header.data(), header.size());
   }
 
@@ -139,13 +140,6 @@ class TwoSectorStorage {
 
   enum class SectorState : std::uint8_t { kEmpty, kValid, kCorrupt, kIoError };
 
-  static void put_u32(std::uint8_t* p, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>((v >> (8 * i)) & 0xFFu);
-  }
-  static std::uint32_t get_u32(const std::uint8_t* p) {
-    return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) | (std::uint32_t{p[3]} << 24);
-  }
-
   // Reads sector i's header and checks its blob's CRC. Cost: one read of the blob.
   SectorState check(std::size_t i, std::uint32_t& sequence, std::size_t& length) const {
     std::array<std::uint8_t, kHeaderSize> header{};
@@ -153,9 +147,9 @@ class TwoSectorStorage {
     bool erased = true;
     for (std::uint8_t b : header) erased = erased && b == 0xFF;
     if (erased) return SectorState::kEmpty;
-    if (get_u32(&header[0]) != kMagic) return SectorState::kCorrupt;
-    sequence = get_u32(&header[4]);
-    length = get_u32(&header[8]);
+    if (protocol::le::get_u32(&header[0]) != kMagic) return SectorState::kCorrupt;
+    sequence = protocol::le::get_u32(&header[4]);
+    length = protocol::le::get_u32(&header[8]);
     if (length > capacity()) return SectorState::kCorrupt;
     Crc32 crc;
     crc.add_u32(sequence);
@@ -169,7 +163,7 @@ class TwoSectorStorage {
       done += n;
     }
     crc.add_u32(static_cast<std::uint32_t>(length));
-    return crc.value() == get_u32(&header[12]) ? SectorState::kValid : SectorState::kCorrupt;
+    return crc.value() == protocol::le::get_u32(&header[12]) ? SectorState::kValid : SectorState::kCorrupt;
   }
 
   Scan rescan() {

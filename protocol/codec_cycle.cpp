@@ -1,7 +1,7 @@
 // Codecs of the per-cycle messages: SYNC, REWARD, SENSOR, MOTOR, SAMPLE.
 #include "protocol/codec.hpp"
 #include "protocol/codec_detail.hpp"
-#include "protocol/wire.hpp"
+#include "protocol/little_endian.hpp"
 
 namespace vertebra::protocol {
 
@@ -20,7 +20,7 @@ CodecResult encode(const Sync& message, CanFrame& out) {
   CanFrame frame;
   const CodecResult started = start_frame(MessageType::kSync, kPlantNodeId, kSyncLength, frame);
   if (!started.ok()) return started;
-  wire::put_u32(frame.data, message.cycle);
+  le::put_u32(frame.data, message.cycle);
   frame.data[4] = static_cast<std::uint8_t>((message.episode_start ? kSyncEpisodeStart : 0u) |
                                             (message.learning_enabled ? kSyncLearningEnabled : 0u));
   out = frame;
@@ -33,7 +33,7 @@ CodecResult decode(const CanFrame& frame, Sync& out) {
   if (!checked.ok()) return checked;
   const std::uint8_t flags = frame.data[4];
   if ((flags & ~kSyncFlagsMask) != 0) return out_of_range(4);
-  out.cycle = wire::get_u32(frame.data);
+  out.cycle = le::get_u32(frame.data);
   out.episode_start = (flags & kSyncEpisodeStart) != 0;
   out.learning_enabled = (flags & kSyncLearningEnabled) != 0;
   return CodecResult::success();
@@ -44,8 +44,8 @@ CodecResult encode(const Reward& message, CanFrame& out) {
   CanFrame frame;
   const CodecResult started = start_frame(MessageType::kReward, kPlantNodeId, kRewardLength, frame);
   if (!started.ok()) return started;
-  wire::put_u32(frame.data, message.cycle);
-  wire::put_i16(frame.data + 4, message.reward);
+  le::put_u32(frame.data, message.cycle);
+  le::put_i16(frame.data + 4, message.reward);
   out = frame;
   return CodecResult::success();
 }
@@ -54,9 +54,9 @@ CodecResult decode(const CanFrame& frame, Reward& out) {
   std::uint8_t node = 0;
   const CodecResult checked = check_frame(frame, MessageType::kReward, kRewardLength, node);
   if (!checked.ok()) return checked;
-  const std::int16_t reward = wire::get_i16(frame.data + 4);
+  const std::int16_t reward = le::get_i16(frame.data + 4);
   if (!speed_raw_in_range(reward)) return out_of_range(4);
-  out.cycle = wire::get_u32(frame.data);
+  out.cycle = le::get_u32(frame.data);
   out.reward = reward;
   return CodecResult::success();
 }
@@ -68,10 +68,10 @@ CodecResult encode(const Sensor& message, CanFrame& out) {
   CanFrame frame;
   const CodecResult started = start_frame(MessageType::kSensor, message.node, kSensorLength, frame);
   if (!started.ok()) return started;
-  wire::put_u16(frame.data, message.cycle);
-  wire::put_i16(frame.data + 2, message.horizontal);
-  wire::put_i16(frame.data + 4, message.vertical);
-  wire::put_i16(frame.data + 6, message.bearing);
+  le::put_u16(frame.data, message.cycle);
+  le::put_i16(frame.data + 2, message.horizontal);
+  le::put_i16(frame.data + 4, message.vertical);
+  le::put_i16(frame.data + 6, message.bearing);
   out = frame;
   return CodecResult::success();
 }
@@ -80,13 +80,13 @@ CodecResult decode(const CanFrame& frame, Sensor& out) {
   std::uint8_t node = 0;
   const CodecResult checked = check_frame(frame, MessageType::kSensor, kSensorLength, node);
   if (!checked.ok()) return checked;
-  const std::int16_t horizontal = wire::get_i16(frame.data + 2);
-  const std::int16_t vertical = wire::get_i16(frame.data + 4);
+  const std::int16_t horizontal = le::get_i16(frame.data + 2);
+  const std::int16_t vertical = le::get_i16(frame.data + 4);
   if (!angle_raw_in_range(horizontal)) return out_of_range(2);
-  const std::int16_t bearing = wire::get_i16(frame.data + 6);
+  const std::int16_t bearing = le::get_i16(frame.data + 6);
   if (!angle_raw_in_range(vertical)) return out_of_range(4);
   if (!bearing_raw_valid(bearing)) return out_of_range(6);
-  out = Sensor{node, wire::get_u16(frame.data), horizontal, vertical, bearing};
+  out = Sensor{node, le::get_u16(frame.data), horizontal, vertical, bearing};
   return CodecResult::success();
 }
 
@@ -96,9 +96,9 @@ CodecResult encode(const Motor& message, CanFrame& out) {
   CanFrame frame;
   const CodecResult started = start_frame(MessageType::kMotor, message.node, kMotorLength, frame);
   if (!started.ok()) return started;
-  wire::put_u16(frame.data, message.cycle);
-  wire::put_i16(frame.data + 2, message.horizontal);
-  wire::put_i16(frame.data + 4, message.vertical);
+  le::put_u16(frame.data, message.cycle);
+  le::put_i16(frame.data + 2, message.horizontal);
+  le::put_i16(frame.data + 4, message.vertical);
   frame.data[6] = message.limp ? kMotorLimp : 0u;
   out = frame;
   return CodecResult::success();
@@ -108,13 +108,13 @@ CodecResult decode(const CanFrame& frame, Motor& out) {
   std::uint8_t node = 0;
   const CodecResult checked = check_frame(frame, MessageType::kMotor, kMotorLength, node);
   if (!checked.ok()) return checked;
-  const std::int16_t horizontal = wire::get_i16(frame.data + 2);
-  const std::int16_t vertical = wire::get_i16(frame.data + 4);
+  const std::int16_t horizontal = le::get_i16(frame.data + 2);
+  const std::int16_t vertical = le::get_i16(frame.data + 4);
   const std::uint8_t flags = frame.data[6];
   if (!angle_raw_in_range(horizontal)) return out_of_range(2);
   if (!angle_raw_in_range(vertical)) return out_of_range(4);
   if ((flags & ~kMotorFlagsMask) != 0) return out_of_range(6);
-  out = Motor{node, wire::get_u16(frame.data), horizontal, vertical, (flags & kMotorLimp) != 0};
+  out = Motor{node, le::get_u16(frame.data), horizontal, vertical, (flags & kMotorLimp) != 0};
   return CodecResult::success();
 }
 
@@ -133,7 +133,7 @@ CodecResult encode(const Sample& message, CanFrame& out) {
   CanFrame frame;
   const CodecResult started = start_frame(MessageType::kSample, message.node, kSampleLength, frame);
   if (!started.ok()) return started;
-  wire::put_u16(frame.data, message.cycle);
+  le::put_u16(frame.data, message.cycle);
   frame.data[2] = message.output;
   for (std::uint8_t k = 0; k < kMaxInputs; ++k) frame.data[3 + k] = message.inputs[k];
   frame.data[7] = static_cast<std::uint8_t>((message.no_rule ? kSampleNoRule : 0u) |
@@ -149,7 +149,7 @@ CodecResult decode(const CanFrame& frame, Sample& out) {
   if (!checked.ok()) return checked;
   Sample sample;
   sample.node = node;
-  sample.cycle = wire::get_u16(frame.data);
+  sample.cycle = le::get_u16(frame.data);
   sample.output = frame.data[2];
   if (sample.output > kMaxLevel) return out_of_range(2);
   for (std::uint8_t k = 0; k < kMaxInputs; ++k) {

@@ -2,7 +2,7 @@
 #include "protocol/codec.hpp"
 #include "protocol/codec_detail.hpp"
 #include "protocol/rule_record.hpp"
-#include "protocol/wire.hpp"
+#include "protocol/little_endian.hpp"
 
 namespace vertebra::protocol {
 
@@ -44,10 +44,10 @@ CodecResult encode(const ServiceRequest& message, CanFrame& out) {
     case ServiceOp::kReadParam: frame.data[kRequestParamOffset] = message.param; break;
     case ServiceOp::kWriteParam:
       frame.data[kRequestParamOffset] = message.param;
-      wire::put_i32(frame.data + kRequestValueOffset, message.value);
+      le::put_i32(frame.data + kRequestValueOffset, message.value);
       break;
     case ServiceOp::kReadRuleSegment:
-      wire::put_u16(frame.data + kRequestRuleOffset, message.rule);
+      le::put_u16(frame.data + kRequestRuleOffset, message.rule);
       frame.data[kRequestSegmentOffset] = message.segment;
       break;
     case ServiceOp::kSaveRules:
@@ -75,12 +75,12 @@ CodecResult decode(const CanFrame& frame, ServiceRequest& out) {
       break;
     case ServiceOp::kWriteParam:
       request.param = frame.data[kRequestParamOffset];
-      request.value = wire::get_i32(frame.data + kRequestValueOffset);
+      request.value = le::get_i32(frame.data + kRequestValueOffset);
       if (find_param(request.param) == nullptr) return out_of_range(kRequestParamOffset);
       if (!param_value_in_range(request.param, request.value)) return out_of_range(kRequestValueOffset);
       break;
     case ServiceOp::kReadRuleSegment:
-      request.rule = wire::get_u16(frame.data + kRequestRuleOffset);
+      request.rule = le::get_u16(frame.data + kRequestRuleOffset);
       request.segment = frame.data[kRequestSegmentOffset];
       if (request.segment >= kRuleRecordSegments) return out_of_range(kRequestSegmentOffset);
       break;
@@ -127,15 +127,15 @@ CodecResult encode(const ServiceResponse& message, CanFrame& out) {
       case ServiceOp::kReadParam:
       case ServiceOp::kWriteParam:
         frame.data[2] = message.param;
-        wire::put_i32(frame.data + 3, message.value);
+        le::put_i32(frame.data + 3, message.value);
         break;
       case ServiceOp::kReadRuleSegment:
-        wire::put_u16(frame.data + 2, message.rule);
+        le::put_u16(frame.data + 2, message.rule);
         frame.data[4] = static_cast<std::uint8_t>(message.segment | (message.last ? kSegmentLastBit : 0u));
         for (std::uint8_t i = 0; i < kRuleSegmentDataBytes; ++i) frame.data[5 + i] = message.data[i];
         break;
       case ServiceOp::kSaveRules:
-      case ServiceOp::kEraseRules: wire::put_u16(frame.data + 2, message.rule); break;
+      case ServiceOp::kEraseRules: le::put_u16(frame.data + 2, message.rule); break;
     }
   }
   out = frame;
@@ -162,12 +162,12 @@ CodecResult decode(const CanFrame& frame, ServiceResponse& out) {
       case ServiceOp::kReadParam:
       case ServiceOp::kWriteParam:
         response.param = frame.data[2];
-        response.value = wire::get_i32(frame.data + 3);
+        response.value = le::get_i32(frame.data + 3);
         if (ok && find_param(response.param) == nullptr) return out_of_range(2);
         if (ok && !param_value_in_range(response.param, response.value)) return out_of_range(3);
         break;
       case ServiceOp::kReadRuleSegment:
-        response.rule = wire::get_u16(frame.data + 2);
+        response.rule = le::get_u16(frame.data + 2);
         response.segment = static_cast<std::uint8_t>(frame.data[4] & kSegmentIndexMask);
         response.last = (frame.data[4] & kSegmentLastBit) != 0;
         for (std::uint8_t i = 0; i < kRuleSegmentDataBytes; ++i) response.data[i] = frame.data[5 + i];
@@ -176,7 +176,7 @@ CodecResult decode(const CanFrame& frame, ServiceResponse& out) {
         }
         break;
       case ServiceOp::kSaveRules:
-      case ServiceOp::kEraseRules: response.rule = wire::get_u16(frame.data + 2); break;
+      case ServiceOp::kEraseRules: response.rule = le::get_u16(frame.data + 2); break;
     }
   }
   out = response;

@@ -1,7 +1,7 @@
 // Codecs of the paged STATUS heartbeat.
 #include "protocol/codec.hpp"
 #include "protocol/codec_detail.hpp"
-#include "protocol/wire.hpp"
+#include "protocol/little_endian.hpp"
 
 namespace vertebra::protocol {
 
@@ -23,7 +23,7 @@ CodecResult encode_page(std::uint8_t node, StatusPage page, const Page& content,
   if (!started.ok()) return started;
   frame.data[0] = static_cast<std::uint8_t>(page);
   frame.data[1] = content.byte1;
-  for (std::uint8_t i = 0; i < 3; ++i) wire::put_u16(frame.data + 2 + 2 * static_cast<std::size_t>(i), content.values[i]);
+  for (std::uint8_t i = 0; i < 3; ++i) le::put_u16(frame.data + 2 + 2 * static_cast<std::size_t>(i), content.values[i]);
   out = frame;
   return CodecResult::success();
 }
@@ -36,7 +36,7 @@ CodecResult decode_page(const CanFrame& frame, StatusPage page, std::uint8_t byt
   if (frame.data[0] != static_cast<std::uint8_t>(page)) return out_of_range(0);
   if (frame.data[1] > byte1_limit) return out_of_range(1);
   content.byte1 = frame.data[1];
-  for (std::uint8_t i = 0; i < 3; ++i) content.values[i] = wire::get_u16(frame.data + 2 + 2 * static_cast<std::size_t>(i));
+  for (std::uint8_t i = 0; i < 3; ++i) content.values[i] = le::get_u16(frame.data + 2 + 2 * static_cast<std::size_t>(i));
   return CodecResult::success();
 }
 

@@ -2,7 +2,7 @@
 #include "protocol/rule_record.hpp"
 
 #include "protocol/codec_detail.hpp"
-#include "protocol/wire.hpp"
+#include "protocol/little_endian.hpp"
 
 namespace vertebra::protocol {
 
@@ -32,10 +32,10 @@ CodecResult encode_rule_record(const RuleRecord& rule, RuleBytes& out) {
   bytes[0] = rule.neuron;
   bytes[1] = rule.output;
   for (std::uint8_t k = 0; k < kMaxInputs; ++k) bytes[2 + k] = rule.inputs[k];
-  wire::put_i16(bytes.data() + 6, rule.estimate);
-  wire::put_u16(bytes.data() + 8, rule.support);
-  wire::put_u16(bytes.data() + 10, rule.spread);
-  wire::put_u16(bytes.data() + 12, rule.p_value);
+  le::put_i16(bytes.data() + 6, rule.estimate);
+  le::put_u16(bytes.data() + 8, rule.support);
+  le::put_u16(bytes.data() + 10, rule.spread);
+  le::put_u16(bytes.data() + 12, rule.p_value);
   bytes[14] = rule.law ? kRuleLaw : 0u;
   out = bytes;
   return CodecResult::success();
@@ -46,10 +46,10 @@ CodecResult decode_rule_record(const RuleBytes& bytes, RuleRecord& out) {
   rule.neuron = bytes[0];
   rule.output = bytes[1];
   for (std::uint8_t k = 0; k < kMaxInputs; ++k) rule.inputs[k] = bytes[2 + k];
-  rule.estimate = wire::get_i16(bytes.data() + 6);
-  rule.support = wire::get_u16(bytes.data() + 8);
-  rule.spread = wire::get_u16(bytes.data() + 10);
-  rule.p_value = wire::get_u16(bytes.data() + 12);
+  rule.estimate = le::get_i16(bytes.data() + 6);
+  rule.support = le::get_u16(bytes.data() + 8);
+  rule.spread = le::get_u16(bytes.data() + 10);
+  rule.p_value = le::get_u16(bytes.data() + 12);
   const std::uint8_t bad = first_bad_field(rule);
   if (bad != kNoOffset) return out_of_range(bad);
   if ((bytes[14] & ~kRuleFlagsMask) != 0) return out_of_range(14);

@@ -24,6 +24,7 @@
 
 #include "protocol/can_frame.hpp"
 #include "protocol/ids.hpp"
+#include "protocol/little_endian.hpp"
 #include "protocol/result.hpp"
 
 namespace vertebra::protocol {
@@ -226,8 +227,7 @@ constexpr ServiceResponse error_response(std::uint8_t node, const CanFrame& requ
     response.param = request.data[kRequestParamOffset];
   }
   if (op == ServiceOp::kReadRuleSegment && request.length > kRequestSegmentOffset) {
-    response.rule = static_cast<std::uint16_t>(request.data[kRequestRuleOffset] |
-                                               (request.data[kRequestRuleOffset + 1] << 8));
+    response.rule = le::get_u16(&request.data[kRequestRuleOffset]);
     response.segment = static_cast<std::uint8_t>(request.data[kRequestSegmentOffset] & 0x7Fu);
   }
   return response;

@@ -34,6 +34,7 @@
 #include "firmware/core/learner.hpp"
 #include "hal/crc32.hpp"
 #include "hal/storage.hpp"
+#include "protocol/little_endian.hpp"
 
 namespace vertebra::app {
 
@@ -104,20 +105,6 @@ constexpr const char* to_string(ImageError e) {
 
 namespace image_detail {
 
-constexpr void put_u16(std::uint8_t* p, std::uint16_t v) {
-  p[0] = static_cast<std::uint8_t>(v & 0xFFu);
-  p[1] = static_cast<std::uint8_t>(v >> 8);
-}
-constexpr void put_u32(std::uint8_t* p, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>((v >> (8 * i)) & 0xFFu);
-}
-constexpr std::uint16_t get_u16(const std::uint8_t* p) {
-  return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
-}
-constexpr std::uint32_t get_u32(const std::uint8_t* p) {
-  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) | (std::uint32_t{p[3]} << 24);
-}
-
 // Appends one piece to the storage and to the running CRC.
 template <hal::Storage S>
 bool emit(S& storage, hal::Crc32& crc, const std::uint8_t* data, std::size_t size, ImageResult& result) {
@@ -163,9 +150,9 @@ ImageResult save_learner_image(const core::Learner<Cap>& learner, std::uint32_t 
   header[4] = kImageVersion;
   header[5] = learner.own_neuron();
   header[6] = static_cast<std::uint8_t>(Cap::kInputs);
-  put_u32(&header[8], fingerprint);
-  put_u16(&header[12], static_cast<std::uint16_t>(rules));
-  put_u16(&header[14], static_cast<std::uint16_t>(samples));
+  protocol::le::put_u32(&header[8], fingerprint);
+  protocol::le::put_u16(&header[12], static_cast<std::uint16_t>(rules));
+  protocol::le::put_u16(&header[14], static_cast<std::uint16_t>(samples));
   if (!emit(storage, crc, header.data(), header.size(), result)) return result;
 
   for (std::size_t i = 0; i < rules; ++i) {
@@ -183,14 +170,14 @@ ImageResult save_learner_image(const core::Learner<Cap>& learner, std::uint32_t 
     std::array<std::uint8_t, kImageSampleSize<Cap>> record{};
     record[0] = s.neuron;
     record[1] = s.output;
-    put_u16(&record[2], static_cast<std::uint16_t>(s.reward));
+    protocol::le::put_u16(&record[2], static_cast<std::uint16_t>(s.reward));
     for (std::size_t k = 0; k < Cap::kInputs; ++k) record[4 + k] = s.levels[k];
     record[4 + Cap::kInputs] = learner.window_high(i) ? kImageSampleHigh : std::uint8_t{0};
     if (!emit(storage, crc, record.data(), record.size(), result)) return result;
     ++result.samples;
   }
   std::array<std::uint8_t, kImageTrailerSize> trailer{};
-  put_u32(trailer.data(), crc.value());
+  protocol::le::put_u32(trailer.data(), crc.value());
   if (!emit(storage, crc, trailer.data(), trailer.size(), result)) return result;
   status = storage.commit();
   if (status != hal::StorageStatus::kOk) {
@@ -241,12 +228,12 @@ ImageResult load_learner_image(S& storage, std::uint32_t fingerprint, core::Lear
     result.error = ImageError::kOtherNeuron;
     return result;
   }
-  if (get_u32(&header[8]) != fingerprint) {
+  if (protocol::le::get_u32(&header[8]) != fingerprint) {
     result.error = ImageError::kOtherProfile;
     return result;
   }
-  const std::uint16_t rules = get_u16(&header[12]);
-  const std::uint16_t samples = get_u16(&header[14]);
+  const std::uint16_t rules = protocol::le::get_u16(&header[12]);
+  const std::uint16_t samples = protocol::le::get_u16(&header[14]);
   if (rules > Cap::kRules || samples > Cap::kWindow || saved.size != image_size<Cap>(rules, samples)) {
     result.error = ImageError::kBadLength;
     return result;
@@ -264,7 +251,7 @@ ImageResult load_learner_image(S& storage, std::uint32_t fingerprint, core::Lear
   }
   std::array<std::uint8_t, kImageTrailerSize> trailer{};
   if (!fetch(storage, body_end, trailer.data(), trailer.size(), result)) return result;
-  if (get_u32(trailer.data()) != crc.value()) {
+  if (protocol::le::get_u32(trailer.data()) != crc.value()) {
     result.error = ImageError::kBadCrc;
     return result;
   }
@@ -304,7 +291,7 @@ ImageResult load_learner_image(S& storage, std::uint32_t fingerprint, core::Lear
     core::Sample<Cap> s;
     s.neuron = record[0];
     s.output = record[1];
-    s.reward = static_cast<std::int16_t>(get_u16(&record[2]));
+    s.reward = static_cast<std::int16_t>(protocol::le::get_u16(&record[2]));
     for (std::size_t k = 0; k < Cap::kInputs; ++k) s.levels[k] = record[4 + k];
     const std::uint8_t flags = record[4 + Cap::kInputs];
     if ((flags & ~kImageSampleHigh) != 0 ||

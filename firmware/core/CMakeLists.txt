@@ -3,10 +3,10 @@
 # handling, so their results are the same bits on the host and on the Cortex-M4F.
 add_library(vertebra_core STATIC
   config_error.cpp
-  format.cpp
   law_test.cpp
   math.cpp
   stats.cpp
+  text_sink.cpp
 )
 target_include_directories(vertebra_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(vertebra_core PUBLIC cxx_std_20)

@@ -9,26 +9,9 @@
 
 #include "firmware/core/premise.hpp"
 #include "firmware/core/stats.hpp"
+#include "firmware/core/text_sink.hpp"
 
 namespace vertebra::core {
-
-// Appends to a caller-provided buffer, always NUL-terminated, counting what did not fit (snprintf style).
-class TextSink {
- public:
-  TextSink(char* buffer, std::size_t size);
-  void put(char c);
-  void put(const char* text);
-  void put_unsigned(std::uint32_t value);
-  // value rounded half away from zero to `digits` decimals (0..9); "nan", "inf", "-inf" when not finite.
-  void put_fixed(double value, int digits);
-  // Characters the whole text needs (excluding the NUL); > size - 1 means it was truncated.
-  std::size_t needed() const { return needed_; }
-
- private:
-  char* buffer_;
-  std::size_t size_;
-  std::size_t needed_ = 0;
-};
 
 struct FormatOptions {
   int digits = 3;        // decimals of r

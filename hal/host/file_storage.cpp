@@ -11,20 +11,13 @@
 #include <vector>
 
 #include "hal/crc32.hpp"
+#include "protocol/little_endian.hpp"
 
 namespace vertebra::hal {
 
 namespace {
 
 constexpr std::uint8_t kMagic[4] = {'V', 'T', 'B', 'S'};
-
-void put_u32(std::uint8_t* p, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>((v >> (8 * i)) & 0xFFu);
-}
-
-std::uint32_t get_u32(const std::uint8_t* p) {
-  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) | (std::uint32_t{p[3]} << 24);
-}
 
 struct FileCloser {
   void operator()(std::FILE* file) const {
@@ -88,9 +81,9 @@ StorageStatus FileStorage::commit() {
   const std::size_t size = writing_.size();
   std::uint8_t header[kHeaderSize] = {};
   std::memcpy(header, kMagic, sizeof kMagic);
-  put_u32(header + 4, kFormatVersion);
-  put_u32(header + 8, static_cast<std::uint32_t>(size));
-  put_u32(header + 12, crc32(writing_.data(), size));
+  protocol::le::put_u32(header + 4, kFormatVersion);
+  protocol::le::put_u32(header + 8, static_cast<std::uint32_t>(size));
+  protocol::le::put_u32(header + 12, crc32(writing_.data(), size));
 
   // Atomic replacement: the whole file is written to PATH.tmp and flushed to the disk (fsync) before it is
   // renamed over PATH, and the directory is flushed after the rename, so a crash or a power cut leaves either
@@ -151,13 +144,13 @@ LoadResult FileStorage::saved() {
   if (std::memcmp(header, kMagic, sizeof kMagic) != 0) {
     return {fail(StorageStatus::kCorrupt, "not a rule-table file (bad magic)"), 0};
   }
-  const std::uint32_t version = get_u32(header + 4);
+  const std::uint32_t version = protocol::le::get_u32(header + 4);
   if (version != kFormatVersion) {
     return {fail(StorageStatus::kCorrupt, "format version " + std::to_string(version) + ", expected " +
                                               std::to_string(kFormatVersion)),
             0};
   }
-  const std::uint32_t size = get_u32(header + 8);
+  const std::uint32_t size = protocol::le::get_u32(header + 8);
   if (size > capacity_) {
     return {fail(StorageStatus::kCorrupt, "blob length " + std::to_string(size) + " exceeds capacity " +
                                               std::to_string(capacity_)),
@@ -168,7 +161,7 @@ LoadResult FileStorage::saved() {
     return {fail(StorageStatus::kCorrupt, "truncated blob (header says " + std::to_string(size) + " bytes)"), 0};
   }
   if (std::fgetc(file.get()) != EOF) return {fail(StorageStatus::kCorrupt, "trailing bytes after the blob"), 0};
-  if (crc32(blob.data(), size) != get_u32(header + 12)) {
+  if (crc32(blob.data(), size) != protocol::le::get_u32(header + 12)) {
     return {fail(StorageStatus::kCorrupt, "CRC mismatch"), 0};
   }
   cache_.swap(blob);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "firmware/core/fnv1a.hpp"
 #include "firmware/core/learner.hpp"
 #include "helpers.hpp"
 #include "tools/rulemine/planted.hpp"
@@ -258,16 +259,18 @@ TEST(Learner, SameSeedSameRulesAndDecisions) {
     ASSERT_TRUE(learner->configure(World::network<Cap>(), p, kAllNeurons).ok());
     World world(seed);
     Rng rng(seed ^ 0x5eed);
-    std::uint32_t hash = 2166136261u;
+    Fnv1a hash;
     for (int cycle = 0; cycle < 800; ++cycle) {
       for (std::uint8_t j = 0; j < World::kNeurons; ++j) learner->add_sample(world.sample<Cap>(j));
       learner->learn_slice();
       Levels<Cap> levels = absent_levels<Cap>();
       levels[0] = static_cast<std::uint8_t>(cycle % 5);
       const auto d = learner->decide(static_cast<std::uint8_t>(cycle % 4), levels, rng);
-      hash = (hash ^ d.output ^ (d.rule << 8) ^ (d.random ? 1u << 30 : 0u)) * 16777619u;
+      hash.add_le(d.output, 1);
+      hash.add_le(d.rule, 2);
+      hash.add_le(d.random ? 1u : 0u, 1);
     }
-    *trace = hash;
+    *trace = hash.value();
   };
   std::unique_ptr<Learner<Cap>> a;
   std::unique_ptr<Learner<Cap>> b;

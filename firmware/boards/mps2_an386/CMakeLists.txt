@@ -42,7 +42,7 @@ add_library(vertebra_board_mps2_an386 OBJECT
   tick_counter.cpp
   uart.cpp)
 target_include_directories(vertebra_board_mps2_an386 PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vertebra_board_mps2_an386 PUBLIC vertebra_hal)
+target_link_libraries(vertebra_board_mps2_an386 PUBLIC vertebra_hal vertebra_core)
 vertebra_firmware(vertebra_board_mps2_an386)
 
 # vertebra_target_image(<executable> [MODULE | NODE] [NO_HEAP] [PRINT_SIZE])

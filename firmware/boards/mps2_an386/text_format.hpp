@@ -1,5 +1,5 @@
-// Number-to-text conversion for consoles without printf: newlib's printf family pulls in stdio and malloc, which
-// the firmware images do not link. Each function writes into a caller's buffer, always NUL-terminates it (when
+// Number-to-text conversion for the console, on core::TextSink (no printf: newlib's printf family pulls in stdio
+// and malloc, which the firmware images do not link). Each function writes into a caller's buffer, always NUL-terminates it (when
 // capacity > 0), truncates rather than overflows, and returns the number of characters written (without the NUL).
 #pragma once
 

@@ -15,10 +15,12 @@
 
 #include "firmware/core/capacity.hpp"
 #include "firmware/core/config.hpp"
+#include "firmware/core/fnv1a.hpp"
 #include "firmware/core/format.hpp"
 #include "firmware/core/learner.hpp"
 #include "firmware/core/rng.hpp"
 #include "firmware/core/sample.hpp"
+#include "firmware/core/text_sink.hpp"
 
 namespace vertebra::scenario {
 
@@ -141,42 +143,20 @@ inline bool run_planted(core::Learner<PlantedCap>& learner, core::TestKind test,
   return true;
 }
 
-// 32-bit FNV-1a, to summarise a dump in one number.
-class Fnv1a {
- public:
-  void add(const char* text) {
-    for (; *text != '\0'; ++text) {
-      hash_ ^= static_cast<std::uint8_t>(*text);
-      hash_ *= 16777619u;
-    }
-  }
-  std::uint32_t value() const { return hash_; }
-
- private:
-  std::uint32_t hash_ = 2166136261u;
-};
+// Summarises a dump in one number.
+using core::Fnv1a;
 
 namespace detail {
 
+// Decimal text into out[size] (core::TextSink: the firmware's own formatting, no printf on the target).
 inline void put_unsigned(char* out, std::size_t size, std::uint64_t value) {
-  char digits[24];
-  std::size_t count = 0;
-  do {
-    digits[count++] = static_cast<char>('0' + static_cast<int>(value % 10u));
-    value /= 10u;
-  } while (value != 0u);
-  std::size_t i = 0;
-  while (count > 0 && i + 1 < size) out[i++] = digits[--count];
-  out[i] = '\0';
+  core::TextSink sink(out, size);
+  sink.put_unsigned(value);
 }
 
 inline void put_signed(char* out, std::size_t size, std::int64_t value) {
-  if (value < 0 && size > 1) {
-    out[0] = '-';
-    put_unsigned(out + 1, size - 1, ~static_cast<std::uint64_t>(value) + 1u);
-  } else {
-    put_unsigned(out, size, static_cast<std::uint64_t>(value));
-  }
+  core::TextSink sink(out, size);
+  sink.put_signed(value);
 }
 
 }  // namespace detail

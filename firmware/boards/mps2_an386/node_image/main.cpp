@@ -14,6 +14,7 @@
 #include "firmware/boards/mps2_an386/console.hpp"
 #include "firmware/boards/mps2_an386/loopback_can_port.hpp"
 #include "firmware/boards/mps2_an386/synthetic/scripted_plant.hpp"
+#include "firmware/core/fnv1a.hpp"
 #include "firmware/core/format.hpp"
 #include "protocol/service.hpp"
 
@@ -52,26 +53,20 @@ Rig rig;
 
 // FNV-1a over every rule's premise, law flag and exact statistics: equal tables, equal hashes.
 std::uint32_t table_hash(const Node::Learner& learner) {
-  std::uint32_t h = 2166136261u;
-  auto add = [&h](std::uint64_t v, int bytes) {
-    for (int i = 0; i < bytes; ++i) {
-      h ^= static_cast<std::uint8_t>(v >> (8 * i));
-      h *= 16777619u;
-    }
-  };
-  add(learner.rule_count(), 2);
+  core::Fnv1a h;
+  h.add_le(learner.rule_count(), 2);
   for (std::size_t i = 0; i < learner.rule_count(); ++i) {
     const core::RuleInfo<app::Cap> r = learner.rule(i);
-    add(r.premise.neuron, 1);
-    for (std::uint8_t level : r.premise.levels) add(level, 1);
-    add(r.premise.output, 1);
-    add(r.law ? 1u : 0u, 1);
-    add(r.stats.n, 2);
-    add(static_cast<std::uint32_t>(r.stats.sum), 4);
-    add(static_cast<std::uint64_t>(r.stats.sum_sq), 8);
-    add(r.stats.high, 2);
+    h.add_le(r.premise.neuron, 1);
+    for (std::uint8_t level : r.premise.levels) h.add_le(level, 1);
+    h.add_le(r.premise.output, 1);
+    h.add_le(r.law ? 1u : 0u, 1);
+    h.add_le(r.stats.n, 2);
+    h.add_le(static_cast<std::uint32_t>(r.stats.sum), 4);
+    h.add_le(static_cast<std::uint64_t>(r.stats.sum_sq), 8);
+    h.add_le(r.stats.high, 2);
   }
-  return h;
+  return h.value();
 }
 
 void report_laws(const Node::Learner& learner) {

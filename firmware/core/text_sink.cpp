@@ -1,5 +1,6 @@
-// Freestanding text output for the rule formatter: no printf, no heap.
-#include "firmware/core/format.hpp"
+// Compiled in vertebra_core, without FMA contraction (CMakeLists.txt), so put_fixed() rounds the same on the host
+// and on the Cortex-M4F.
+#include "firmware/core/text_sink.hpp"
 
 namespace vertebra::core {
 
@@ -20,14 +21,34 @@ void TextSink::put(const char* text) {
   while (*text != '\0') put(*text++);
 }
 
-void TextSink::put_unsigned(std::uint32_t value) {
-  char digits[10];
-  int count = 0;
+void TextSink::put_unsigned(std::uint64_t value, unsigned min_digits) {
+  char digits[20];  // 2^64 - 1 has 20 digits
+  unsigned count = 0;
   do {
     digits[count++] = static_cast<char>('0' + value % 10u);
     value /= 10u;
   } while (value != 0u);
+  for (unsigned pad = count; pad < min_digits; ++pad) put('0');
   while (count > 0) put(digits[--count]);
+}
+
+void TextSink::put_signed(std::int64_t value) {
+  // Negate in unsigned arithmetic, so that INT64_MIN has a magnitude.
+  auto magnitude = static_cast<std::uint64_t>(value);
+  if (value < 0) {
+    put('-');
+    magnitude = ~magnitude + 1u;
+  }
+  put_unsigned(magnitude);
+}
+
+void TextSink::put_hex(std::uint64_t value, unsigned digits) {
+  if (digits == 0u) digits = 1u;
+  if (digits > 16u) digits = 16u;
+  for (unsigned i = digits; i != 0u; --i) {
+    const auto nibble = static_cast<unsigned>((value >> (4u * (i - 1u))) & 0xFu);
+    put(static_cast<char>(nibble < 10u ? '0' + nibble : 'a' + (nibble - 10u)));
+  }
 }
 
 void TextSink::put_fixed(double value, int digits) {
@@ -38,7 +59,7 @@ void TextSink::put_fixed(double value, int digits) {
   if (digits < 0) digits = 0;
   if (digits > 9) digits = 9;
   const bool negative = value < 0.0;
-  double magnitude = negative ? -value : value;
+  const double magnitude = negative ? -value : value;
   std::uint64_t scale = 1;
   for (int i = 0; i < digits; ++i) scale *= 10u;
   const double scaled = magnitude * static_cast<double>(scale) + 0.5;
@@ -47,24 +68,11 @@ void TextSink::put_fixed(double value, int digits) {
     return;
   }
   const auto units = static_cast<std::uint64_t>(scaled);
-  const std::uint64_t whole = units / scale;
-  std::uint64_t fraction = units % scale;
   if (negative && units != 0u) put('-');
-  // The whole part may exceed 32 bits: print it through a small digit buffer.
-  char buffer[20];
-  int count = 0;
-  std::uint64_t w = whole;
-  do {
-    buffer[count++] = static_cast<char>('0' + w % 10u);
-    w /= 10u;
-  } while (w != 0u);
-  while (count > 0) put(buffer[--count]);
+  put_unsigned(units / scale);
   if (digits == 0) return;
   put('.');
-  for (std::uint64_t div = scale / 10u; div > 0u; div /= 10u) {
-    put(static_cast<char>('0' + fraction / div));
-    fraction %= div;
-  }
+  put_unsigned(units % scale, static_cast<unsigned>(digits));
 }
 
 }  // namespace vertebra::core

@@ -1,11 +1,12 @@
-// Little-endian field access on a frame's payload. Callers check the frame length first; these helpers do
-// no bounds checks of their own beyond the array's fixed size.
+// Little-endian byte order, the one every multi-byte field of Vertebra's formats uses: CAN payloads, the learner
+// image, the storage headers (flash sectors, host files). Freestanding and constexpr. Callers check the buffer's
+// length first: these helpers read or write exactly 2 or 4 bytes at p and check nothing.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
-namespace vertebra::protocol::wire {
+namespace vertebra::protocol::le {
 
 constexpr std::uint16_t get_u16(const std::uint8_t* p) {
   return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
@@ -36,4 +37,4 @@ constexpr void put_u32(std::uint8_t* p, std::uint32_t v) {
 
 constexpr void put_i32(std::uint8_t* p, std::int32_t v) { put_u32(p, static_cast<std::uint32_t>(v)); }
 
-}  // namespace vertebra::protocol::wire
+}  // namespace vertebra::protocol::le
