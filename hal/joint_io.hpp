@@ -35,12 +35,10 @@ enum class JointStatus : std::uint8_t {
 
 // read():                 the latest measurement; never blocks.
 // set_targets(t, cycle):  position targets decided in control cycle `cycle`.
-// limp(cycle):            motors off (a module that failed, or on request); the next set_targets re-enables.
 template <class J>
 concept JointIo = requires(J& io, const JointTargets& targets, std::uint32_t cycle) {
   { io.read() } -> std::same_as<JointReading>;
   { io.set_targets(targets, cycle) } -> std::same_as<JointStatus>;
-  { io.limp(cycle) } -> std::same_as<JointStatus>;
 };
 
 }  // namespace vertebra::hal

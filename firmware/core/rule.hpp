@@ -53,11 +53,6 @@ struct RuleEntry {
     return output == other.output && key == other.key;
   }
 
-  constexpr void clear_stats() {
-    own = Stats{};
-    sub.fill(Stats{});
-  }
-
   // Adds (Sign = +1) or removes (Sign = -1) one window sample from the statistics it belongs to. Returns the
   // work in units (work_units.hpp): Y rejecting the sample, or the predicate check plus each update.
   template <int Sign>

@@ -1,5 +1,5 @@
 # vertebra_hal_host: host implementations of the HAL interfaces: the in-process CAN bus, the simulated joint
-# (SENSOR/MOTOR frames), clocks, file and memory storage, seeded entropy.
+# (SENSOR/MOTOR frames), clocks, file and memory storage.
 add_library(vertebra_hal_host STATIC
   in_process_bus.cpp
   memory_storage.cpp

@@ -57,7 +57,6 @@ struct ScriptedJoint {
     targets.push_back(t);
     return status;
   }
-  hal::JointStatus limp(std::uint32_t) { return status; }
 };
 static_assert(hal::JointIo<ScriptedJoint>);
 

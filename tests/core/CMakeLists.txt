@@ -1,15 +1,15 @@
 # Core unit tests (GoogleTest) and the rulemine tool's tests.
 add_executable(core_tests
-  test_quantizer.cpp
-  test_stats.cpp
-  test_predicates.cpp
-  test_learner.cpp
-  test_search.cpp
-  test_law.cpp
-  test_decision.cpp
-  test_capacity.cpp
-  test_format.cpp
-  test_neuron_rng.cpp
+  quantizer_test.cpp
+  stats_test.cpp
+  predicates_test.cpp
+  learner_test.cpp
+  search_test.cpp
+  law_test.cpp
+  decision_test.cpp
+  capacity_test.cpp
+  format_test.cpp
+  rng_test.cpp
 )
 target_link_libraries(core_tests PRIVATE vertebra_core GTest::gtest_main)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -17,7 +17,7 @@ vertebra_strict(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 # rulemine: the parser and engine as a library, the command line through its exit status and messages.
-add_executable(rulemine_tests test_rulemine.cpp)
+add_executable(rulemine_tests rulemine_test.cpp)
 target_link_libraries(rulemine_tests PRIVATE rulemine_lib GTest::gtest_main)
 vertebra_strict(rulemine_tests)
 gtest_discover_tests(rulemine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

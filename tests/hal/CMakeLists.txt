@@ -1,9 +1,9 @@
-# HAL suite: the in-process bus, the simulated joint's frames, clocks, storage, entropy, and the interfaces
+# HAL suite: the in-process bus, the simulated joint's frames, clocks, storage, and the interfaces
 # compiled as firmware code.
 add_executable(hal_tests
   in_process_bus_test.cpp
   simulated_joint_io_test.cpp
-  clocks_entropy_test.cpp
+  clocks_test.cpp
   storage_test.cpp
   two_sector_storage_test.cpp)
 target_include_directories(hal_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,6 @@
 
 #include "hal/can_port.hpp"
 #include "hal/cycle_clock.hpp"
-#include "hal/entropy.hpp"
 #include "hal/joint_io.hpp"
 #include "hal/storage.hpp"
 
@@ -38,7 +37,6 @@ struct FixedJoint {
     last = t;
     return JointStatus::kOk;
   }
-  JointStatus limp(std::uint32_t) { return JointStatus::kOk; }
 };
 
 struct TickClock {
@@ -87,16 +85,10 @@ struct FlashSector {
   }
 };
 
-struct CounterEntropy {
-  std::uint64_t n = 0;
-  std::uint64_t seed() { return ++n; }
-};
-
 static_assert(CanPort<FixedPort>);
 static_assert(JointIo<FixedJoint>);
 static_assert(CycleClock<TickClock>);
 static_assert(Storage<FlashSector>);
-static_assert(Entropy<CounterEntropy>);
 
 struct NotAPort {
   bool send(const CanFrame&) { return true; }  // wrong return type
@@ -135,8 +127,6 @@ int run_firmware_interface_probe() {
   std::uint8_t all[3];
   const LoadResult loaded = load_blob(flash, all, 3);
   if (loaded.status != StorageStatus::kOk || loaded.size != 3 || all[2] != 9) return 6;
-  CounterEntropy entropy;
-  if (entropy.seed() == entropy.seed()) return 7;
   if (std::strcmp(to_string(StorageStatus::kCorrupt), "saved blob is corrupt") != 0) return 8;
   return 0;
 }

@@ -1,15 +1,13 @@
-// The board's hal implementations: clock, entropy and the loopback CAN port.
+// The board's hal implementations: clock and the loopback CAN port.
 #include <cstdint>
 
 #include "firmware/boards/mps2_an386/board_clock.hpp"
-#include "firmware/boards/mps2_an386/board_entropy.hpp"
 #include "firmware/boards/mps2_an386/loopback_can_port.hpp"
 #include "tests/target/harness/target_test.hpp"
 
 namespace {
 
 using vertebra::board::BoardClock;
-using vertebra::board::BoardEntropy;
 using vertebra::board::LoopbackCanPort;
 using vertebra::hal::CanFilter;
 using vertebra::hal::CanFrame;
@@ -39,16 +37,6 @@ VTEST(BoardClock, MonotonicAndAdvancing) {
     sink = sink + i;
   }
   VCHECK_GT(clock.now_us(), first);
-}
-
-VTEST(BoardEntropy, DeterministicAndVarying) {
-  BoardEntropy a(42u);
-  BoardEntropy b(42u);
-  BoardEntropy c(43u);
-  const std::uint64_t a1 = a.seed();
-  VCHECK_EQ(a1, b.seed());
-  VCHECK_NE(a1, a.seed());
-  VCHECK_NE(a1, c.seed());
 }
 
 VTEST(LoopbackCanPort, SendQueuesAndCounts) {

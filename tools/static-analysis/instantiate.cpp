@@ -9,7 +9,6 @@
 #include "firmware/app/module_node.hpp"
 #include "firmware/app/robot_profile.hpp"
 #include "firmware/core/learner.hpp"
-#include "firmware/core/neuron.hpp"
 #include "hal/can_port.hpp"
 #include "hal/emulated_flash.hpp"
 #include "hal/joint_io.hpp"
@@ -26,7 +25,6 @@ struct Port {
 struct Joint {
   hal::JointReading read();
   hal::JointStatus set_targets(const hal::JointTargets& targets, std::uint32_t cycle);
-  hal::JointStatus limp(std::uint32_t cycle);
 };
 struct Clock {
   std::uint64_t now_us() const;

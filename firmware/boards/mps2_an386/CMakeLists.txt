@@ -1,5 +1,5 @@
 # QEMU mps2-an386 (Cortex-M4F): startup, vector table, fault reporting, semihosting, console, tick counter, the
-# board's hal implementations (clock, entropy, loopback CAN port) and the linker scripts.
+# board's hal implementations (clock, loopback CAN port) and the linker scripts.
 # vertebra_target_image() turns an executable target into a runnable image.
 
 # The module MCU budget: 24 KiB RAM including a 2 KiB main stack reserve, 64 KiB flash.

@@ -44,7 +44,6 @@ struct ScriptedJoint {
     ++commands;
     return hal::JointStatus::kOk;
   }
-  hal::JointStatus limp(std::uint32_t) { return hal::JointStatus::kOk; }
 };
 
 struct ScriptedClock {

@@ -58,7 +58,7 @@ TEST(Capacity, FullTableKeepsTheBetterLawAndCountsBothOutcomes) {
 
 TEST(Capacity, BaseRulesSurviveAFullTable) {
   // d0 = 3: the 2 roots and the 10 rules of length 2 are base rules; one slot is left for the two XOR laws
-  // of length 3 (see test_search.cpp), so one of them is refused, and no base rule is ever evicted.
+  // of length 3 (see search_test.cpp), so one of them is refused, and no base rule is ever evicted.
   using Cap = Capacity<2, 2, 4, 4, 13, 256, 4, 4>;
   auto learner = std::make_unique<Learner<Cap>>();
   LearnerParams p;
