@@ -27,19 +27,6 @@ std::vector<std::string> sorted_lines(std::vector<Row>& rows) {
 
 }  // namespace
 
-std::vector<std::string> format_laws(const core::Learner<app::Cap>& learner) {
-  std::vector<Row> rows;
-  for (std::size_t i = 0; i < learner.rule_count(); ++i) {
-    const core::RuleInfo<app::Cap> r = learner.rule(i);
-    if (!r.law) continue;
-    std::array<char, 256> buffer{};
-    core::format_rule(r.premise, r.stats, learner.reward_scale(), buffer.data(), buffer.size());
-    const double estimate = r.stats.n == 0 ? 0.0 : static_cast<double>(r.stats.sum) / r.stats.n;
-    rows.push_back({r.premise.length(), estimate, std::string(buffer.data())});
-  }
-  return sorted_lines(rows);
-}
-
 std::vector<std::string> format_rule_records(const std::vector<protocol::RuleRecord>& records, float reward_scale) {
   std::vector<Row> rows;
   for (const protocol::RuleRecord& r : records) {

@@ -4,8 +4,8 @@
 // format_rule_records works from the rule records a node sends over the bus (protocol/rule_record.hpp): both
 // runners read each module's table through the service transfer and print it with this, so their rule files
 // agree. A record carries the estimate as an integer mean in speed units (the node truncates the exact mean),
-// so r is that mean times the reward scale; format_laws, from the learner itself, uses the exact mean and can
-// differ from it in the last digit and in the order of rules whose means differ by less than one unit.
+// so r is that mean times the reward scale: formatted from the learner's exact sums it could differ in the last
+// digit, and in the order of rules whose means differ by less than one unit.
 #pragma once
 
 #include <string>
@@ -16,8 +16,6 @@
 #include "protocol/rule_record.hpp"
 
 namespace vertebra::sim::learning {
-
-std::vector<std::string> format_laws(const core::Learner<app::Cap>& learner);
 
 // The laws among `records` (RuleRecord::law), formatted with core::format_rule; `reward_scale` turns the
 // estimate's speed units into m/s (core::NetworkConfig::reward_scale).
