@@ -17,6 +17,7 @@ Standard library only (python3).
 import argparse
 import difflib
 import os
+import re
 import sys
 
 # protocol/ids.hpp
@@ -46,12 +47,22 @@ SERVICE_ERRORS = [
     (5, "read_only"), (6, "no_such_rule"), (7, "no_such_segment"), (8, "busy"), (9, "storage_failed"),
     (10, "not_permitted"),
 ]
-PARAMS = [
-    (1, "exploration_rate"), (2, "learning_enabled"), (3, "alpha"), (4, "min_support"), (5, "base_depth"),
-    (6, "max_depth"), (7, "slice_budget"), (8, "rule_count"), (9, "common_rule_count"),
-    (10, "specific_rule_count"), (11, "window_fill"), (12, "protocol_version"), (13, "node_id"),
-    (14, "decision_rule"), (15, "optimism"),
-]
+
+
+def read_params():
+    """The parameters (id, name) as protocol/service.hpp's kParams lists them, in its order: the one source of the
+    parameter table, for the C++ codec and this file alike."""
+    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "service.hpp"), encoding="ascii") as f:
+        text = f.read()
+    enum = text[text.index("enum class ParamId"):]
+    enum = enum[:enum.index("};")]
+    ids = {m.group(1): int(m.group(2)) for m in re.finditer(r"\b(k\w+) = (\d+),", enum)}
+    table = text[text.index("kParams = {{"):]
+    table = table[:table.index("}};")]
+    return [(ids[m.group(1)], m.group(2)) for m in re.finditer(r'\{ParamId::(k\w+), "(\w+)"', table)]
+
+
+PARAMS = read_params()
 RULE_RECORD_SEGMENTS = 5
 # protocol/messages.hpp
 NODE_STATES = [(0, "booting"), (1, "running"), (2, "learning_off"), (3, "error")]

@@ -48,7 +48,7 @@ inline constexpr unsigned kNodeBits = 6;
 inline constexpr std::uint32_t kNodeMask = (1u << kNodeBits) - 1u;  // 0x3F
 
 inline constexpr std::uint8_t kFirstModuleId = 1;
-inline constexpr std::uint8_t kMaxModuleId = 60;  // room for robots far larger than the seed's 5-6 modules
+inline constexpr std::uint8_t kMaxModuleId = 60;  // room for robots far larger than the paper's 5-6 modules
 inline constexpr std::uint8_t kPlantNodeId = 62;
 
 constexpr bool is_module_id(std::uint8_t node) { return node >= kFirstModuleId && node <= kMaxModuleId; }

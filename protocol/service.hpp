@@ -24,6 +24,7 @@
 
 #include "protocol/can_frame.hpp"
 #include "protocol/ids.hpp"
+#include "protocol/learner_limits.hpp"
 #include "protocol/little_endian.hpp"
 #include "protocol/result.hpp"
 
@@ -70,7 +71,7 @@ enum class ParamId : std::uint8_t {
   kWindowFill = 11,       // samples in the experience window (read-only)
   kProtocolVersion = 12,  // kProtocolVersion (read-only)
   kNodeId = 13,           // this module's node id (read-only)
-  kDecisionRule = 14,     // 0 = best law (the seed's), 1 = optimistic (core::DecisionRule)
+  kDecisionRule = 14,     // 0 = best law (the paper's), 1 = optimistic (core::DecisionRule)
   kOptimism = 15,         // 1e-4 standard deviations, the optimistic bound's bonus factor (0..100)
 };
 
@@ -86,13 +87,15 @@ struct ParamInfo {
 };
 
 inline constexpr std::array<ParamInfo, 15> kParams = {{
-    {ParamId::kExplorationRate, "exploration_rate", "1e-4", 0, 10000, true},
+    {ParamId::kExplorationRate, "exploration_rate", "1e-4", 0, ratio_floor(LearnerLimits::kMaxExploration), true},
     {ParamId::kLearningEnabled, "learning_enabled", "", 0, 1, true},
-    {ParamId::kAlpha, "alpha", "1e-4", 1, 5000, true},
+    {ParamId::kAlpha, "alpha", "1e-4", ratio_ceil(LearnerLimits::kMinAlpha), ratio_floor(LearnerLimits::kMaxAlpha),
+     true},
     {ParamId::kMinSupport, "min_support", "samples", 1, 65535, true},
     {ParamId::kBaseDepth, "base_depth", "predicates", 1, 8, true},
     {ParamId::kMaxDepth, "max_depth", "predicates", 1, 8, true},
-    {ParamId::kSliceBudget, "slice_budget", "work units", 1, 1000000, true},
+    {ParamId::kSliceBudget, "slice_budget", "work units", 1,
+     static_cast<std::int32_t>(LearnerLimits::kMaxSliceBudget), true},
     {ParamId::kRuleCount, "rule_count", "rules", 0, 65535, false},
     {ParamId::kCommonRuleCount, "common_rule_count", "rules", 0, 65535, false},
     {ParamId::kSpecificRuleCount, "specific_rule_count", "rules", 0, 65535, false},
@@ -100,7 +103,7 @@ inline constexpr std::array<ParamInfo, 15> kParams = {{
     {ParamId::kProtocolVersion, "protocol_version", "", 1, 255, false},
     {ParamId::kNodeId, "node_id", "", kFirstModuleId, kMaxModuleId, false},
     {ParamId::kDecisionRule, "decision_rule", "", 0, 1, true},
-    {ParamId::kOptimism, "optimism", "1e-4", 0, 1000000, true},
+    {ParamId::kOptimism, "optimism", "1e-4", 0, ratio_floor(LearnerLimits::kMaxOptimism), true},
 }};
 
 // The description of a parameter id, or nullptr when the id is not a parameter.

@@ -129,7 +129,7 @@ bool fetch(S& storage, std::size_t offset, std::uint8_t* out, std::size_t size, 
 
 // Writes the learner's table and window as the saved image (replacing the previous one only on success).
 template <class Cap, hal::Storage S>
-ImageResult save_learner_image(const core::Learner<Cap>& learner, std::uint32_t fingerprint, S& storage) {
+[[nodiscard]] ImageResult save_learner_image(const core::Learner<Cap>& learner, std::uint32_t fingerprint, S& storage) {
   using namespace image_detail;
   ImageResult result;
   const std::size_t rules = learner.rule_count();
@@ -191,7 +191,7 @@ ImageResult save_learner_image(const core::Learner<Cap>& learner, std::uint32_t 
 // whose fingerprint is given) and must not have learned anything yet. The whole image is checked first; if a
 // record is then refused, the learner is left part-restored and the caller must configure it again.
 template <class Cap, hal::Storage S>
-ImageResult load_learner_image(S& storage, std::uint32_t fingerprint, core::Learner<Cap>& learner) {
+[[nodiscard]] ImageResult load_learner_image(S& storage, std::uint32_t fingerprint, core::Learner<Cap>& learner) {
   using namespace image_detail;
   ImageResult result;
   const hal::LoadResult saved = storage.saved();

@@ -16,20 +16,21 @@
 // Frames that are not for the node are ignored; frames with an unknown identifier, and known frames that do not
 // decode, are counted and ignored. Nothing here blocks: poll() drains the port and acts when it can.
 //
-// Persistence: a node built with a Storage saves its learner image (learner_image.hpp: rules and window) on the
-// service kSaveRules, forgets it on kEraseRules, and restores it in init(). A missing image means a fresh start;
-// an unusable one (corrupt, another profile, another capacity, unreadable) is counted in storage_errors and the
-// node starts fresh, but that image is kept: kSaveRules is refused (kNotPermitted) until kEraseRules has removed
-// it, so a module never overwrites an image it could not read with one it learned from nothing.
+// This header holds the frames, the cycle and the acting; the rest has its own: reward_horizon.hpp (when staged
+// samples join the window), status_pages.hpp (the STATUS frames), node_services.hpp (parameters and the rule
+// transfer), node_persistence.hpp (the saved learner image).
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <cstdint>
 
 #include "firmware/app/learner_image.hpp"
 #include "firmware/app/node_counters.hpp"
+#include "firmware/app/node_persistence.hpp"
+#include "firmware/app/node_services.hpp"
+#include "firmware/app/reward_horizon.hpp"
 #include "firmware/app/robot_profile.hpp"
+#include "firmware/app/status_pages.hpp"
 #include "firmware/core/learner.hpp"
 #include "firmware/core/rng.hpp"
 #include "hal/can_port.hpp"
@@ -47,6 +48,17 @@ namespace vertebra::app {
 
 enum class NodeInitError : std::uint8_t { kOk = 0, kBadModuleId, kBadProfile, kBadLearner, kFilters };
 
+constexpr const char* to_string(NodeInitError e) {
+  switch (e) {
+    case NodeInitError::kOk: return "ok";
+    case NodeInitError::kBadModuleId: return "module id outside 1..the profile's modules";
+    case NodeInitError::kBadProfile: return "invalid robot profile";
+    case NodeInitError::kBadLearner: return "the learner refused the profile's configuration";
+    case NodeInitError::kFilters: return "the CAN port refused the acceptance filters";
+  }
+  return "invalid node init error";
+}
+
 template <hal::CanPort Port, hal::JointIo Joint, hal::CycleClock Clock, hal::Storage Store = hal::NoStorage>
 class ModuleNode {
  public:
@@ -55,13 +67,13 @@ class ModuleNode {
   // Without storage (nullptr) kSaveRules and kEraseRules are refused (kNotPermitted). The storage must outlive
   // the node.
   ModuleNode(Port& port, Joint& joint, const Clock& clock, Store* store = nullptr)
-      : port_(port), joint_(joint), clock_(clock), store_(store) {}
+      : port_(port), joint_(joint), clock_(clock), persistence_(store) {}
   ModuleNode(const ModuleNode&) = delete;
   ~ModuleNode() = default;
   ModuleNode& operator=(const ModuleNode&) = delete;
 
   // Configures the node as module `module_id` (1..profile.modules) of the robot the profile describes.
-  NodeInitError init(const RobotProfile& profile, std::uint8_t module_id, std::uint64_t seed) {
+  [[nodiscard]] NodeInitError init(const RobotProfile& profile, std::uint8_t module_id, std::uint64_t seed) {
     state_ = protocol::NodeState::kError;
     if (profile.validate() != ProfileError::kOk) return NodeInitError::kBadProfile;
     if (module_id < protocol::kFirstModuleId || module_id > profile.modules) return NodeInitError::kBadModuleId;
@@ -74,7 +86,7 @@ class ModuleNode {
     // counted (an MCU with few hardware filters would do the same).
     const hal::CanFilter all{0, 0};
     if (!port_.set_filters(&all, 1)) return NodeInitError::kFilters;
-    restore_image();
+    if (!persistence_.restore(learner_, profile_, neuron_, counters_)) return NodeInitError::kBadLearner;
     rng_.reseed(seed);
     reset_cycles();
     learning_ = true;
@@ -108,37 +120,21 @@ class ModuleNode {
   bool learning() const { return learning_ && sync_learning_; }
   // What init() made of the saved image (kEmpty: none, or no storage). On a failure rules and samples are 0:
   // the learner was reset, so nothing of the image is in it (index still says which record was refused).
-  const ImageResult& restored() const { return restored_; }
+  const ImageResult& restored() const { return persistence_.restored(); }
   // True while the storage holds an image init() could not use: kSaveRules is refused until kEraseRules.
-  bool keeps_unusable_image() const { return keep_image_; }
+  bool keeps_unusable_image() const { return persistence_.keeps_unusable_image(); }
 
-  std::uint16_t common_rules() const { return count_rules(false); }
-  std::uint16_t specific_rules() const { return count_rules(true); }
+  std::uint16_t common_rules() const { return count_laws(learner_, false); }
+  std::uint16_t specific_rules() const { return count_laws(learner_, true); }
 
  private:
-  // Cycles waiting for the rest of their reward horizon.
-  struct Pending {
-    std::uint32_t cycle = 0;
-    std::int32_t reward_sum = 0;
-    std::uint8_t rewards = 0;
-    std::array<bool, Cap::kNeurons> present{};
-    std::array<core::Sample<Cap>, Cap::kNeurons> samples{};
-  };
-
-  struct Staged {
-    bool open = false;
-    std::uint32_t cycle = 0;
-    std::array<bool, Cap::kNeurons> present{};
-    std::array<core::Sample<Cap>, Cap::kNeurons> samples{};
-  };
-
   void reset_cycles() {
-    current_ = Staged{};
-    previous_ = Staged{};
+    current_ = StagedCycle{};
+    previous_ = StagedCycle{};
     decided_ = false;
     reward_in_ = false;
     feeder_reading_valid_ = false;
-    pending_count_ = 0;
+    horizon_.clear();
   }
 
   // --- Frames -------------------------------------------------------------------------------------------------
@@ -189,7 +185,7 @@ class ModuleNode {
       decided_ = false;
       reward_in_ = false;
     }
-    current_ = Staged{};
+    current_ = StagedCycle{};
     current_.open = true;
     current_.cycle = sync.cycle;
     episode_start_ = sync.episode_start;
@@ -217,7 +213,7 @@ class ModuleNode {
       if (s.node != id_) ++counters_.foreign_samples;  // a module this robot does not have
       return;
     }
-    Staged* slot = nullptr;
+    StagedCycle* slot = nullptr;
     if (current_.open && protocol::is_cycle(s.cycle, current_.cycle)) slot = &current_;
     else if (previous_.open && protocol::is_cycle(s.cycle, previous_.cycle)) slot = &previous_;
     if (slot == nullptr) {
@@ -251,67 +247,14 @@ class ModuleNode {
     feeder_reading_valid_ = true;
   }
 
-  // Cycle k-1 got its reward. With a reward horizon H of 1 (the seed's reward: the speed over the period after
-  // the decision) its samples join the window at once. With H > 1 they wait for the rewards of the next H-1
-  // cycles and join with the mean of the H rewards: a decision's effect on the speed outlasts its own period
-  // (the followers pass the head's output down the body one period per module), and the mean credits it.
-  // A gap in the rewards (a missing REWARD, an episode start) drops the cycles whose horizon it breaks.
+  // Cycle k-1 got its reward: its samples go to the reward horizon (reward_horizon.hpp), unless learning is off.
   void close_previous(std::int16_t reward) {
     previous_.open = false;
     if (!learning()) {
-      pending_count_ = 0;
+      horizon_.clear();
       return;
     }
-    // Feed the waiting cycles; keep those whose rewards are contiguous up to this one.
-    std::uint8_t kept = 0;
-    for (std::uint8_t i = 0; i < pending_count_; ++i) {
-      Pending& p = pending_[i];
-      if (p.cycle + p.rewards != previous_.cycle) {
-        ++counters_.broken_horizons;
-        continue;
-      }
-      p.reward_sum += reward;
-      ++p.rewards;
-      if (kept != i) pending_[kept] = p;
-      ++kept;
-    }
-    pending_count_ = kept;
-    // At most H-1 cycles wait after a flush, so there is always room (H <= kMaxRewardHorizon).
-    if (pending_count_ < kMaxRewardHorizon) {
-      Pending& p = pending_[pending_count_++];
-      p.cycle = previous_.cycle;
-      p.present = previous_.present;
-      p.samples = previous_.samples;
-      p.reward_sum = reward;
-      p.rewards = 1;
-    }
-    // Oldest first: a cycle whose horizon is complete enters the window.
-    kept = 0;
-    for (std::uint8_t i = 0; i < pending_count_; ++i) {
-      const Pending& p = pending_[i];
-      if (p.rewards >= profile_.reward_horizon) {
-        add_to_window(p);
-        continue;
-      }
-      if (kept != i) pending_[kept] = p;
-      ++kept;
-    }
-    pending_count_ = kept;
-  }
-
-  void add_to_window(const Pending& p) {
-    const std::int32_t n = p.rewards;
-    // Round half away from zero, so the mean of H equal rewards is that reward.
-    const std::int32_t mean = p.reward_sum >= 0 ? (p.reward_sum + n / 2) / n : -((-p.reward_sum + n / 2) / n);
-    for (std::uint8_t j = 0; j < profile_.modules; ++j) {
-      if (!p.present[j]) {
-        ++counters_.missing_samples;
-        continue;
-      }
-      core::Sample<Cap> s = p.samples[j];
-      s.reward = static_cast<std::int16_t>(mean);
-      if (learner_.add_sample(s) != core::SampleStatus::kOk) ++counters_.rejected_samples;
-    }
+    horizon_.reward(previous_, reward, profile_, learner_, counters_);
   }
 
   // --- Acting -------------------------------------------------------------------------------------------------
@@ -420,42 +363,8 @@ class ModuleNode {
     s.specific_rules = specific_rules();
     s.cycle = protocol::cycle_low(current_.cycle);
     send(s);
-    if (profile_.error_page_every == 0 || current_.cycle % profile_.error_page_every != 0) return;
-    const std::uint32_t page = (current_.cycle / profile_.error_page_every) % 3u;
-    const auto sat = [](std::uint32_t v) { return protocol::saturate_counter(v).raw; };
-    const hal::CanPortCounters pc = port_.counters();
-    if (page == 0) {
-      protocol::StatusFrameErrors e;
-      e.node = id_;
-      e.malformed_frames = sat(counters_.malformed_frames);
-      e.unknown_frames = sat(counters_.unknown_frames);
-      e.receive_overruns = sat(pc.receive_overruns);
-      send(e);
-    } else if (page == 1) {
-      protocol::StatusLearningErrors e;
-      e.node = id_;
-      e.missing_rewards = sat(counters_.missing_rewards);
-      e.missing_samples = sat(counters_.missing_samples);
-      e.table_overflows = sat(learner_.counters().table_full_evictions + learner_.counters().table_full_rejections);
-      send(e);
-    } else {
-      protocol::StatusIoErrors e;
-      e.node = id_;
-      // Every refused send is already in send_failures (the port's send_dropped counts the same frames).
-      e.send_failures = sat(counters_.send_failures);
-      e.storage_errors = sat(counters_.storage_errors);
-      e.late_frames = sat(counters_.late_frames);
-      send(e);
-    }
-  }
-
-  std::uint16_t count_rules(bool specific) const {
-    std::uint32_t n = 0;
-    for (std::size_t i = 0; i < learner_.rule_count(); ++i) {
-      const core::RuleInfo<Cap> r = learner_.rule(i);
-      if (r.law && r.premise.specific() == specific) ++n;
-    }
-    return static_cast<std::uint16_t>(n > 0xFFFFu ? 0xFFFFu : n);
+    send_error_page(id_, current_.cycle, profile_.error_page_every, counters_, port_, learner_.counters(),
+                    [this](const auto& page) { send(page); });
   }
 
   // --- Services -----------------------------------------------------------------------------------------------
@@ -475,16 +384,17 @@ class ModuleNode {
     switch (req.op) {
       case protocol::ServiceOp::kReadParam:
         resp.param = req.param;
-        resp.status = read_param(req.param, resp.value);
+        resp.status = services::read_param(learner_, learning_, id_, req.param, resp.value);
         break;
       case protocol::ServiceOp::kWriteParam:
         resp.param = req.param;
-        resp.status = write_param(req.param, req.value);
-        read_param(req.param, resp.value);
+        resp.status = services::write_param(learner_, learning_, req.param, req.value);
+        // The response carries the value in force, whether or not the write took (a known parameter reads back).
+        static_cast<void>(services::read_param(learner_, learning_, id_, req.param, resp.value));
         break;
       case protocol::ServiceOp::kReadRuleSegment: {
         protocol::RuleBytes bytes{};
-        resp.status = rule_bytes(req.rule, bytes);
+        resp.status = services::rule_bytes(learner_, req.rule, bytes);
         if (resp.status == protocol::ServiceError::kOk) {
           if (!protocol::make_rule_segment(id_, req.rule, bytes, req.segment, resp).ok()) {
             resp.status = protocol::ServiceError::kNoSuchSegment;
@@ -494,56 +404,13 @@ class ModuleNode {
         resp.segment = req.segment;
         break;
       }
-      case protocol::ServiceOp::kSaveRules: resp.status = save_image(resp.rule); break;
-      case protocol::ServiceOp::kEraseRules: resp.status = erase_image(resp.rule); break;
+      case protocol::ServiceOp::kSaveRules:
+        resp.status = persistence_.save(learner_, profile_.fingerprint(), resp.rule, counters_);
+        break;
+      case protocol::ServiceOp::kEraseRules: resp.status = persistence_.erase(resp.rule, counters_); break;
     }
     if (resp.status != protocol::ServiceError::kOk) ++counters_.service_errors;
     send(resp);
-  }
-
-  // --- Persistence --------------------------------------------------------------------------------------------
-  void restore_image() {
-    restored_ = ImageResult{};
-    restored_.error = ImageError::kEmpty;
-    keep_image_ = false;
-    if (store_ == nullptr) return;
-    restored_ = load_learner_image(*store_, profile_.fingerprint(), learner_);
-    if (restored_.ok() || restored_.error == ImageError::kEmpty) return;
-    ++counters_.storage_errors;
-    keep_image_ = true;
-    // Part of it may be in: start from nothing rather than from a mixture, and say that nothing is in.
-    learner_.configure(profile_.shape(), profile_.learner, neuron_);
-    restored_.rules = 0;
-    restored_.samples = 0;
-  }
-
-  // The whole table and window in one call. On a module that means erasing and programming a flash sector, which
-  // takes far longer than a control period: a service tool saves while the robot stands still.
-  protocol::ServiceError save_image(std::uint16_t& rules_saved) {
-    rules_saved = 0;
-    if (store_ == nullptr) return protocol::ServiceError::kNotPermitted;
-    // The storage holds an image this node could not use (another profile, corrupt, ...): it is not replaced
-    // by one learned without it. kEraseRules lifts this.
-    if (keep_image_) return protocol::ServiceError::kNotPermitted;
-    const ImageResult r = save_learner_image(learner_, profile_.fingerprint(), *store_);
-    if (!r.ok()) {
-      ++counters_.storage_errors;
-      return protocol::ServiceError::kStorageFailed;
-    }
-    rules_saved = r.rules;
-    return protocol::ServiceError::kOk;
-  }
-
-  // Forgets the saved image; the running learner keeps its rules until the module restarts.
-  protocol::ServiceError erase_image(std::uint16_t& rules_saved) {
-    rules_saved = 0;
-    if (store_ == nullptr) return protocol::ServiceError::kNotPermitted;
-    if (store_->erase() != hal::StorageStatus::kOk) {
-      ++counters_.storage_errors;
-      return protocol::ServiceError::kStorageFailed;
-    }
-    keep_image_ = false;
-    return protocol::ServiceError::kOk;
   }
 
   void reply_decode_error(const protocol::CanFrame& frame, protocol::CodecResult r) {
@@ -553,105 +420,10 @@ class ModuleNode {
     send(protocol::error_response(id_, frame, protocol::request_error(frame, r)));
   }
 
-  static std::int32_t ratio_to_raw(float x) {
-    // NOLINTNEXTLINE(bugprone-incorrect-roundings): x >= 0 (validated parameters), where +0.5 rounds to nearest.
-    return static_cast<std::int32_t>(x * static_cast<float>(protocol::kRatioUnitsPerOne) + 0.5f);
-  }
-
-  protocol::ServiceError read_param(std::uint8_t id, std::int32_t& value) const {
-    const core::LearnerParams& p = learner_.params();
-    switch (static_cast<protocol::ParamId>(id)) {
-      case protocol::ParamId::kExplorationRate: value = ratio_to_raw(p.exploration); break;
-      case protocol::ParamId::kLearningEnabled: value = learning_ ? 1 : 0; break;
-      case protocol::ParamId::kAlpha: value = ratio_to_raw(p.alpha); break;
-      case protocol::ParamId::kMinSupport: value = p.min_support; break;
-      case protocol::ParamId::kBaseDepth: value = p.d0; break;
-      case protocol::ParamId::kMaxDepth: value = p.d_max; break;
-      case protocol::ParamId::kSliceBudget: value = static_cast<std::int32_t>(p.slice_budget); break;
-      case protocol::ParamId::kRuleCount: value = static_cast<std::int32_t>(learner_.rule_count()); break;
-      case protocol::ParamId::kCommonRuleCount: value = common_rules(); break;
-      case protocol::ParamId::kSpecificRuleCount: value = specific_rules(); break;
-      case protocol::ParamId::kWindowFill: value = static_cast<std::int32_t>(learner_.window_size()); break;
-      case protocol::ParamId::kProtocolVersion: value = protocol::kProtocolVersion; break;
-      case protocol::ParamId::kNodeId: value = id_; break;
-      case protocol::ParamId::kDecisionRule: value = p.decision == core::DecisionRule::kOptimistic ? 1 : 0; break;
-      case protocol::ParamId::kOptimism: value = ratio_to_raw(p.optimism); break;
-      default: return protocol::ServiceError::kUnknownParam;
-    }
-    return protocol::ServiceError::kOk;
-  }
-
-  protocol::ServiceError write_param(std::uint8_t id, std::int32_t value) {
-    const protocol::ParamInfo* info = protocol::find_param(id);
-    if (info == nullptr) return protocol::ServiceError::kUnknownParam;
-    if (!info->writable) return protocol::ServiceError::kReadOnly;
-    if (value < info->min || value > info->max) return protocol::ServiceError::kValueOutOfRange;
-    if (static_cast<protocol::ParamId>(id) == protocol::ParamId::kLearningEnabled) {
-      learning_ = value != 0;
-      return protocol::ServiceError::kOk;
-    }
-    core::LearnerParams p = learner_.params();
-    const float ratio = static_cast<float>(value) / static_cast<float>(protocol::kRatioUnitsPerOne);
-    switch (static_cast<protocol::ParamId>(id)) {
-      case protocol::ParamId::kExplorationRate: p.exploration = ratio; break;
-      case protocol::ParamId::kAlpha: p.alpha = ratio; break;
-      case protocol::ParamId::kMinSupport: p.min_support = static_cast<std::uint16_t>(value); break;
-      case protocol::ParamId::kBaseDepth: p.d0 = static_cast<std::uint8_t>(value); break;
-      case protocol::ParamId::kMaxDepth: p.d_max = static_cast<std::uint8_t>(value); break;
-      case protocol::ParamId::kSliceBudget: p.slice_budget = static_cast<std::uint32_t>(value); break;
-      case protocol::ParamId::kDecisionRule:
-        p.decision = value != 0 ? core::DecisionRule::kOptimistic : core::DecisionRule::kBestLaw;
-        break;
-      case protocol::ParamId::kOptimism: p.optimism = ratio; break;
-      default: return protocol::ServiceError::kReadOnly;
-    }
-    // The learner keeps its window and rules; a parameter set it rejects (d0 > d_max, ...) changes nothing.
-    if (!learner_.set_params(p).ok()) return protocol::ServiceError::kValueOutOfRange;
-    return protocol::ServiceError::kOk;
-  }
-
-  protocol::ServiceError rule_bytes(std::uint16_t index, protocol::RuleBytes& out) const {
-    if (index >= learner_.rule_count()) return protocol::ServiceError::kNoSuchRule;
-    const core::RuleInfo<Cap> info = learner_.rule(index);
-    protocol::RuleRecord rec;
-    rec.neuron = info.premise.specific() ? static_cast<std::uint8_t>(info.premise.neuron + 1) : protocol::kRuleCommon;
-    rec.output = info.premise.output;
-    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
-      rec.inputs[k] = info.premise.levels[k] == core::kNone ? protocol::kAbsentLevel : info.premise.levels[k];
-    }
-    rec.estimate = saturate_i16(info.stats.n == 0 ? 0 : info.stats.sum / static_cast<std::int64_t>(info.stats.n));
-    rec.support = info.stats.n;
-    rec.spread = spread(info.stats);
-    const double p = learner_.p_value(index);
-    rec.p_value = static_cast<std::uint16_t>(p >= 1.0 ? 65535.0 : p <= 0.0 ? 0.0 : p * 65535.0 + 0.5);
-    rec.law = info.law;
-    return protocol::encode_rule_record(rec, out).ok() ? protocol::ServiceError::kOk
-                                                        : protocol::ServiceError::kNoSuchRule;
-  }
-
-  static std::int16_t saturate_i16(std::int64_t v) {
-    if (v > 32767) return 32767;
-    if (v < -32767) return -32767;
-    return static_cast<std::int16_t>(v);
-  }
-
-  static std::uint16_t spread(const core::Stats& s) {
-    if (s.n < 2) return 0;
-    const double n = static_cast<double>(s.n);
-    const double mean = static_cast<double>(s.sum) / n;
-    double var = (static_cast<double>(s.sum_sq) - n * mean * mean) / (n - 1.0);
-    if (var < 0.0) var = 0.0;
-    const double sd = std::sqrt(var);
-    // NOLINTNEXTLINE(bugprone-incorrect-roundings): sd >= 0, where +0.5 rounds to nearest.
-    return sd >= 65535.0 ? std::uint16_t{65535} : static_cast<std::uint16_t>(sd + 0.5);
-  }
-
   Port& port_;
   Joint& joint_;
   const Clock& clock_;
-  Store* store_ = nullptr;
-  ImageResult restored_{};
-  bool keep_image_ = false;  // the storage holds an image init() could not use (restore_image())
+  NodePersistence<Store> persistence_;
   RobotProfile profile_{};
   Learner learner_{};
   core::Rng rng_{0};
@@ -663,10 +435,9 @@ class ModuleNode {
   bool learning_ = true;       // the service parameter
   bool sync_learning_ = true;  // the plant's SYNC flag
 
-  Staged current_{};
-  Staged previous_{};
-  std::array<Pending, kMaxRewardHorizon> pending_{};
-  std::uint8_t pending_count_ = 0;
+  StagedCycle current_{};
+  StagedCycle previous_{};
+  RewardHorizon horizon_{};
   bool decided_ = false;
   bool reward_in_ = false;
   bool episode_start_ = false;

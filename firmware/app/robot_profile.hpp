@@ -1,10 +1,10 @@
 // What a module needs to know about the robot it is part of: how many neurons the robot has, how each neuron's
-// inputs are wired (the seed's neural circuits, Fig. 3 and Fig. 5), the output alphabet (which joint targets each
-// output index stands for), and the learner's parameters. Every module of a robot holds the same profile; the
-// module id selects its own neuron. A plain value: compiled into an MCU image, or built from a TOML file on the
-// host (sim_host/learning/profile_config.*).
+// inputs are wired (the neural circuits, Fig. 3 and Fig. 5, of the paper "Adaptive Locomotion Control System for
+// Modular Robots"), the output alphabet (which joint targets each output index stands for), and the learner's
+// parameters. Every module of a robot holds the same profile; the module id selects its own neuron. A plain value:
+// compiled into an MCU image, or built from a TOML file on the host (sim_host/learning/profile_config.*).
 //
-// Wiring, as in the seed, generalised to N modules. Neuron N_j (module id j, neuron index j-1) has a *feeder*:
+// Wiring, as in the paper, generalised to N modules. Neuron N_j (module id j, neuron index j-1) has a *feeder*:
 // itself for the head N_1, its predecessor N_{j-1} otherwise. Each input slot names what it carries:
 //   kFeederOutput  : the feeder's output one control period ago (the snake's N_i, i > 1: the previous neuron's;
 //                    the delay is the bus's: it arrives in the feeder's SAMPLE of cycle k-1);
@@ -14,12 +14,12 @@
 //   kFeederAngleH/V: the feeder module's measured leg angles (the multiped's N_i, i > 1: the previous module's),
 //                    heard in the feeder's SENSOR frame of cycle k;
 //   kGoalBearing   : where the robot's goal lies, seen from the body's heading (this module's SENSOR frame, as
-//                    its IMU or compass gives it). Not in the seed: its reward is the speed along the body's own
+//                    its IMU or compass gives it). Not in the paper: its reward is the speed along the body's own
 //                    heading, which pays a robot going round in circles as much as one going somewhere. With a
 //                    reward for progress towards a goal, the reward depends on the heading, and a rule can only
 //                    predict what it can see: the head needs the bearing to steer (docs/learning.md).
 // Each slot also has a scope: every neuron, the head only, or the followers only. Outside its scope the input is
-// absent, so its X predicates are false there (the seed's rule for neuron-specific inputs). The head's inputs
+// absent, so its X predicates are false there (the paper's rule for neuron-specific inputs). The head's inputs
 // are slots of their own, not the followers' slots: the head's delayed output is not "the output of the neuron
 // before me", and a common rule such as "(x1=a) & (y=a)" (copy the neuron before you, which makes a travelling
 // wave) would, applied to the head's own output, freeze the head and with it the whole body.
@@ -98,7 +98,7 @@ constexpr const char* to_string(ProfileError e) {
   return "invalid profile error";
 }
 
-// What an output index stands for: a target angle (kLevels, the seed's quantized outputs), or a phase of one
+// What an output index stands for: a target angle (kLevels, the paper's quantized outputs), or a phase of one
 // oscillation whose targets the alphabet lists in order (kCycle: index p + 1 is the phase after p, modulo the size).
 // kStep ("wave steps"): output index d is a deviation from continuing the travelling wave. The alphabet lists
 // the targets of `phases` phases of one oscillation (the cycle alphabet's). Every neuron has a phase input, its
@@ -138,7 +138,7 @@ struct RobotProfile {
   // what was missing). The plant waits longer than this for MOTOR(k).
   std::uint32_t cycle_timeout_us = 20000;
   // Rewards a decision is credited with: the mean forward speed over the H periods from its own on (1 = the
-  // seed's reward, the speed over the period that follows the decision). See ModuleNode::close_previous.
+  // paper's reward, the speed over the period that follows the decision). See reward_horizon.hpp.
   std::uint8_t reward_horizon = 3;
   // A STATUS summary goes out every cycle; one of the error pages every `error_page_every` cycles.
   std::uint8_t error_page_every = 10;
@@ -250,7 +250,7 @@ struct RobotProfile {
     return s;
   }
 
-  constexpr ProfileError validate() const {
+  [[nodiscard]] constexpr ProfileError validate() const {
     if (modules == 0) return ProfileError::kNoModules;
     if (modules > Cap::kNeurons) return ProfileError::kTooManyModules;
     if (outputs == 0) return ProfileError::kNoOutputs;
@@ -352,7 +352,7 @@ constexpr core::LearnerParams tuned_learner() {
 // - a rule decides with no input predicate (min_decision_inputs 0, min_decision_length 1): "(y=0)", continue
 //   the wave, is the whole gait, and a root;
 // - d0 = 2: only the roots "(y=d)" are base rules; a rule with premises decides once it is a law, i.e. once it
-//   predicts a higher reward than its generalisations (the seed's semantics);
+//   predicts a higher reward than its generalisations (the paper's semantics);
 // - optimistic decisions with c = 2: a neuron compares the deviations by estimate + 2 sd / sqrt(n);
 // - a 2,048-sample window (about 40 s of snake6): the estimates forget a policy the modules have left;
 // - reward horizon 6 (kStepRewardHorizon): one period of the wave's oscillation, so the credit does not depend
@@ -378,7 +378,7 @@ constexpr void wire_goal_bearing(RobotProfile& p, std::size_t slot, std::uint8_t
   p.inputs[slot].quantizer = core::Quantizer<Cap::kLevels>::uniform(-kPi, kPi, bins);
 }
 
-// The seed's snake wiring (Fig. 3): x1 = the previous neuron's delayed output (followers), x2 = the head's own
+// The paper's snake wiring (Fig. 3): x1 = the previous neuron's delayed output (followers), x2 = the head's own
 // delayed output. The head's bending angle, x3, is the profile's to quantize.
 constexpr void wire_snake(RobotProfile& p) {
   p.inputs[0].source = InputSource::kFeederOutput;
@@ -387,7 +387,7 @@ constexpr void wire_snake(RobotProfile& p) {
   p.inputs[1].scope = InputScope::kHead;
 }
 
-// The seed's multiped wiring (Fig. 5): x1, x2 = the previous module's leg angles, swing and lift (followers);
+// The paper's multiped wiring (Fig. 5): x1, x2 = the previous module's leg angles, swing and lift (followers);
 // x3, x4 = the head module's own (head only).
 constexpr void wire_multiped(RobotProfile& p, const core::Quantizer<Cap::kLevels>& swing_q,
                              const core::Quantizer<Cap::kLevels>& lift_q) {
@@ -400,7 +400,7 @@ constexpr void wire_multiped(RobotProfile& p, const core::Quantizer<Cap::kLevels
   }
 }
 
-// The seed's snake (Fig. 3): one neuron per joint. x1 = the previous neuron's delayed output (followers); x2 = the
+// The paper's snake (Fig. 3): one neuron per joint. x1 = the previous neuron's delayed output (followers); x2 = the
 // head's own delayed output and x3 = its bending angle (head only). The alphabet is `levels` horizontal targets
 // evenly spread over [-amplitude, amplitude] with the vertical joint held at 0; the output levels are x1's and
 // x2's levels. The bending-angle bins are centred on the targets and on the midpoints between them
@@ -456,7 +456,7 @@ constexpr float cycle_phase(std::uint8_t p, std::uint8_t steps) {
 // "(x2=a) & (y=b)" can make a full oscillation out of it. With the phase as the symbol, "advance by one" is a
 // single consistent rule at every phase (the head's oscillator), and "(x1=a) & (y=a)", copying the previous
 // neuron's last phase, makes a travelling wave with a lag of 2 pi / P per joint (docs/learning.md has the
-// measured speeds). The head keeps the seed's bending-angle input, in `angle_bins` bins over [-A, A] (0: none),
+// measured speeds). The head keeps the paper's bending-angle input, in `angle_bins` bins over [-A, A] (0: none),
 // and x4 = the goal bearing in `bearing_bins` bins (0: none; wire_goal_bearing).
 constexpr RobotProfile snake_cycle_profile(std::uint8_t joints, std::uint8_t steps = 6, float amplitude = 1.0f,
                                            std::uint8_t angle_bins = 3, std::uint8_t bearing_bins = 0) {
@@ -493,7 +493,7 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 }
 
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs
-// (AlphabetKind::kStep), and the seed's wiring read as phases: a follower's x1 is its feeder's last phase, the
+// (AlphabetKind::kStep), and the paper's wiring read as phases: a follower's x1 is its feeder's last phase, the
 // head's x2 its own. The head keeps x3, its bending angle, in `angle_bins` bins over [-A, A] (0: none), and x4,
 // the goal bearing, in `bearing_bins` sectors (0: none).
 constexpr RobotProfile snake_step_profile(std::uint8_t joints, std::uint8_t steps = 6, std::uint8_t deviations = 5,
@@ -509,7 +509,7 @@ constexpr RobotProfile snake_step_profile(std::uint8_t joints, std::uint8_t step
   return p;
 }
 
-// The seed's multiped (Fig. 5): one neuron per module, driving its left leg (the right one follows in
+// The paper's multiped (Fig. 5): one neuron per module, driving its left leg (the right one follows in
 // counterphase in the body). x1, x2 = the previous module's leg angles, horizontal (swing) and vertical (lift)
 // (followers); x3, x4 = the head module's own leg angles (head only). The alphabet is a grid of `swings`
 // horizontal by `lifts` vertical targets: with 3 x 2 a leg can be put back, centred or forward, down or up, which
@@ -540,7 +540,7 @@ constexpr RobotProfile multiped_profile(std::uint8_t modules, std::uint8_t swing
 
 // The multiped with a cycle alphabet: output index p stands for the leg at phase theta = 2 pi p / P of a step,
 // swing S sin(theta) and lift L sin(theta + phi), the metachronal gait's leg trajectory (sim_host/gaits.cpp).
-// The inputs are the seed's (the previous module's leg angles for the followers, the head's own), with the swing
+// The inputs are the paper's (the previous module's leg angles for the followers, the head's own), with the swing
 // in `swing_bins` bins over [-S, S] and the lift in `lift_bins` over [-L, L], so that the cell a leg is in tells
 // the phase of its step.
 constexpr RobotProfile multiped_cycle_profile(std::uint8_t modules, std::uint8_t steps = 6, float swing = 1.2f,
@@ -565,7 +565,7 @@ constexpr RobotProfile multiped_cycle_profile(std::uint8_t modules, std::uint8_t
 // `deviations` outputs, and the snake's phase wiring: a follower's x1 is the previous module's last phase (heard
 // in its SAMPLE), the head's x2 its own; x4 the head's goal bearing in `bearing_bins` sectors: 5 by default,
 // since with the snake's 3 the multiped held the goal's direction much less often (docs/learning.md); and by
-// default the two turn outputs (Turn), with which it holds the goal's direction far more often. The seed's
+// default the two turn outputs (Turn), with which it holds the goal's direction far more often. The paper's
 // multiped reads the previous module's leg angles instead: a step needs the phase it steps from, and with the
 // cycle alphabet the leg's cell is only a delayed, quantized image of that phase.
 constexpr RobotProfile multiped_step_profile(std::uint8_t modules, std::uint8_t steps = 6, std::uint8_t deviations = 5,

@@ -9,6 +9,7 @@
 
 #include "firmware/core/config_error.hpp"
 #include "firmware/core/quantizer.hpp"
+#include "protocol/learner_limits.hpp"
 
 namespace vertebra::core {
 
@@ -33,7 +34,7 @@ struct NetworkShape {
   std::array<NeuronShape<Cap>, Cap::kNeurons> neuron{};
   float reward_scale = 1e-4f;
 
-  constexpr ConfigStatus validate() const {
+  [[nodiscard]] constexpr ConfigStatus validate() const {
     if (neurons == 0) return {ConfigError::kNoNeurons};
     if (neurons > Cap::kNeurons) return {ConfigError::kTooManyNeurons};
     if (!(reward_scale > 0.0f) || !(reward_scale <= std::numeric_limits<float>::max())) {
@@ -58,7 +59,7 @@ struct NetworkConfig {
   float reward_scale = 1e-4f;
 
   // Every quantizer's checks, then the shape's (outputs, reward scale, levels against the capacity).
-  constexpr ConfigStatus validate() const {
+  [[nodiscard]] constexpr ConfigStatus validate() const {
     const NetworkShape<Cap> s = shape();
     if (s.neurons == 0 || s.neurons > Cap::kNeurons) return s.validate();
     for (std::uint8_t j = 0; j < neurons; ++j) {
@@ -87,15 +88,17 @@ enum class TestKind : std::uint8_t {
   kFisher,  // one-sided Fisher exact test on the reward binarised at the window mean
 };
 
-// How decide() picks among the rules that apply (docs/learner.md, "Decision").
+// How decide() picks among the rules that apply (docs/learner.md, "Decision"). "The paper" here and in the rest of
+// the firmware is "Adaptive Locomotion Control System for Modular Robots", whose learner this is.
 enum class DecisionRule : std::uint8_t {
-  kBestLaw,     // the seed's: the applicable law with the highest estimate
+  kBestLaw,     // the paper's: the applicable law with the highest estimate
   kOptimistic,  // the applicable law or base rule with the highest bound estimate + optimism * sd / sqrt(n)
 };
 
 struct LearnerParams {
-  static constexpr std::uint32_t kMaxSliceBudget = 1u << 24;
-  static constexpr float kMaxOptimism = 100.0f;
+  // The writable parameters' ranges are the protocol's (protocol/learner_limits.hpp), which service requests use.
+  static constexpr std::uint32_t kMaxSliceBudget = protocol::LearnerLimits::kMaxSliceBudget;
+  static constexpr float kMaxOptimism = protocol::LearnerLimits::kMaxOptimism;
 
   float alpha = 0.05f;                 // significance level of every one-sided comparison
   std::uint16_t min_support = 5;       // samples required in R and in S \ R for every sub-rule S
@@ -103,11 +106,11 @@ struct LearnerParams {
   std::uint8_t d_max = 4;              // longest premise (Y included) the search builds
   TestKind test = TestKind::kWelch;
   float exploration = 0.05f;           // probability of a random output even when a rule applies
-  // Shortest premise (Y included) a rule needs to decide. 1 (the seed) lets a root law "(y=c)" decide wherever
+  // Shortest premise (Y included) a rule needs to decide. 1 (the paper) lets a root law "(y=c)" decide wherever
   // nothing more specific applies; 2 makes every decision depend on the neuron's inputs or identity, so a
   // momentary preference for one output cannot freeze every module in the same pose (docs/learner.md).
   std::uint8_t min_decision_length = 1;
-  // Input (X) predicates a rule needs to decide. 0 (the seed) lets "(i=j) & (y=c)" be a neuron's default action;
+  // Input (X) predicates a rule needs to decide. 0 (the paper) lets "(i=j) & (y=c)" be a neuron's default action;
   // 1 makes every decision depend on what the neuron sees.
   std::uint8_t min_decision_inputs = 0;
   DecisionRule decision = DecisionRule::kBestLaw;
@@ -125,14 +128,18 @@ struct LearnerParams {
 };
 
 template <class Cap>
-constexpr ConfigStatus validate(const LearnerParams& p) {
-  if (!(p.alpha >= 1e-6f && p.alpha <= 0.5f)) return {ConfigError::kBadAlpha};
+[[nodiscard]] constexpr ConfigStatus validate(const LearnerParams& p) {
+  if (!(p.alpha >= protocol::LearnerLimits::kMinAlpha && p.alpha <= protocol::LearnerLimits::kMaxAlpha)) {
+    return {ConfigError::kBadAlpha};
+  }
   if (p.test != TestKind::kWelch && p.test != TestKind::kFisher) return {ConfigError::kBadTest};
   const std::uint32_t window = p.window == 0 ? static_cast<std::uint32_t>(Cap::kWindow) : p.window;
   if (window < 2 || window > Cap::kWindow) return {ConfigError::kBadWindow};
   if (p.min_support < 2 || p.min_support > window) return {ConfigError::kBadMinSupport};
   if (p.d0 < 1 || p.d0 > p.d_max || p.d_max > Cap::kPremise) return {ConfigError::kBadDepth};
-  if (!(p.exploration >= 0.0f && p.exploration <= 1.0f)) return {ConfigError::kBadExploration};
+  if (!(p.exploration >= 0.0f && p.exploration <= protocol::LearnerLimits::kMaxExploration)) {
+    return {ConfigError::kBadExploration};
+  }
   if (p.min_decision_length < 1 || p.min_decision_length > p.d_max) return {ConfigError::kBadDepth};
   if (p.min_decision_inputs > Cap::kInputs || p.min_decision_inputs >= p.d_max) return {ConfigError::kBadDepth};
   if (p.decision != DecisionRule::kBestLaw && p.decision != DecisionRule::kOptimistic) {

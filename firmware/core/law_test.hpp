@@ -23,7 +23,7 @@ class LawTest {
  public:
   static constexpr int kExactDf = 32;
 
-  ConfigStatus configure(TestKind kind, float alpha, std::uint16_t min_support);
+  [[nodiscard]] ConfigStatus configure(TestKind kind, float alpha, std::uint16_t min_support);
 
   // Is R's reward significantly higher than that of `rest` (= S \ R)? Includes the min-support checks on both.
   // Adds the work done to `units`.

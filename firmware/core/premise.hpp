@@ -12,6 +12,12 @@
 
 namespace vertebra::core {
 
+// The truth of one P or X predicate, the one definition every rule test uses (Premise::covers, the decision's
+// RuleEntry::applies_to, the statistics' RuleEntry::apply): `condition` is the level (or neuron) the predicate
+// requires, kNone for no predicate, which always holds. A value the sample lacks (kAbsent) equals no level, so
+// an X predicate on it is false.
+constexpr bool holds(std::uint8_t condition, std::uint8_t value) { return condition == kNone || condition == value; }
+
 template <class Cap>
 struct Premise {
   std::uint8_t neuron = kNone;               // P: 0-based neuron index, or kNone for a common rule
@@ -29,10 +35,9 @@ struct Premise {
   // The predicates' truth on a sample: P is (sample.neuron == neuron); an X on an input the sample lacks
   // (kAbsent) is false; Y is (sample.output == output).
   constexpr bool covers(const Sample<Cap>& s) const {
-    if (s.output != output) return false;
-    if (neuron != kNone && s.neuron != neuron) return false;
+    if (s.output != output || !holds(neuron, s.neuron)) return false;
     for (std::size_t k = 0; k < Cap::kInputs; ++k) {
-      if (levels[k] != kNone && s.levels[k] != levels[k]) return false;
+      if (!holds(levels[k], s.levels[k])) return false;
     }
     return true;
   }

@@ -59,7 +59,7 @@ class Quantizer {
   constexpr float hi() const { return hi_; }
   constexpr float threshold(std::size_t i) const { return i < thresholds_.size() ? thresholds_[i] : 0.0f; }
 
-  constexpr ConfigError validate() const {
+  [[nodiscard]] constexpr ConfigError validate() const {
     switch (kind_) {
       case QuantizerKind::kNoInput: return ConfigError::kOk;
       case QuantizerKind::kUniform:

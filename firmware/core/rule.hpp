@@ -17,6 +17,14 @@
 
 namespace vertebra::core {
 
+// A base rule is one the brute-force part of the search keeps whatever its law status: every rule shorter than d0,
+// and the roots (y=c), which are base rules even with d0 = 1. (The search's candidates are refinements, of length
+// 2 or more, so for them this is length < d0.)
+constexpr bool is_base_rule(std::uint8_t length, std::uint8_t d0) { return length < d0 || length == 1; }
+
+// A rule too long for depth d_max: a root never is, so a learner always keeps its roots.
+constexpr bool exceeds_depth(std::uint8_t length, std::uint8_t d_max) { return length > d_max && length > 1; }
+
 template <class Cap>
 struct RuleEntry {
   static constexpr std::uint8_t kLaw = 0x01;   // passed its last law test
@@ -53,6 +61,15 @@ struct RuleEntry {
     return output == other.output && key == other.key;
   }
 
+  // Does the rule apply to neuron j seeing `levels`: Y in j's alphabet (`outputs` outputs), and P and every X true.
+  constexpr bool applies_to(std::uint8_t j, const Levels<Cap>& levels, std::uint8_t outputs) const {
+    if (output >= outputs || !holds(key[0], j)) return false;
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+      if (!holds(key[1 + k], levels[k])) return false;
+    }
+    return true;
+  }
+
   // Adds (Sign = +1) or removes (Sign = -1) one window sample from the statistics it belongs to. Returns the
   // work in units (work_units.hpp): Y rejecting the sample, or the predicate check plus each update.
   template <int Sign>
@@ -64,8 +81,8 @@ struct RuleEntry {
     std::uint8_t index = 0;
     for (std::size_t a = 0; a < Cap::kAttributes; ++a) {
       const std::uint8_t v = key[a];
-      if (v == kNone) continue;
-      if (s.key[a] != v) {
+      if (v == kNone) continue;  // no predicate: nothing to fail, and no sub-rule without it
+      if (!holds(v, s.key[a])) {
         if (++fails > 1) return kUnitsPredicateCheck;
         failed = index;
       }
@@ -106,6 +123,19 @@ struct RuleEntry {
     }
   }
 };
+
+// Applies a sample to `count` entries (the table, or the search's batch). Y is tested here, before the call,
+// because it rejects most rules.
+template <int Sign, class Cap>
+constexpr std::uint32_t apply_to_all(RuleEntry<Cap>* entries, std::size_t count,
+                                     const typename Window<Cap>::Slot& slot, bool is_high) {
+  std::uint32_t units = 0;
+  const std::uint8_t output = slot.output;
+  for (RuleEntry<Cap>* e = entries; e != entries + count; ++e) {
+    units += e->output != output ? kUnitsRejectedByY : e->template apply<Sign>(slot, is_high);
+  }
+  return units;
+}
 
 // What the API shows of a stored rule.
 template <class Cap>

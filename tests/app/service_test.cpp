@@ -148,6 +148,30 @@ TEST(NodeService, WritesTheDecisionRuleAndItsOptimism) {
   EXPECT_EQ(h.node().counters().service_errors, 0u);
 }
 
+// The wire's ranges are the learner's (protocol/learner_limits.hpp): its largest slice budget can be written and
+// read back, one more is refused by the decoder; the same for alpha's 0.5.
+TEST(NodeService, WireRangesAreTheLearnersRanges) {
+  Harness h(kModule);
+  h.start(test_snake(), kModule);
+  const auto budget = static_cast<std::int32_t>(core::LearnerParams::kMaxSliceBudget);
+  ServiceResponse r = ask(h, ServiceRequest::write_param(kModule, ParamId::kSliceBudget, budget));
+  EXPECT_EQ(r.status, ServiceError::kOk);
+  EXPECT_EQ(r.value, budget);
+  EXPECT_EQ(h.node().learner().params().slice_budget, core::LearnerParams::kMaxSliceBudget);
+  EXPECT_EQ(ask(h, ServiceRequest::read_param(kModule, ParamId::kSliceBudget)).value, budget);
+  const protocol::ParamInfo* slice = protocol::find_param(static_cast<std::uint8_t>(ParamId::kSliceBudget));
+  ASSERT_NE(slice, nullptr);
+  EXPECT_EQ(slice->max, budget);
+  const protocol::ParamInfo* alpha = protocol::find_param(static_cast<std::uint8_t>(ParamId::kAlpha));
+  ASSERT_NE(alpha, nullptr);
+  EXPECT_EQ(alpha->max, ratio_raw(protocol::LearnerLimits::kMaxAlpha));
+  r = ask(h, ServiceRequest::write_param(kModule, ParamId::kAlpha, alpha->max));
+  EXPECT_EQ(r.status, ServiceError::kOk);
+  EXPECT_FLOAT_EQ(h.node().learner().params().alpha, 0.5f);
+  EXPECT_EQ(ask_frame(h, request_frame({2, 7, 0x01, 0x00, 0x00, 0x01})).status,  // slice budget 2^24 + 1
+            ServiceError::kValueOutOfRange);
+}
+
 TEST(NodeService, RefusedWritesSayWhyAndChangeNothing) {
   Harness h(kModule);
   h.start(test_snake(), kModule);

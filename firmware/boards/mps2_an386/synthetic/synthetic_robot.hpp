@@ -1,7 +1,7 @@
 // A seeded stand-in for a 6-module robot, so target images can run the learner through real control cycles
 // before the module app and the simulator exist on the target.
 //
-// Neurons j = 0..5 (as in the seed's multiped) each have
+// Neurons j = 0..5 (as in the paper's multiped) each have
 //   x1: the joint angle of the predecessor's previous output (neuron 0: its own), 5 uniform levels on +/-1.25 rad;
 //   x2: its own previous angle, 3 levels;
 //   y:  one of 5 target angles, (y - 2) * 0.5 rad.

@@ -1,0 +1,107 @@
+// The reward horizon: when a cycle's samples join the learner's window, and with which reward.
+//
+// A SYNC opens a cycle; its samples (every module's SAMPLE, and this node's own decision) are staged until its
+// REWARD closes it. With a reward horizon H of 1 (the paper's reward: the speed over the period after the
+// decision) the samples join the window at once. With H > 1 they wait for the rewards of the next H-1 cycles and
+// join with the mean of the H rewards: a decision's effect on the speed outlasts its own period (the followers
+// pass the head's output down the body one period per module), and the mean credits it. A gap in the rewards (a
+// missing REWARD, an episode start) drops the cycles whose horizon it breaks.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "firmware/app/node_counters.hpp"
+#include "firmware/app/robot_profile.hpp"
+#include "firmware/core/learner_scope.hpp"
+#include "firmware/core/sample.hpp"
+
+namespace vertebra::app {
+
+// One cycle's samples, one per neuron, as the frames brought them.
+struct StagedCycle {
+  bool open = false;
+  std::uint32_t cycle = 0;
+  std::array<bool, Cap::kNeurons> present{};
+  std::array<core::Sample<Cap>, Cap::kNeurons> samples{};
+};
+
+class RewardHorizon {
+ public:
+  // Forgets every waiting cycle (learning off, or a new start).
+  void clear() { count_ = 0; }
+
+  // Cycle `closed` got its reward. Feeds it to the cycles waiting for it, then adds every cycle whose horizon is
+  // complete to the learner, oldest first, each module's sample in neuron order (so every module's window is the
+  // same).
+  template <class Learner>
+  void reward(const StagedCycle& closed, std::int16_t reward, const RobotProfile& profile, Learner& learner,
+              NodeCounters& counters) {
+    // Feed the waiting cycles; keep those whose rewards are contiguous up to this one.
+    std::uint8_t kept = 0;
+    for (std::uint8_t i = 0; i < count_; ++i) {
+      Pending& p = pending_[i];
+      if (p.cycle + p.rewards != closed.cycle) {
+        ++counters.broken_horizons;
+        continue;
+      }
+      p.reward_sum += reward;
+      ++p.rewards;
+      if (kept != i) pending_[kept] = p;
+      ++kept;
+    }
+    count_ = kept;
+    // At most H-1 cycles wait after a flush, so there is always room (H <= kMaxRewardHorizon).
+    if (count_ < kMaxRewardHorizon) {
+      Pending& p = pending_[count_++];
+      p.cycle = closed.cycle;
+      p.present = closed.present;
+      p.samples = closed.samples;
+      p.reward_sum = reward;
+      p.rewards = 1;
+    }
+    // Oldest first: a cycle whose horizon is complete enters the window.
+    kept = 0;
+    for (std::uint8_t i = 0; i < count_; ++i) {
+      const Pending& p = pending_[i];
+      if (p.rewards >= profile.reward_horizon) {
+        add_to_window(p, profile.modules, learner, counters);
+        continue;
+      }
+      if (kept != i) pending_[kept] = p;
+      ++kept;
+    }
+    count_ = kept;
+  }
+
+ private:
+  // A cycle waiting for the rest of its reward horizon.
+  struct Pending {
+    std::uint32_t cycle = 0;
+    std::int32_t reward_sum = 0;
+    std::uint8_t rewards = 0;
+    std::array<bool, Cap::kNeurons> present{};
+    std::array<core::Sample<Cap>, Cap::kNeurons> samples{};
+  };
+
+  template <class Learner>
+  static void add_to_window(const Pending& p, std::uint8_t modules, Learner& learner, NodeCounters& counters) {
+    const std::int32_t n = p.rewards;
+    // Round half away from zero, so the mean of H equal rewards is that reward.
+    const std::int32_t mean = p.reward_sum >= 0 ? (p.reward_sum + n / 2) / n : -((-p.reward_sum + n / 2) / n);
+    for (std::uint8_t j = 0; j < modules; ++j) {
+      if (!p.present[j]) {
+        ++counters.missing_samples;
+        continue;
+      }
+      core::Sample<Cap> s = p.samples[j];
+      s.reward = static_cast<std::int16_t>(mean);
+      if (learner.add_sample(s) != core::SampleStatus::kOk) ++counters.rejected_samples;
+    }
+  }
+
+  std::array<Pending, kMaxRewardHorizon> pending_{};
+  std::uint8_t count_ = 0;
+};
+
+}  // namespace vertebra::app
