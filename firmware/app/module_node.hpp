@@ -51,12 +51,12 @@ enum class NodeInitError : std::uint8_t { kOk = 0, kBadModuleId, kBadProfile, kB
 constexpr const char* to_string(NodeInitError e) {
   switch (e) {
     case NodeInitError::kOk: return "ok";
-    case NodeInitError::kBadModuleId: return "module id outside 1..the profile's modules";
+    case NodeInitError::kBadModuleId: return "module id outside the robot";
     case NodeInitError::kBadProfile: return "invalid robot profile";
-    case NodeInitError::kBadLearner: return "the learner refused the profile's configuration";
-    case NodeInitError::kFilters: return "the CAN port refused the acceptance filters";
+    case NodeInitError::kBadLearner: return "the learner refused the profile";
+    case NodeInitError::kFilters: return "the CAN port refused the filters";
   }
-  return "invalid node init error";
+  return "unknown error";
 }
 
 template <hal::CanPort Port, hal::JointIo Joint, hal::CycleClock Clock, hal::Storage Store = hal::NoStorage>

@@ -50,7 +50,7 @@ class InProcessPort {
 
   SendStatus send(const CanFrame& frame);
   bool receive(CanFrame& out);
-  bool set_filters(const CanFilter* filters, std::uint8_t count);
+  [[nodiscard]] bool set_filters(const CanFilter* filters, std::uint8_t count);
   CanPortCounters counters() const { return counters_; }
 
   // Whether a frame with this identifier passes the filters.

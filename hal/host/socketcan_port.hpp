@@ -74,7 +74,7 @@ class SocketCanPort {
   // Replaces the acceptance filters (CanPort semantics: a frame passes when any filter accepts it; count 0
   // accepts every frame). False, with the previous filters kept, when count > kMaxFilters, `filters` is null with
   // a non-zero count, a filter can never match an 11-bit id ((id & mask) above 0x7FF), or the kernel refuses.
-  bool set_filters(const CanFilter* filters, std::uint8_t count);
+  [[nodiscard]] bool set_filters(const CanFilter* filters, std::uint8_t count);
 
   // receive_overruns is read from the socket each time (SO_MEMINFO), so drops show at once, not only when the
   // next frame after them is received.

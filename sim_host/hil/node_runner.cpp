@@ -27,17 +27,6 @@ using Node = app::ModuleNode<Port, Joint, hal::SteadyClock, hal::FileStorage>;
 constexpr std::chrono::milliseconds kDecidingPoll{2};
 constexpr std::chrono::milliseconds kIdlePoll{1000};
 
-const char* init_error_text(app::NodeInitError e) {
-  switch (e) {
-    case app::NodeInitError::kOk: return "ok";
-    case app::NodeInitError::kBadModuleId: return "module id outside the robot";
-    case app::NodeInitError::kBadProfile: return "invalid robot profile";
-    case app::NodeInitError::kBadLearner: return "the learner refused the profile";
-    case app::NodeInitError::kFilters: return "the CAN port refused the filters";
-  }
-  return "unknown error";
-}
-
 // The counters a status line carries (formatted without allocating: the loop runs on every wake).
 std::array<char, 96> status_detail(const app::NodeCounters& c) {
   std::array<char, 96> text{};
@@ -97,7 +86,7 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
     e = node.init(profile, id, seed);
   }
   if (e != app::NodeInitError::kOk) {
-    return Error{"module " + std::to_string(options.module) + ": " + init_error_text(e)};
+    return Error{"module " + std::to_string(options.module) + ": " + app::to_string(e)};
   }
   if (!options.quiet) {
     std::fprintf(stderr, "node %d: module %d of %d on %s, seed %llu\n", options.module, options.module,

@@ -114,7 +114,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
     }
     if (e != app::NodeInitError::kOk) {
       return Error{"module " + std::to_string(id) + " refused its profile (error " +
-                   std::to_string(static_cast<int>(e)) + ")"};
+                   std::to_string(static_cast<int>(e)) + ": " + app::to_string(e) + ")"};
     }
     for (const ModuleKill& k : options.kills) {
       if (k.module == id) m.dies_at = k.time_s;
@@ -189,7 +189,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   Port& client = bus.attach(kNodeQueue);
   const hal::CanFilter responses{protocol::type_filter_id(protocol::MessageType::kServiceResponse),
                                  protocol::kFunctionMask};
-  client.set_filters(&responses, 1);
+  if (!client.set_filters(&responses, 1)) return Error{"the service client's CAN port refused its filter"};
   std::vector<ModuleReport> reports;
   int images_saved = 0;
   int save_failures = 0;

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -72,7 +73,7 @@ class PlantNode {
   PlantNode(Plant& plant, Port& port) : plant_(plant), port_(port), modules_(plant.joint_count()) {
     views_.resize(static_cast<std::size_t>(modules_));
     const hal::CanFilter all{0, 0};
-    port_.set_filters(&all, 1);
+    if (!port_.set_filters(&all, 1)) throw std::runtime_error("the plant's CAN port refused its filter");
   }
 
   int modules() const { return modules_; }

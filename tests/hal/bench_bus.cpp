@@ -55,7 +55,10 @@ void BM_BusCycle(benchmark::State& state) {
   hal::InProcessBus bus;
   hal::InProcessPort& plant = bus.attach(4 * modules + 8);
   const hal::CanFilter motors{protocol::type_filter_id(protocol::MessageType::kMotor), protocol::kFunctionMask};
-  plant.set_filters(&motors, 1);
+  if (!plant.set_filters(&motors, 1)) {
+    state.SkipWithError("the plant's port refused its filter");
+    return;
+  }
   std::vector<hal::InProcessPort*> apps;
   std::vector<hal::SimulatedJointIo<hal::InProcessPort>> joints;
   const hal::CanFilter app_filters[3] = {
@@ -64,7 +67,10 @@ void BM_BusCycle(benchmark::State& state) {
       {protocol::type_filter_id(protocol::MessageType::kSample), protocol::kFunctionMask}};
   for (std::uint8_t j = 1; j <= modules; ++j) {
     apps.push_back(&bus.attach(2 * modules + 8));
-    apps.back()->set_filters(app_filters, 3);
+    if (!apps.back()->set_filters(app_filters, 3)) {
+      state.SkipWithError("a module's port refused its filters");
+      return;
+    }
     joints.push_back(hal::attach_simulated_joint(bus, j));
   }
   std::uint32_t cycle = 0;

@@ -56,7 +56,7 @@ bool send_frame(SocketCanPort& port, std::uint32_t id, std::uint32_t sequence) {
 int echo_side(const char* name) {
   SocketCanPort port = open_or_exit(name);
   const CanFilter filters[] = {{kPing, 0x7FF}, {kStream, 0x7FF}, {kDone, 0x7FF}};
-  port.set_filters(filters, 3);
+  if (!port.set_filters(filters, 3)) return 1;
   std::uint32_t streamed = 0;
   CanFrame frame;
   while (port.receive_for(frame, 10s)) {
@@ -81,7 +81,10 @@ int main(int argc, char** argv) {
 
   SocketCanPort port = open_or_exit(name);
   const CanFilter pong = {kPong, 0x7FF};
-  port.set_filters(&pong, 1);
+  if (!port.set_filters(&pong, 1)) {
+    std::fprintf(stderr, "%s: the port refused the filter\n", name);
+    return 1;
+  }
 
   const pid_t child = fork();
   if (child == 0) return echo_side(name);

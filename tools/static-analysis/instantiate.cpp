@@ -1,8 +1,8 @@
 // A translation unit for the analysers only (tools/static-analysis/run): the firmware's header-only templates
 // instantiated whole, with the storage a module uses (two sectors of NOR flash) and minimal port, joint and
-// clock types, so that clang-tidy and cppcheck see every member of the module node, the learner, the learner
-// image and the storage under the firmware's own flags (no exceptions, no RTTI, no OS header), not just the
-// members some test happens to call. Not built by CMake.
+// clock types, so that clang-tidy and cppcheck see every member of the module node and its parts, the learner and
+// its parts, the learner image and the storage under the firmware's own flags (no exceptions, no RTTI, no OS
+// header), not just the members some test happens to call. Not built by CMake.
 #include <cstdint>
 
 #include "firmware/app/learner_image.hpp"
@@ -37,6 +37,10 @@ namespace vertebra {
 
 template class hal::TwoSectorStorage<hal::EmulatedFlash>;
 template class core::Learner<app::Cap>;
+template class core::LearnerScope<app::Cap>;
+template class core::RuleTable<app::Cap>;
+template class core::Search<app::Cap>;
+template class app::NodePersistence<analysis::Store>;
 template class app::ModuleNode<analysis::Port, analysis::Joint, analysis::Clock, analysis::Store>;
 template app::ImageResult app::save_learner_image<app::Cap, analysis::Store>(const core::Learner<app::Cap>&,
                                                                              std::uint32_t, analysis::Store&);

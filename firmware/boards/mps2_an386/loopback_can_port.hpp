@@ -40,7 +40,7 @@ class LoopbackCanPort {
     return true;
   }
 
-  bool set_filters(const hal::CanFilter* filters, std::uint8_t count) {
+  [[nodiscard]] bool set_filters(const hal::CanFilter* filters, std::uint8_t count) {
     if (count > MaxFilters || (count != 0u && filters == nullptr)) {
       return false;
     }
