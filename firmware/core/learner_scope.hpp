@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "firmware/core/config.hpp"
+#include "firmware/core/premise.hpp"
 #include "firmware/core/rule.hpp"
 #include "firmware/core/sample.hpp"
 
@@ -71,8 +72,7 @@ class LearnerScope {
   // quantizer produces. (Whether it applies in a given situation is RuleEntry::applies_to.)
   constexpr bool can_apply(const Entry& e, std::uint8_t j) const {
     const Shape& shape = shape_[j];
-    if (e.output >= shape.outputs) return false;
-    if (e.key[0] != kNone && e.key[0] != j) return false;
+    if (e.output >= shape.outputs || !holds(e.key[0], j)) return false;
     for (std::size_t k = 0; k < Cap::kInputs; ++k) {
       const std::uint8_t v = e.key[1 + k];
       if (v != kNone && v >= shape.levels[k]) return false;
