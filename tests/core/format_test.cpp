@@ -4,13 +4,53 @@
 #include <limits>
 #include <string>
 
+#include "firmware/core/fnv1a.hpp"
 #include "firmware/core/format.hpp"
+#include "firmware/core/text_sink.hpp"
 #include "helpers.hpp"
 
 namespace vertebra::core {
 namespace {
 
 using Cap = test::TestCap;
+
+TEST(TextSink, Numbers) {
+  char text[32];
+  auto written = [&text](auto put) {
+    TextSink sink(text, sizeof text);
+    put(sink);
+    return std::string(text);
+  };
+  EXPECT_EQ(written([](TextSink& t) { t.put_unsigned(0); }), "0");
+  EXPECT_EQ(written([](TextSink& t) { t.put_unsigned(18446744073709551615ull); }), "18446744073709551615");
+  EXPECT_EQ(written([](TextSink& t) { t.put_unsigned(7, 3); }), "007");
+  EXPECT_EQ(written([](TextSink& t) { t.put_signed(std::numeric_limits<std::int64_t>::min()); }),
+            "-9223372036854775808");
+  EXPECT_EQ(written([](TextSink& t) { t.put_hex(0xBEEF, 6); }), "00beef");
+  EXPECT_EQ(written([](TextSink& t) { t.put_fixed(-0.0004, 3); }), "0.000");
+  EXPECT_EQ(written([](TextSink& t) { t.put_fixed(-0.0005, 3); }), "-0.001");
+  char small[4];
+  TextSink sink(small, sizeof small);
+  sink.put_unsigned(12345);
+  EXPECT_STREQ(small, "123");
+  EXPECT_EQ(sink.written(), 3u);
+  EXPECT_EQ(sink.needed(), 5u);
+}
+
+// The reference values of 32-bit FNV-1a.
+TEST(Fnv1a, ReferenceValues) {
+  Fnv1a empty;
+  EXPECT_EQ(empty.value(), 0x811c9dc5u);
+  Fnv1a a;
+  a.add("a");
+  EXPECT_EQ(a.value(), 0xe40c292cu);
+  Fnv1a foobar;
+  foobar.add("foobar");
+  EXPECT_EQ(foobar.value(), 0xbf9cf968u);
+  Fnv1a bytes;
+  bytes.add_le(0x61u, 1);  // 'a' as an integer byte
+  EXPECT_EQ(bytes.value(), a.value());
+}
 
 TEST(Format, TheDocumentedRuleForm) {
   Premise<Cap> p;

@@ -20,6 +20,47 @@ Sample<Cap> sample(std::uint8_t neuron, std::uint8_t x1, std::uint8_t x2, std::u
   return s;
 }
 
+// The one predicate truth every rule test uses: no predicate always holds, a level only on itself, and an absent
+// input (kAbsent) satisfies no level.
+TEST(Predicates, HoldsIsThePredicateTruth) {
+  EXPECT_TRUE(holds(kNone, 3));
+  EXPECT_TRUE(holds(kNone, kAbsent));
+  EXPECT_TRUE(holds(3, 3));
+  EXPECT_FALSE(holds(3, 4));
+  EXPECT_FALSE(holds(3, kAbsent));
+}
+
+// A base rule is shorter than d0, or a root (even with d0 = 1); only a rule of 2 or more predicates is ever too deep.
+TEST(Predicates, BaseRulesAndDepth) {
+  EXPECT_TRUE(is_base_rule(1, 1));
+  EXPECT_FALSE(is_base_rule(2, 1));
+  EXPECT_TRUE(is_base_rule(1, 2));
+  EXPECT_FALSE(is_base_rule(2, 2));
+  EXPECT_TRUE(is_base_rule(2, 3));
+  EXPECT_FALSE(exceeds_depth(1, 1));
+  EXPECT_TRUE(exceeds_depth(2, 1));
+  EXPECT_FALSE(exceeds_depth(4, 4));
+  EXPECT_TRUE(exceeds_depth(5, 4));
+}
+
+// RuleEntry::applies_to (the decision) agrees with Premise::covers (the brute-force reference) on every sample.
+TEST(Predicates, AppliesToAgreesWithCovers) {
+  Premise<Cap> p;
+  p.neuron = 1;
+  p.levels[0] = 2;
+  p.output = 1;
+  const RuleEntry<Cap> e = RuleEntry<Cap>::from_premise(p);
+  for (std::uint8_t j = 0; j < 3; ++j) {
+    for (std::uint8_t x1 : {std::uint8_t{0}, std::uint8_t{2}, kAbsent}) {
+      for (std::uint8_t y = 0; y < 3; ++y) {
+        const Sample<Cap> s = sample(j, x1, 0, y);
+        EXPECT_EQ(e.applies_to(j, s.levels, 3) && y == e.output, p.covers(s)) << int{j} << " " << int{x1} << " " << int{y};
+      }
+    }
+  }
+  EXPECT_FALSE(e.applies_to(1, sample(1, 2, 0, 1).levels, 1));  // Y outside the neuron's alphabet
+}
+
 TEST(Predicates, LengthCountsEveryPredicateIncludingY) {
   Premise<Cap> p;
   p.output = 2;
