@@ -1,5 +1,5 @@
 # QEMU mps2-an386 (Cortex-M4F): startup, vector table, fault reporting, semihosting, console, tick counter, the
-# board's hal implementations (clock, entropy, loopback CAN port) and the linker scripts.
+# board's hal implementations (clock, loopback CAN port) and the linker scripts.
 # vertebra_target_image() turns an executable target into a runnable image.
 
 # The module MCU budget: 24 KiB RAM including a 2 KiB main stack reserve, 64 KiB flash.
@@ -42,7 +42,7 @@ add_library(vertebra_board_mps2_an386 OBJECT
   tick_counter.cpp
   uart.cpp)
 target_include_directories(vertebra_board_mps2_an386 PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vertebra_board_mps2_an386 PUBLIC vertebra_hal)
+target_link_libraries(vertebra_board_mps2_an386 PUBLIC vertebra_hal vertebra_core)
 vertebra_firmware(vertebra_board_mps2_an386)
 
 # vertebra_target_image(<executable> [MODULE | NODE] [NO_HEAP] [PRINT_SIZE])
