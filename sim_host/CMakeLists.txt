@@ -81,6 +81,25 @@ vertebra_strict(vertebra_learning)
 target_sources(vertebra_cli PRIVATE cli/cmd_learn.cpp)
 target_link_libraries(vertebra_cli PUBLIC vertebra_learning)
 
+# Baseline controllers on the same body (sim_host/baselines, docs/comparison.md): `vertebra baseline`.
+add_library(vertebra_baselines STATIC
+  baselines/cpg.cpp
+  baselines/spsa.cpp
+  baselines/es.cpp
+  baselines/qlearning.cpp
+  baselines/settings.cpp
+  baselines/baseline_log.cpp
+  baselines/run_spsa.cpp
+  baselines/run_es.cpp
+  baselines/run_q.cpp
+  baselines/runner.cpp
+)
+target_include_directories(vertebra_baselines PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vertebra_baselines PUBLIC vertebra_learning)
+vertebra_strict(vertebra_baselines)
+target_sources(vertebra_cli PRIVATE cli/cmd_baseline.cpp)
+target_link_libraries(vertebra_cli PUBLIC vertebra_baselines)
+
 # Host-in-the-loop over SocketCAN (sim_host/hil, docs/hil.md): `vertebra node`, `vertebra sim`, `vertebra hil`.
 add_library(vertebra_hil STATIC
   hil/io_wait.cpp

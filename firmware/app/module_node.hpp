@@ -9,7 +9,7 @@
 //   SENSOR(k)        this module's angles arrive through the JointIo; the feeder's, when the wiring needs them,
 //                    as the feeder's SENSOR frame.
 //   REWARD(k-1)      closes cycle k-1: its staged samples enter the window, each with this reward, in neuron
-//                    order (so every module's window is the same).
+//                    order (so every module's window is the same); with Experience::kOwn only its own.
 //   act              once REWARD(k-1) (or an episode start) and the SENSOR frames are in, or `cycle_timeout_us`
 //                    after SYNC(k): one learning slice, read the inputs, decide, send MOTOR(k) (through the
 //                    JointIo) and SAMPLE(k), and a STATUS page.
@@ -304,6 +304,7 @@ class ModuleNode {
     // Round half away from zero, so the mean of H equal rewards is that reward.
     const std::int32_t mean = p.reward_sum >= 0 ? (p.reward_sum + n / 2) / n : -((-p.reward_sum + n / 2) / n);
     for (std::uint8_t j = 0; j < profile_.modules; ++j) {
+      if (profile_.experience == Experience::kOwn && j != neuron_) continue;
       if (!p.present[j]) {
         ++counters_.missing_samples;
         continue;

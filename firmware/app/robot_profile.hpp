@@ -119,6 +119,11 @@ constexpr int step_deviation(std::uint8_t d) { return d % 2 == 1 ? (d + 1) / 2 :
 // steer, where the plain deviations need one rule per phase and side.
 enum class Turn : std::uint8_t { kLeft = 0, kRight = 1 };
 
+// Whose samples a module learns from: every module's (kPooled, the seed's pooled experience, from which the
+// rules common to all modules come) or its own alone (kOwn: the ablation that measures what pooling is worth,
+// docs/comparison.md). A module hears its peers' SAMPLE frames either way: the feeder's carries its phase input.
+enum class Experience : std::uint8_t { kPooled = 0, kOwn };
+
 struct RobotProfile {
   std::uint8_t modules = 0;  // neurons; module ids 1..modules
   std::uint8_t outputs = 0;  // output alphabet size
@@ -142,6 +147,7 @@ struct RobotProfile {
   std::uint8_t reward_horizon = 3;
   // A STATUS summary goes out every cycle; one of the error pages every `error_page_every` cycles.
   std::uint8_t error_page_every = 10;
+  Experience experience = Experience::kPooled;
 
   // The feeder of neuron `neuron` (0-based).
   static constexpr std::uint8_t feeder(std::uint8_t neuron) {

@@ -38,6 +38,7 @@ void add_node_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_hil_command(CLI::App& app);
 void add_credit_command(CLI::App& app);
+void add_baseline_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_view_command(CLI::App& app);

@@ -153,6 +153,10 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   double optimism = p.optimism;
   t.number("optimism", optimism, 0.0, static_cast<double>(core::LearnerParams::kMaxOptimism));
   p.optimism = static_cast<float>(optimism);
+  // "own": each module learns from its own samples alone, not the pooled experience (the pooling's ablation).
+  std::string experience = profile.experience == app::Experience::kOwn ? "own" : "pooled";
+  t.choice("experience", experience, {"pooled", "own"});
+  profile.experience = experience == "own" ? app::Experience::kOwn : app::Experience::kPooled;
   int horizon = profile.reward_horizon;
   t.integer("reward_horizon", horizon, 1, app::kMaxRewardHorizon);
   profile.reward_horizon = static_cast<std::uint8_t>(horizon);
@@ -210,7 +214,7 @@ nlohmann::json profile_summary(const app::RobotProfile& profile) {
                       {"scope", scope(in.scope)},
                       {"levels", profile.input_quantizer(in.scope == app::InputScope::kFollowers ? 1 : 0, k).levels()}});
   }
-  return {{"learner",
+  nlohmann::json summary = {{"learner",
            {{"decision", l.decision == core::DecisionRule::kOptimistic ? "optimistic" : "best_law"},
             {"optimism", l.optimism},
             {"alpha", l.alpha},
@@ -231,6 +235,9 @@ nlohmann::json profile_summary(const app::RobotProfile& profile) {
             {"phases", profile.phases},
             {"turn_outputs", profile.turn_outputs},
             {"inputs", inputs}}}};
+  // Only when not the default, so that a default run's summary is what it was before the key existed.
+  if (profile.experience == app::Experience::kOwn) summary["learner"]["experience"] = "own";
+  return summary;
 }
 
 Result<app::RobotProfile> load_profile(const LoadedConfig& loaded) {
