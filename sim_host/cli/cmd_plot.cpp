@@ -1,5 +1,6 @@
 // vertebra plot: a run's learning curves and its centre of mass's path as PNG and SVG, or the benchmark's figure
-// from tools/bench-learning's bench.json (sim_host/viz/run_plots.hpp, docs/viewer.md).
+// from tools/bench-learning's bench.json or tools/bench-compare's compare.json (sim_host/viz/run_plots.hpp,
+// compare_figure.hpp, docs/viewer.md).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -7,6 +8,7 @@
 
 #include "sim_host/cli/app.hpp"
 #include "sim_host/viz/chart.hpp"
+#include "sim_host/viz/compare_figure.hpp"
 #include "sim_host/viz/run_plots.hpp"
 
 namespace vertebra::sim::cli {
@@ -15,6 +17,7 @@ namespace {
 struct PlotCommand {
   std::string run_dir;
   std::string bench;
+  std::string compare;
   std::string out;
   int width = 900;
 };
@@ -33,7 +36,16 @@ std::string out_dir(const std::string& flag, const std::string& fallback) {
 }
 
 void run_plot_command(const PlotCommand& cmd) {
-  if (cmd.run_dir.empty() == cmd.bench.empty()) throw CommandError("give a RUN_DIR or --bench FILE (one of them)");
+  const int given = !cmd.run_dir.empty() + !cmd.bench.empty() + !cmd.compare.empty();
+  if (given != 1) throw CommandError("give a RUN_DIR, --bench FILE or --compare FILE (one of them)");
+  if (!cmd.compare.empty()) {
+    auto figure = viz::compare_figure(cmd.compare, cmd.width);
+    if (!figure) throw CommandError(figure.error().message);
+    const std::string parent = std::filesystem::path(cmd.compare).parent_path().string();
+    const std::string dir = out_dir(cmd.out, parent.empty() ? "." : parent);
+    save(*figure, (std::filesystem::path(dir) / "compare").string());
+    return;
+  }
   if (!cmd.bench.empty()) {
     auto figure = viz::bench_figure(cmd.bench, cmd.width);
     if (!figure) throw CommandError(figure.error().message);
@@ -58,7 +70,8 @@ void add_plot_command(CLI::App& app) {
       "plot", "Plot a run (learning curves, the centre of mass's path) or a benchmark as PNG and SVG");
   cmd->add_option("RUN_DIR", state->run_dir, "A run's output directory (log.csv, learning.csv, summary.json)");
   cmd->add_option("--bench", state->bench, "tools/bench-learning's bench.json instead of a run")->type_name("FILE");
-  cmd->add_option("--out", state->out, "Output directory (default: RUN_DIR/plots, or bench.json's directory)")
+  cmd->add_option("--compare", state->compare, "tools/bench-compare's compare.json instead of a run")->type_name("FILE");
+  cmd->add_option("--out", state->out, "Output directory (default: RUN_DIR/plots, or the directory of bench.json or compare.json)")
       ->type_name("DIR");
   cmd->add_option("--width", state->width, "Figure width in pixels")->check(CLI::Range(320, 4000))->capture_default_str();
   cmd->callback([state] { run_plot_command(*state); });

@@ -18,6 +18,7 @@ add_library(vertebra_plot STATIC
   chart.cpp
   run_data.cpp
   run_plots.cpp
+  compare_figure.cpp
 )
 target_include_directories(vertebra_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vertebra_plot PUBLIC vertebra_sim PRIVATE PkgConfig::CAIRO)

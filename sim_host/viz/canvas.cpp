@@ -36,6 +36,15 @@ void Canvas::polyline(const std::vector<Point2>& points, double width, Rgba colo
   cairo_set_dash(cr_, nullptr, 0, 0.0);
 }
 
+void Canvas::fill_polygon(const std::vector<Point2>& points, Rgba fill) {
+  if (points.size() < 3) return;
+  set_colour(fill);
+  cairo_move_to(cr_, points[0].x, points[0].y);
+  for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr_, points[i].x, points[i].y);
+  cairo_close_path(cr_);
+  cairo_fill(cr_);
+}
+
 void Canvas::circle(Point2 centre, double radius, Rgba fill) {
   set_colour(fill);
   cairo_new_sub_path(cr_);

@@ -31,6 +31,8 @@ class Canvas {
   void polyline(const std::vector<Point2>& points, double width, Rgba colour, bool dashed = false);
   void line(Point2 a, Point2 b, double width, Rgba colour, bool dashed = false) { polyline({a, b}, width, colour, dashed); }
   void circle(Point2 centre, double radius, Rgba fill);
+  // A closed polygon filled with `fill` (no outline).
+  void fill_polygon(const std::vector<Point2>& points, Rgba fill);
   // Text whose baseline starts, centres or ends at (x, y); `vertical` turns it 90 degrees counterclockwise.
   void text(double x, double y, const std::string& text, Rgba colour, TextAnchor anchor = TextAnchor::kStart,
             bool vertical = false, bool bold = false);

@@ -40,6 +40,15 @@ Range data_range(const Panel& p, bool x_axis) {
       hi = std::max(hi, v);
     }
   }
+  for (const Band& b : p.bands) {
+    for (const std::vector<double>* values : x_axis ? std::vector{&b.x} : std::vector{&b.lo, &b.hi}) {
+      for (double v : *values) {
+        if (!std::isfinite(v)) continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+  }
   for (const Marker& m : p.markers) {
     lo = std::min(lo, x_axis ? m.x : m.y);
     hi = std::max(hi, x_axis ? m.x : m.y);
@@ -95,6 +104,16 @@ void draw_panel(const Panel& p, Canvas& c, double x0, double y0, double w, doubl
   c.text(px + pw / 2.0, py + ph + 32, p.x_label, kInk, TextAnchor::kMiddle);
   c.text(x0 + 14, py + ph / 2.0, p.y_label, kInk, TextAnchor::kMiddle, true);
 
+  // Bands under the series, their ends clamped into the plot area.
+  for (const Band& b : p.bands) {
+    std::vector<Point2> outline;
+    const auto clamp_x = [&](double v) { return X(std::clamp(v, xr.lo, xr.hi)); };
+    const auto clamp_y = [&](double v) { return Y(std::clamp(v, yr.lo, yr.hi)); };
+    const std::size_t n = std::min({b.x.size(), b.lo.size(), b.hi.size()});
+    for (std::size_t i = 0; i < n; ++i) outline.push_back({clamp_x(b.x[i]), clamp_y(b.hi[i])});
+    for (std::size_t i = n; i-- > 0;) outline.push_back({clamp_x(b.x[i]), clamp_y(b.lo[i])});
+    c.fill_polygon(outline, b.colour);
+  }
   // Series clipped to the plot area by dropping points outside it (a fixed axis end cuts the line there).
   for (const Series& s : p.series) {
     std::vector<Point2> run;

@@ -19,6 +19,12 @@ struct Series {
   bool dashed = false;
 };
 
+// A filled band between two curves over the same x (a spread: quartiles, say), drawn under the series.
+struct Band {
+  std::vector<double> x, lo, hi;
+  Rgba colour{31, 119, 180, 60};
+};
+
 struct Marker {
   std::string label;  // drawn beside the marker
   double x = 0.0, y = 0.0;
@@ -31,6 +37,7 @@ struct Panel {
   std::string x_label;
   std::string y_label;
   std::vector<Series> series;
+  std::vector<Band> bands;
   std::vector<Marker> markers;
   bool equal_aspect = false;        // one metre is as long across as up (a path seen from above)
   std::optional<double> y_min, y_max, x_min, x_max;  // fixed ends of an axis (otherwise from the data)
