@@ -64,10 +64,18 @@ def variant_file(robot, out, name, tables):
 
 
 def quartiles(values):
-    if len(values) < 2:
-        return values[0], values[0], values[0]
-    q = statistics.quantiles(values, n=4, method="inclusive")
-    return q[0], statistics.median(values), q[2]
+    """(first quartile, median, third quartile): statistics.quantiles(n=4, method="inclusive")'s interpolation,
+    except that an order statistic with no weight is left out, so that an infinite time (a run that never got
+    there) makes a quartile infinite only when it takes part in it."""
+    data = sorted(values)
+    if len(data) < 2:
+        return data[0], data[0], data[0]
+    m = len(data) - 1
+    out = []
+    for i in (1, 2, 3):
+        j, delta = divmod(i * m, 4)
+        out.append(data[j] if delta == 0 else (data[j] * (4 - delta) + data[j + 1] * delta) / 4)
+    return tuple(out)
 
 
 def fmt_time(t):

@@ -33,7 +33,6 @@ void PlusEs::tell(double fitness) {
   if (++told_ >= offspring_.size()) next_generation();
 }
 
-std::optional<Individual> PlusEs::best() const { return best_; }
 
 void PlusEs::next_generation() {
   std::vector<Individual> pool = std::move(parents_);

@@ -39,7 +39,7 @@ class PlusEs {
   void tell(double fitness);
 
   // The best individual measured so far (none before the first tell()).
-  std::optional<Individual> best() const;
+  const std::optional<Individual>& best() const { return best_; }
   int generation() const { return generation_; }
   int evaluations() const { return evaluations_; }
 

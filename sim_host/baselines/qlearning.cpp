@@ -26,19 +26,21 @@ int ModuleQ::greedy(int state) {
   return best;
 }
 
-int ModuleQ::act(int state) {
+int ModuleQ::act(int state) { return act(state, params_.epsilon); }
+
+int ModuleQ::act(int state, double epsilon) {
   state = std::clamp(state, 0, states_ - 1);
-  last_random_ = random_.uniform() < params_.epsilon;
+  last_random_ = random_.uniform() < epsilon;
   return last_random_ ? random_.below(actions_) : greedy(state);
 }
 
-void ModuleQ::learn(int state, int action, double reward, int next_state) {
+void ModuleQ::learn(int state, int action, double reward, int next_state, double bootstrap) {
   state = std::clamp(state, 0, states_ - 1);
   next_state = std::clamp(next_state, 0, states_ - 1);
   double next_best = q_[index(next_state, 0)];
   for (int a = 1; a < actions_; ++a) next_best = std::max(next_best, q_[index(next_state, a)]);
   double& q = q_[index(state, std::clamp(action, 0, actions_ - 1))];
-  q += params_.alpha * (reward + params_.gamma * next_best - q);
+  q += params_.alpha * (reward + bootstrap * next_best - q);
 }
 
 }  // namespace vertebra::sim::baselines

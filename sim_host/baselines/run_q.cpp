@@ -4,6 +4,8 @@
 // the profile's outputs, and the profile maps an output to the joint's targets (RobotProfile::target_index and
 // alphabet), exactly as the module node does. The reward is what the modules are paid in the period after the
 // action, the same for every module.
+#include <algorithm>
+#include <deque>
 #include <vector>
 
 #include "firmware/core/sample.hpp"
@@ -101,26 +103,51 @@ Result<MethodOutcome> run_q(const MethodRun& run) {
   BaselineLog& log = out.log;
   log.start(plant);
 
+  // The last n periods' states, actions and rewards (oldest first): the n-step return of the oldest action
+  // is known once n rewards have followed it.
+  const auto n = static_cast<std::size_t>(std::max(1, run.settings.q.steps));
+  struct Step {
+    std::vector<int> state, action;
+    double reward = 0.0;
+  };
+  std::deque<Step> history;
+  const double gamma = run.settings.q.gamma;
   std::vector<std::uint8_t> phases(static_cast<std::size_t>(modules), core::kAbsent);
   std::vector<std::uint8_t> next_phases(phases.size());
+  std::vector<Levels> levels(phases.size());
   std::vector<int> state(phases.size(), 0);
   std::vector<int> action(phases.size(), 0);
   std::vector<double> values(columns.size());
-  double reward = 0.0;
   long random_actions = 0;
   double next_progress = 60.0;
+  const QParams& q = run.settings.q;
   for (long k = 0; k < run.periods; ++k) {
     int randoms = 0;
+    const double t = static_cast<double>(k) * period;
+    const double epsilon = t < q.explore_s ? 1.0 - (1.0 - q.epsilon) * t / q.explore_s : q.epsilon;
+    for (int j = 0; j < modules; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      levels[u] = read_inputs(profile, static_cast<std::uint8_t>(j), plant, phases);
+      state[u] = codes[u](levels[u]);
+    }
+    if (history.size() == n) {
+      double g = 0.0;
+      double discount = 1.0;
+      for (const Step& h : history) {
+        g += discount * h.reward;
+        discount *= gamma;
+      }
+      for (std::size_t u = 0; u < learners.size(); ++u) {
+        learners[u].learn(history.front().state[u], history.front().action[u], g, state[u], discount);
+      }
+      history.pop_front();
+    }
     for (int j = 0; j < modules; ++j) {
       const auto u = static_cast<std::size_t>(j);
       const auto neuron = static_cast<std::uint8_t>(j);
-      const Levels levels = read_inputs(profile, neuron, plant, phases);
-      const int s = codes[u](levels);
-      if (k > 0) learners[u].learn(state[u], action[u], reward, s);
-      state[u] = s;
-      action[u] = learners[u].act(s);
+      action[u] = learners[u].act(state[u], epsilon);
       randoms += learners[u].last_random() ? 1 : 0;
-      next_phases[u] = profile.target_index(neuron, static_cast<std::uint8_t>(action[u]), levels);
+      next_phases[u] = profile.target_index(neuron, static_cast<std::uint8_t>(action[u]), levels[u]);
       const hal::JointTargets& target = profile.alphabet[next_phases[u]];
       plant.set_targets(j, target.horizontal, target.vertical);
       values[1 + 2 * u] = learners[u].last_random() ? 1.0 : 0.0;
@@ -130,12 +157,12 @@ Result<MethodOutcome> run_q(const MethodRun& run) {
     random_actions += randoms;
     values[0] = static_cast<double>(randoms) / modules;
     const StepResult step = plant.advance();
-    reward = step.paid_mps;
+    history.push_back({state, action, step.paid_mps});
     log.record(plant, step, values);
     report_progress(run, log, next_progress);
   }
   nlohmann::json states = nlohmann::json::array();
-  for (const ModuleQ& q : learners) states.push_back(q.states());
+  for (const ModuleQ& learner : learners) states.push_back(learner.states());
   out.keys = {{"table_states", states},
               {"actions", profile.outputs},
               {"random_share", run.periods > 0 ? static_cast<double>(random_actions) / (run.periods * modules) : 0.0}};

@@ -64,6 +64,10 @@ const std::vector<Setting>& table() {
        VERTEBRA_FIELD(q.epsilon)},
       {Method::kQ, "first_of_ties", 0, 1, Setting::kFlag, "1: ties go to the first output; 0: to a random one",
        VERTEBRA_FIELD(q.first_of_ties)},
+      {Method::kQ, "steps", 1, 50, Setting::kWhole, "n of the n-step return (periods of reward per update)",
+       VERTEBRA_FIELD(q.steps)},
+      {Method::kQ, "explore_s", 0.0, 1e6, Setting::kNumber, "seconds of exploration falling from 1 to epsilon",
+       VERTEBRA_FIELD(q.explore_s)},
   };
   return t;
 }

@@ -1,4 +1,5 @@
-// The baselines and their hyper-parameters (docs/comparison.md says how each was tuned). `vertebra baseline
+// The baselines and their hyper-parameters; the defaults were tuned on seeds 1001-1005 (docs/comparison.md,
+// "Hyper-parameters"). `vertebra baseline
 // --set NAME=VALUE` changes one; every name belongs to one method, and a name of another method, an unknown
 // name or a value out of range is an error that says so.
 #pragma once
@@ -32,7 +33,7 @@ struct SpsaSettings {
 
 struct EsSettings {
   EsShape shape;
-  double episode_s = 8.0;   // simulated seconds per evaluation, after its reset
+  double episode_s = 4.0;   // simulated seconds per evaluation, after its reset
   double warmup_s = 1.0;    // the start of an episode left out of its fitness, s
   double deploy_s = 60.0;   // the end of the budget, spent walking the best genome (the net-progress window)
 };

@@ -16,9 +16,10 @@
 
 namespace vertebra::sim::baselines {
 
+// Defaults tuned on seeds 1001-1005 (docs/comparison.md, "Hyper-parameters").
 struct SpsaGains {
-  double gain = 0.05;          // a, in normalised units per (m/s) of reward difference over 2c
-  double perturbation = 0.05;  // c, normalised units
+  double gain = 0.5;           // a, in normalised units per (m/s) of reward difference over 2c
+  double perturbation = 0.1;   // c, normalised units
 };
 
 class ModuleSpsa {

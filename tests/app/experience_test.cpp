@@ -1,6 +1,7 @@
 // Pooled experience: REWARD(k-1) puts every module's SAMPLE(k-1) (this module's own included) into the learner's
 // window with that reward, in neuron order, whatever order the SAMPLEs came in; a peer's missing SAMPLE is
-// counted; with learning off (SYNC flag or service) nothing enters the window.
+// counted; with learning off (SYNC flag or service) nothing enters the window; with Experience::kOwn only the
+// module's own sample does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -99,6 +100,25 @@ TEST(NodeExperience, EveryModulesWindowIsTheSame) {
   for (std::size_t i = 0; i < 5; ++i) {
     EXPECT_EQ(a.node().learner().window_sample(i), b.node().learner().window_sample(i)) << i;
   }
+}
+
+TEST(NodeExperience, OwnExperienceKeepsOnlyItsSamplesButPeersStillFeedItsInputs) {
+  // The pooling's ablation (Experience::kOwn): the window takes the module's own samples alone; its feeder's
+  // SAMPLE is still its delayed input x1, and the peers' samples it does not take are not counted missing.
+  Harness h(3);
+  RobotProfile profile = test_snake();
+  profile.experience = Experience::kOwn;
+  h.start(profile, 3);
+  const Sent s0 = play_cycle0(h, 3, {{2, 2, snake_follower_levels(kAbsent)}, {1, 4, snake_head_levels(kAbsent, 7)}});
+  ASSERT_EQ(s0.samples.size(), 1u);
+  const Sent s1 = h.cycle(3, 1, 0.0f, 55);
+  ASSERT_EQ(h.node().learner().window_size(), 1u);
+  EXPECT_EQ(h.node().learner().window_sample(0).neuron, 2);
+  EXPECT_EQ(h.node().learner().window_sample(0).output, s0.samples[0].output);
+  EXPECT_EQ(h.node().learner().window_sample(0).reward, 55);
+  EXPECT_EQ(h.node().counters().missing_samples, 0u);
+  ASSERT_EQ(s1.samples.size(), 1u);
+  EXPECT_EQ(s1.samples[0].inputs[0], 2) << "x1 is module 2's output of cycle 0, from its SAMPLE";
 }
 
 TEST(NodeExperience, AMissingPeerSampleIsCounted) {

@@ -157,7 +157,8 @@ TEST(ProfileConfig, EveryLearnerKeyIsRead) {
                         "min_decision_inputs = 2\n"
                         "decision = \"best_law\"\n"
                         "optimism = 2.5\n"
-                        "reward_horizon = 5\n");
+                        "reward_horizon = 5\n"
+                        "experience = \"own\"\n");
   ASSERT_TRUE(l.ok) << l.error;
   const core::LearnerParams& p = l.profile.learner;
   EXPECT_FLOAT_EQ(p.alpha, 0.01f);
@@ -174,6 +175,10 @@ TEST(ProfileConfig, EveryLearnerKeyIsRead) {
   EXPECT_EQ(p.decision, core::DecisionRule::kBestLaw);
   EXPECT_FLOAT_EQ(p.optimism, 2.5f);
   EXPECT_EQ(l.profile.reward_horizon, 5);
+  EXPECT_EQ(l.profile.experience, app::Experience::kOwn);
+  EXPECT_EQ(profile_summary(l.profile)["learner"]["experience"], "own");
+  // The default, pooled experience, leaves the summary as it was before the key existed.
+  EXPECT_FALSE(profile_summary(load(kSnake).profile)["learner"].contains("experience"));
 }
 
 TEST(ProfileConfig, SnakeNeuronKeysShapeTheAlphabet) {
@@ -282,8 +287,10 @@ TEST(ProfileConfig, OutOfRangeValuesAreReportedWithLineAndKey) {
                         "[learner]\n"                  // 4
                         "decision = \"greedy\"\n"      // 5
                         "optimism = -1\n"              // 6
-                        "min_decision_inputs = 9\n");  // 7
+                        "min_decision_inputs = 9\n"   // 7
+                        "experience = \"shared\"\n");  // 8
   expect_error_at(d, 5, "learner.decision", "greedy");
+  expect_error_at(d, 8, "learner.experience", "shared");
   expect_error_at(d, 6, "learner.optimism", "out of range");
   expect_error_at(d, 7, "learner.min_decision_inputs", "out of range");
 }

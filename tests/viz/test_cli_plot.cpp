@@ -44,6 +44,8 @@ TEST(CliPlot, BadInputSaysWhat) {
       {"plot " + empty + " --width 10", "--width"},
       {"plot " + empty + " --bogus", "--bogus"},
       {"plot --bench /nonexistent/bench.json", "/nonexistent/bench.json"},
+      {"plot --compare /nonexistent/compare.json", "/nonexistent/compare.json"},
+      {"plot " + empty + " --compare " + empty + "/compare.json", "one of them"},
   };
   for (const auto& c : cases) {
     const Outcome o = vertebra(c.args);
@@ -64,6 +66,24 @@ TEST(CliPlot, BenchReportGivesOneFigure) {
   ASSERT_EQ(o.status, 0) << o.output;
   EXPECT_TRUE(is_png(out + "/bench.png"));
   EXPECT_TRUE(is_svg(out + "/bench.svg"));
+}
+
+TEST(CliPlot, CompareReportGivesOneFigure) {
+  // tools/bench-compare's layout: OUT/compare.json, OUT/<group dir>/<method>/seed<N>/ per run.
+  const std::string out = scratch_dir();
+  for (const char* run : {"snake6-30s/spi/seed1", "snake6-30s/spi/seed2", "snake6-30s/q/seed1", "snake6-30s/q/seed2"}) {
+    make_learning_run(scratch_dir(run), run[11] == 's' ? 0.4 : 0.1);
+  }
+  write_file(out, "compare.json", R"({"groups": [{"robot": "snake6", "seconds": 30, "dir": "snake6-30s",
+      "reference_net_speed_mps": 0.56, "methods": {"spi": {"runs": {"1": {}, "2": {}}}, "q": {"runs": {"1": {}, "2": {}}}}}]})");
+  const Outcome o = vertebra("plot --compare " + out + "/compare.json");
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_TRUE(is_png(out + "/compare.png"));
+  EXPECT_TRUE(is_svg(out + "/compare.svg"));
+  write_file(out, "bad.json", R"({"groups": [{"dir": "snake6-30s", "methods": {"es": {"runs": {"4": {}}}}}]})");
+  const Outcome missing = vertebra("plot --compare " + out + "/bad.json");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_TRUE(missing.mentions("snake6-30s/es/seed4")) << missing.output;
 }
 
 TEST(CliPlot, BenchReportWithAMissingRunNamesIt) {
