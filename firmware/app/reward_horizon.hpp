@@ -33,10 +33,10 @@ class RewardHorizon {
 
   // Cycle `closed` got its reward. Feeds it to the cycles waiting for it, then adds every cycle whose horizon is
   // complete to the learner, oldest first, each module's sample in neuron order (so every module's window is the
-  // same).
+  // same), or only neuron `own`'s with Experience::kOwn (the pooling ablation).
   template <class Learner>
-  void reward(const StagedCycle& closed, std::int16_t reward, const RobotProfile& profile, Learner& learner,
-              NodeCounters& counters) {
+  void reward(const StagedCycle& closed, std::int16_t reward, const RobotProfile& profile, std::uint8_t own,
+              Learner& learner, NodeCounters& counters) {
     // Feed the waiting cycles; keep those whose rewards are contiguous up to this one.
     std::uint8_t kept = 0;
     for (std::uint8_t i = 0; i < count_; ++i) {
@@ -65,7 +65,7 @@ class RewardHorizon {
     for (std::uint8_t i = 0; i < count_; ++i) {
       const Pending& p = pending_[i];
       if (p.rewards >= profile.reward_horizon) {
-        add_to_window(p, profile.modules, learner, counters);
+        add_to_window(p, profile, own, learner, counters);
         continue;
       }
       if (kept != i) pending_[kept] = p;
@@ -85,11 +85,13 @@ class RewardHorizon {
   };
 
   template <class Learner>
-  static void add_to_window(const Pending& p, std::uint8_t modules, Learner& learner, NodeCounters& counters) {
+  static void add_to_window(const Pending& p, const RobotProfile& profile, std::uint8_t own, Learner& learner,
+                            NodeCounters& counters) {
     const std::int32_t n = p.rewards;
     // Round half away from zero, so the mean of H equal rewards is that reward.
     const std::int32_t mean = p.reward_sum >= 0 ? (p.reward_sum + n / 2) / n : -((-p.reward_sum + n / 2) / n);
-    for (std::uint8_t j = 0; j < modules; ++j) {
+    for (std::uint8_t j = 0; j < profile.modules; ++j) {
+      if (profile.experience == Experience::kOwn && j != own) continue;
       if (!p.present[j]) {
         ++counters.missing_samples;
         continue;

@@ -19,6 +19,7 @@ add_library(vertebra_plot STATIC
   run_data.cpp
   run_plots.cpp
   scaling_plot.cpp
+  compare_figure.cpp
 )
 target_include_directories(vertebra_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vertebra_plot PUBLIC vertebra_sim PRIVATE PkgConfig::CAIRO)
