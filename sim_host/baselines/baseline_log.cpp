@@ -177,7 +177,7 @@ Result<void> BaselineLog::finish(nlohmann::json& summary, const RobotConfig& rob
   // The reference and the figures against it, as the learning runs compute them (learning_log.hpp).
   auto loaded = load_reference_speed(default_reference_speeds_path(robot), robot);
   if (!loaded) return loaded.error();
-  const std::optional<ReferenceSpeed>& reference = loaded.value();
+  const std::optional<ReferenceSpeed>& reference = loaded->reference;
   double reference_mps = 0.0;
   if (reference && reference->net_speed_mps) reference_mps = *reference->net_speed_mps;
   summary["reference"] = reference ? nlohmann::json{{"gait", reference->gait},
@@ -193,8 +193,8 @@ Result<void> BaselineLog::finish(nlohmann::json& summary, const RobotConfig& rob
     summary["fraction_of_reference"] = nullptr;
     summary["time_to_half_reference_s"] = nullptr;
     summary["time_to_80pct_reference_s"] = nullptr;
-    summary["no_fraction_because"] = reference ? "the reference gait has no net speed (tools/sweep-reference)"
-                                               : "no reference gait for this body (configs/reference_speeds.toml)";
+    summary["no_fraction_because"] = reference ? std::string("the reference gait has no net speed (tools/sweep-reference)")
+                                               : loaded->why_none;
   }
   return {};
 }
