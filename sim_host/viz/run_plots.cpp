@@ -170,7 +170,8 @@ sim::Result<Figure> bench_figure(const std::string& bench_path, int width) {
   std::ifstream in(bench_path);
   if (!in) return sim::Error{bench_path + ": cannot open the file"};
   const nlohmann::json bench = nlohmann::json::parse(in, nullptr, false);
-  if (bench.is_discarded() || !bench.is_object() || !bench.contains("variants") || !bench["variants"].is_object()) {
+  if (bench.is_discarded()) return sim::Error{bench_path + ": not valid JSON"};
+  if (!bench.is_object() || !bench.contains("variants") || !bench["variants"].is_object()) {
     return sim::Error{bench_path + ": not a bench-learning report (no \"variants\" object)"};
   }
   const std::filesystem::path base = std::filesystem::path(bench_path).parent_path();
