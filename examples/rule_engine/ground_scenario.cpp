@@ -3,7 +3,7 @@
 #include "firmware/core/config.hpp"
 #include "firmware/core/format.hpp"
 #include "firmware/core/learner.hpp"
-#include "firmware/core/neuron.hpp"
+#include "firmware/core/sample.hpp"
 #include "firmware/core/rng.hpp"
 #include "hal/crc32.hpp"
 
@@ -58,17 +58,26 @@ Outcome train_and_ask(std::uint32_t cycles, std::uint64_t seed) {
   params.d_max = 3;          // the capacity's longest premise
   params.exploration = 1.0f; // training: every step at random
   if (!g_learner.configure(net, params, 0).ok()) return out;
-  vertebra::core::Neuron<Cap> neuron;
-  if (!neuron.configure(net, 0).ok()) return out;
+  // The neuron's one input, quantized as a module's node does it (its network row's quantizer).
+  const auto levels_of = [&net](Ground g) {
+    vertebra::core::Levels<Cap> levels = vertebra::core::absent_levels<Cap>();
+    levels[0] = net.neuron[0].inputs[0].quantize(static_cast<float>(g));
+    return levels;
+  };
 
   Rng rng(seed);
   for (std::uint32_t t = 0; t < cycles; ++t) {
     const auto ground = static_cast<Ground>(rng.below(kGrounds));
-    const vertebra::core::NeuronStep<Cap> step = neuron.step(g_learner, {static_cast<float>(ground)}, rng);
+    const vertebra::core::Levels<Cap> levels = levels_of(ground);
+    const vertebra::core::Decision<Cap> decision = g_learner.decide(0, levels, rng);
     // Noise of +-0.03 m/s on every reward.
     const auto noise = static_cast<std::int16_t>(static_cast<int>(rng.below(601)) - 300);
-    const auto reward = static_cast<std::int16_t>(mean_reward(ground, step.decision.output) + noise);
-    g_learner.add_sample(neuron.sample(step, reward));
+    vertebra::core::Sample<Cap> sample;
+    sample.neuron = 0;
+    sample.output = decision.output;
+    sample.reward = static_cast<std::int16_t>(mean_reward(ground, decision.output) + noise);
+    sample.levels = levels;
+    g_learner.add_sample(sample);
     g_learner.learn_slice();
   }
 
@@ -78,7 +87,7 @@ Outcome train_and_ask(std::uint32_t cycles, std::uint64_t seed) {
   out.rules = g_learner.rule_count();
   for (std::uint8_t g = 0; g < kGrounds; ++g) {
     Answer& a = out.on[g];
-    a.decision = neuron.step(g_learner, {static_cast<float>(g)}, rng).decision;
+    a.decision = g_learner.decide(0, levels_of(static_cast<Ground>(g)), rng);
     a.recorded = record_of(a.decision, a.record);
     a.record_crc = vertebra::hal::crc32(a.record.data(), a.record.size());
   }

@@ -66,7 +66,6 @@ void add_baseline_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "baseline", "A baseline controller on the learner's body: SPSA over a CPG, an evolution strategy, Q-learning");
   add_robot_flags(*cmd, state->robot);
-  state->robot.max_modules = learning::kMaxModules;
   add_run_flags(*cmd, state->run, 600.0, "Simulated seconds of the budget (an episodic method's resets included)");
   add_mission_flags(*cmd, state->mission);
   cmd->add_option("--method", state->method,
