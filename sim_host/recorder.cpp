@@ -35,18 +35,7 @@ Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const std::string& out_di
   const std::string log_path = out_dir + "/log.csv";
   recorder->log_ = std::fopen(log_path.c_str(), "w");
   if (recorder->log_ == nullptr) return Error{log_path + ": cannot create the file: " + std::strerror(errno)};
-  std::string header = "t,com_x,com_y,com_z,speed_mps,heading_speed_mps,bearing_rad";
-  for (int j = 1; j <= plant.joint_count(); ++j) {
-    // Appends one piece at a time: g++ 12 -O3 warns falsely (-Wrestrict) on chained std::string additions.
-    const std::string p = std::to_string(j);
-    for (const char* suffix : {"_h", "_v", "_h_target", "_v_target"}) {
-      header += ",j";
-      header += p;
-      header += suffix;
-    }
-  }
-  header += '\n';
-  if (std::fputs(header.c_str(), recorder->log_) < 0) recorder->log_failed_ = true;
+  if (std::fputs(log_csv_header(plant.joint_count()).c_str(), recorder->log_) < 0) recorder->log_failed_ = true;
 
   if (options.trajectory) {
     auto writer = TrajectoryWriter::create(out_dir + "/trajectory.bin", plant, options.frame_rate);
@@ -77,24 +66,44 @@ void RunRecorder::record(const StepResult& period) {
     if (!goal_reached_s_ && period.goal_distance_m <= kGoalReachedRadiusM) goal_reached_s_ = period.time;
   }
   if (log_ == nullptr) return;
+  const std::string line = log_csv_row(period.time, period.com, period.reward_mps, period.heading_speed_mps,
+                                       period.bearing_rad, plant_);
+  if (std::fputs(line.c_str(), log_) < 0) log_failed_ = true;
+}
+
+std::string log_csv_header(int joints) {
+  std::string header = "t,com_x,com_y,com_z,speed_mps,heading_speed_mps,bearing_rad";
+  for (int j = 1; j <= joints; ++j) {
+    // Appends one piece at a time: g++ 12 -O3 warns falsely (-Wrestrict) on chained std::string additions.
+    const std::string p = std::to_string(j);
+    for (const char* suffix : {"_h", "_v", "_h_target", "_v_target"}) {
+      header += ",j";
+      header += p;
+      header += suffix;
+    }
+  }
+  header += '\n';
+  return header;
+}
+
+std::string log_csv_row(double t, Vec3 com, double speed, double heading_speed, double bearing, const Plant& plant) {
   std::string line;
-  line.reserve(64 + 48 * static_cast<std::size_t>(plant_.joint_count()));
-  append_csv_number(line, period.time);
-  for (double v : {period.com.x, period.com.y, period.com.z, period.reward_mps, period.heading_speed_mps,
-                   period.bearing_rad}) {
+  line.reserve(64 + 48 * static_cast<std::size_t>(plant.joint_count()));
+  append_csv_number(line, t);
+  for (double v : {com.x, com.y, com.z, speed, heading_speed, bearing}) {
     line += ',';
     append_csv_number(line, v);
   }
-  for (int j = 0; j < plant_.joint_count(); ++j) {
-    const JointAngles a = plant_.angles(j);
-    const JointAngles t = plant_.targets(j);
-    for (double v : {a.h, a.v, t.h, t.v}) {
+  for (int j = 0; j < plant.joint_count(); ++j) {
+    const JointAngles a = plant.angles(j);
+    const JointAngles target = plant.targets(j);
+    for (double v : {a.h, a.v, target.h, target.v}) {
       line += ',';
       append_csv_number(line, v);
     }
   }
   line += '\n';
-  if (std::fputs(line.c_str(), log_) < 0) log_failed_ = true;
+  return line;
 }
 
 nlohmann::json RunRecorder::summary_now() const {

@@ -84,4 +84,10 @@ class RunRecorder {
 // Appends "%.6f" formatted values; shared by the CSV writers so every file uses one number format.
 void append_csv_number(std::string& line, double value);
 
+// log.csv's header for a body of `joints` joints, and one row of it: the time, the centre of mass, the speed
+// (what the run was paid, without any shaping), the heading speed, the goal bearing, then each joint's angles
+// and targets as `plant` has them now. Every runner that writes log.csv (the recorder, the baselines) uses these.
+std::string log_csv_header(int joints);
+std::string log_csv_row(double t, Vec3 com, double speed, double heading_speed, double bearing, const Plant& plant);
+
 }  // namespace vertebra::sim

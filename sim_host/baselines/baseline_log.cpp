@@ -37,16 +37,7 @@ nlohmann::json or_null(const std::optional<double>& v) { return v ? nlohmann::js
 
 Result<BaselineLog> BaselineLog::open(const std::string& dir, int joints, std::vector<std::string> columns,
                                       double period) {
-  std::string header = "t,com_x,com_y,com_z,speed_mps,heading_speed_mps,bearing_rad";
-  for (int j = 1; j <= joints; ++j) {
-    const std::string p = std::to_string(j);
-    for (const char* suffix : {"_h", "_v", "_h_target", "_v_target"}) {
-      header += ",j";
-      header += p;
-      header += suffix;
-    }
-  }
-  header += '\n';
+  const std::string header = log_csv_header(joints);
   std::string learning_header = "t,speed_mps,reward";
   for (const std::string& c : columns) learning_header += "," + c;
   learning_header += '\n';
@@ -63,12 +54,11 @@ Result<BaselineLog> BaselineLog::open(const std::string& dir, int joints, std::v
     std::fclose(learning);
     return Error{error};
   }
-  return BaselineLog(log, learning, dir, joints, columns.size(), period);
+  return BaselineLog(log, learning, dir, columns.size(), period);
 }
 
-BaselineLog::BaselineLog(std::FILE* log, std::FILE* learning, std::string dir, int joints, std::size_t columns,
-                         double period)
-    : log_(log), learning_(learning), dir_(std::move(dir)), joints_(joints), columns_(columns), period_(period) {
+BaselineLog::BaselineLog(std::FILE* log, std::FILE* learning, std::string dir, std::size_t columns, double period)
+    : log_(log), learning_(learning), dir_(std::move(dir)), columns_(columns), period_(period) {
   track_.period = period;
 }
 
@@ -76,7 +66,6 @@ BaselineLog::BaselineLog(BaselineLog&& o) noexcept
     : log_(std::exchange(o.log_, nullptr)),
       learning_(std::exchange(o.learning_, nullptr)),
       dir_(std::move(o.dir_)),
-      joints_(o.joints_),
       columns_(o.columns_),
       period_(o.period_),
       periods_(o.periods_),
@@ -121,21 +110,7 @@ void BaselineLog::row(const Plant& plant, double speed, double heading_speed, do
   track_.points.push_back(com);
   speeds_.push_back(speed);
   heading_speeds_.push_back(heading_speed);
-  std::string line;
-  append_csv_number(line, t);
-  for (double v : {com.x, com.y, com.z, speed, heading_speed, plant.goal_bearing()}) {
-    line += ',';
-    append_csv_number(line, v);
-  }
-  for (int j = 0; j < joints_; ++j) {
-    const JointAngles a = plant.angles(j);
-    const JointAngles target = plant.targets(j);
-    for (double v : {a.h, a.v, target.h, target.v}) {
-      line += ',';
-      append_csv_number(line, v);
-    }
-  }
-  line += '\n';
+  std::string line = log_csv_row(t, com, speed, heading_speed, plant.goal_bearing(), plant);
   if (log_ != nullptr && std::fputs(line.c_str(), log_) < 0) failed_ = true;
   line.clear();
   append_csv_number(line, t);

@@ -29,7 +29,8 @@ namespace vertebra::sim::baselines {
 
 class BaselineLog {
  public:
-  // `columns`: the method's learning.csv columns after t,speed_mps,reward.
+  // `joints`: the plant's joint_count() (log.csv's rows have each of its joints); `columns`: the method's
+  // learning.csv columns after t,speed_mps,reward.
   static Result<BaselineLog> open(const std::string& dir, int joints, std::vector<std::string> columns,
                                   double period);
   BaselineLog(BaselineLog&&) noexcept;
@@ -55,14 +56,13 @@ class BaselineLog {
   Result<void> finish(nlohmann::json& summary, const RobotConfig& robot, double body_length);
 
  private:
-  BaselineLog(std::FILE* log, std::FILE* learning, std::string dir, int joints, std::size_t columns, double period);
+  BaselineLog(std::FILE* log, std::FILE* learning, std::string dir, std::size_t columns, double period);
   void row(const Plant& plant, double speed, double heading_speed, double paid, Vec3 com,
            std::span<const double> values);
 
   std::FILE* log_ = nullptr;
   std::FILE* learning_ = nullptr;
   std::string dir_;
-  int joints_ = 0;
   std::size_t columns_ = 0;
   double period_ = 0.1;
   long periods_ = 0;

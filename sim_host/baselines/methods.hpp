@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,7 @@
 #include "sim_host/baselines/baseline_log.hpp"
 #include "sim_host/baselines/runner.hpp"
 #include "sim_host/baselines/settings.hpp"
+#include "sim_host/plant.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
@@ -29,6 +31,11 @@ struct MethodOutcome {
   nlohmann::json keys = nlohmann::json::object();
   double body_length = 0.0;
 };
+
+// A method's outcome with its files open in `dir` (log.csv for every joint of `plant`, learning.csv with the
+// method's `columns`) and the log started at the plant's present state: the first thing every method does.
+Result<MethodOutcome> start_outcome(const std::string& dir, const Plant& plant, std::vector<std::string> columns,
+                                    double period);
 
 Result<MethodOutcome> run_spsa(const MethodRun& run);
 Result<MethodOutcome> run_es(const MethodRun& run);

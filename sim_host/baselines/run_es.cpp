@@ -76,12 +76,10 @@ Result<MethodOutcome> run_es(const MethodRun& run) {
   if (!created) return created.error();
   Plant plant = std::move(created.value());
   plant.set_mission(run.options.mission);
-  auto opened = BaselineLog::open(run.dir, plant.joint_count(), columns, period);
-  if (!opened) return opened.error();
-  MethodOutcome out{std::move(opened.value())};
-  out.body_length = plant.body_length();
+  auto started = start_outcome(run.dir, plant, columns, period);
+  if (!started) return started.error();
+  MethodOutcome out = std::move(started.value());
   BaselineLog& log = out.log;
-  log.start(plant);
 
   double next_progress = 60.0;
   long k = 0;

@@ -96,12 +96,10 @@ Result<MethodOutcome> run_q(const MethodRun& run) {
     columns.push_back("m" + std::to_string(i) + "_random");
     columns.push_back("m" + std::to_string(i) + "_output");
   }
-  auto opened = BaselineLog::open(run.dir, modules, columns, period);
-  if (!opened) return opened.error();
-  MethodOutcome out{std::move(opened.value())};
-  out.body_length = plant.body_length();
+  auto started = start_outcome(run.dir, plant, columns, period);
+  if (!started) return started.error();
+  MethodOutcome out = std::move(started.value());
   BaselineLog& log = out.log;
-  log.start(plant);
 
   // The last n periods' states, actions and rewards (oldest first): the n-step return of the oldest action
   // is known once n rewards have followed it.

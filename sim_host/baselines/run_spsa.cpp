@@ -56,12 +56,10 @@ Result<MethodOutcome> run_spsa(const MethodRun& run) {
   for (int i = 1; i <= modules; ++i) {
     for (const char* c : {"_amplitude", "_frequency_hz", "_phase_lag"}) columns.push_back("m" + std::to_string(i) + c);
   }
-  auto opened = BaselineLog::open(run.dir, modules, columns, period);
-  if (!opened) return opened.error();
-  MethodOutcome out{std::move(opened.value())};
-  out.body_length = plant.body_length();
+  auto started = start_outcome(run.dir, plant, columns, period);
+  if (!started) return started.error();
+  MethodOutcome out = std::move(started.value());
   BaselineLog& log = out.log;
-  log.start(plant);
 
   CoupledOscillators cpg(modules, s.coupling);
   const long trial_periods = std::max(1L, std::lround(s.trial_s / period));

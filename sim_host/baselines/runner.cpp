@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "sim_host/baselines/methods.hpp"
 #include "sim_host/learning/learn_runner.hpp"
@@ -18,6 +19,16 @@ void report_progress(const MethodRun& run, const BaselineLog& log, double& next)
   std::fprintf(stderr, "%s t=%6.1f s  resets %d\n", std::string(to_string(run.settings.method)).c_str(), log.time(),
                log.resets());
   next += 60.0;
+}
+
+Result<MethodOutcome> start_outcome(const std::string& dir, const Plant& plant, std::vector<std::string> columns,
+                                    double period) {
+  auto opened = BaselineLog::open(dir, plant.joint_count(), std::move(columns), period);
+  if (!opened) return opened.error();
+  MethodOutcome out{std::move(opened.value())};
+  out.body_length = plant.body_length();
+  out.log.start(plant);
+  return out;
 }
 
 namespace {

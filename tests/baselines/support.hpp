@@ -17,34 +17,22 @@
 #include "sim_host/robot_config.hpp"
 #include "sim_host/turn_credit.hpp"
 #include "tests/support/files.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace vertebra::sim::baselines::test {
 
 using vertebra::test::source_path;
 
 inline const std::filesystem::path& scratch_root() {
-  static const std::filesystem::path root =
-      std::filesystem::temp_directory_path() / ("vertebra_baselines_tests." + std::to_string(::getpid()));
+  static const std::filesystem::path root = vertebra::test::scratch_root_for("baselines");
   return root;
 }
-
-// Removes the scratch space when every test passed; a failed test's files stay for a look.
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ignored;
-    if (::testing::UnitTest::GetInstance()->Passed()) std::filesystem::remove_all(scratch_root(), ignored);
-  }
-};
-inline ::testing::Environment* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+inline ::testing::Environment* const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new vertebra::test::ScratchCleanup(scratch_root()));
 
 // A directory named after the running test, not yet created (a run creates its output directory).
 inline std::string scratch_dir(const std::string& sub = "") {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::path dir = scratch_root() / (std::string(info->test_suite_name()) + "." + info->name());
-  if (!sub.empty()) dir /= sub;
-  std::filesystem::remove_all(dir);
-  return dir.string();
+  return vertebra::test::test_scratch_dir(scratch_root(), sub, false);
 }
 
 // One column of a CSV file with a header row, as numbers.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/files.hpp"
+#include "tests/support/scratch.hpp"
 #include <unistd.h>
 
 #include <filesystem>
@@ -23,32 +24,16 @@ namespace vertebra::sim::learning::test {
 
 using vertebra::test::source_path;
 
-// This process's scratch space: per process, so that suites run from several build directories at once do not
-// share files.
 inline const std::filesystem::path& scratch_root() {
-  static const std::filesystem::path root =
-      std::filesystem::temp_directory_path() / ("vertebra_integration_tests." + std::to_string(::getpid()));
+  static const std::filesystem::path root = vertebra::test::scratch_root_for("integration");
   return root;
 }
-
-// Removes the scratch space when every test passed; a failed test's files stay for a look.
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ignored;
-    if (::testing::UnitTest::GetInstance()->Passed()) std::filesystem::remove_all(scratch_root(), ignored);
-  }
-};
-inline ::testing::Environment* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+inline ::testing::Environment* const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new vertebra::test::ScratchCleanup(scratch_root()));
 
 // An empty directory named after the running test (and `sub`, when a test needs several).
 inline std::string scratch_dir(const std::string& sub = "") {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::path dir = scratch_root() / (std::string(info->test_suite_name()) + "." + info->name());
-  if (!sub.empty()) dir /= sub;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
+  return vertebra::test::test_scratch_dir(scratch_root(), sub, true);
 }
 
 using vertebra::test::read_file;
