@@ -78,8 +78,8 @@ def quartiles(values):
     return tuple(out)
 
 
-def fmt_time(t):
-    return "never" if t is None or t == math.inf else f"{t:.0f} s"
+def fmt_time(t, digits=0):
+    return "never" if t is None or t == math.inf else f"{t:.{digits}f} s"
 
 
 def summarise(name, runs, goal):
@@ -141,9 +141,10 @@ def fmt_fraction_quartiles(q):
     return f"{100 * med:.0f}% ({100 * q1:.0f}-{100 * q3:.0f}%)"
 
 
-def fmt_time_quartiles(q):
+def fmt_time_quartiles(q, digits=1):
+    """Tenths of a second by default: the control period, at which times near the 10 s floor differ."""
     q1, med, q3 = q
-    return f"{fmt_time(med)} ({fmt_time(q1)}-{fmt_time(q3)})"
+    return f"{fmt_time(med, digits)} ({fmt_time(q1, digits)}-{fmt_time(q3, digits)})"
 
 
 def json_safe(value):

@@ -64,7 +64,7 @@ class TableFromMadeUpRuns(unittest.TestCase):
             compare = load_script("bench-compare")
             text = compare.table({"robot": "snake6", "seconds": 600.0, "seeds": [1, 4], "reference_net_speed_mps": 0.5,
                                   "methods": {"m": {"summary": row, "runs": runs}}})
-            self.assertIn("| m | 55% (42-68%) | 3 of 4 | 30 s (18 s-never) | never (29 s-never) | 0.80 |", text)
+            self.assertIn("| m | 55% (42-68%) | 3 of 4 | 30.0 s (17.5 s-never) | never (28.8 s-never) | 0.80 |", text)
             self.assertIsNone(bench_figures.json_safe({"t": [math.inf]})["t"][0])
 
     def test_a_missing_or_foreign_summary_is_named(self):
