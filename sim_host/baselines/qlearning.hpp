@@ -2,8 +2,8 @@
 // epsilon-greedy actions, and the n-step update
 //   Q(s, a) <- Q(s, a) + alpha (G + gamma^n max_a' Q(s', a') - Q(s, a)),  G = sum_{i<n} gamma^i r_i
 // with r_i the robot's shared reward for the i-th period after the action and s' the state n periods later
-// (n = 1: the one-step update). Each module learns alone from its own table, inputs and decisions: the
-// distributed tabular learner of "Learning to crawl"-style work.
+// (n = 1: the one-step update). Each module learns alone from its own table, inputs and decisions: distributed
+// tabular Q-learning with local sensing, as in "Learning to crawl" (Gagliardi and Seminara).
 #pragma once
 
 #include <cstdint>
