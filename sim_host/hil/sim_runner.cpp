@@ -4,20 +4,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 #include <vector>
 
 #include "hal/host/socketcan_port.hpp"
 #include "sim_host/hil/bus_monitor.hpp"
 #include "sim_host/hil/status_file.hpp"
-#include "sim_host/learning/learning_log.hpp"
-#include "sim_host/learning/learning_progress.hpp"
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/plant_node.hpp"
-#include "sim_host/learning/rule_readout.hpp"
 #include "sim_host/learning/run_report.hpp"
 #include "sim_host/plant.hpp"
-#include "sim_host/recorder.hpp"
 
 namespace vertebra::sim::hil {
 namespace {
@@ -140,18 +135,11 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   if (!opened) return Error{opened.error()};
   Port& port = opened.value();
 
-  RecorderOptions rec_options;
-  rec_options.trajectory = options.trajectory;
-  auto recorder = RunRecorder::open(options.out, plant, rec_options);
-  if (!recorder) return recorder.error();
-  learning::LearningStart learning_start;
-  learning_start.period = config.robot.control.period;
-  learning_start.com = plant.com();
-  const ReferenceLookup reference = learning::load_run_reference(config);
-  learning_start.reference = reference.reference;
-  learning_start.no_reference_because = reference.why_none;
-  auto log = learning::LearningLog::open(options.out, profile.modules, learning_start);
-  if (!log) return log.error();
+  const double period = config.robot.control.period;
+  const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
+  auto files =
+      learning::RunFiles::open(options.out, config, profile, plant, options.trajectory, options.progress, cycles);
+  if (!files) return files.error();
 
   Result<void> ready = wait_for_nodes(port, profile.modules, options, stop, status);
   if (!ready) return ready.error();
@@ -162,20 +150,16 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   });
 
   BusTally tally;
-  StatusBoard board(profile.modules);
-  Monitored monitored(port, tally, board);
+  Monitored monitored(port, tally);
   learning::PlantNode<Monitored> plant_node(plant, monitored);
 
-  const double period = config.robot.control.period;
-  const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
   const auto timeout = seconds_to_ns(options.timeout_s);
   const auto wall_start = Clock::now();
   std::uint32_t cycles_run = 0;
   std::uint32_t timed_out = 0;
   std::chrono::nanoseconds longest_wait{0};
   bool interrupted = false;
-  std::optional<learning::LearningProgress> progress;
-  if (options.progress) progress.emplace(static_cast<double>(cycles) * period, period);
+  files->begin_cycles();
   for (std::uint32_t k = 0; k < cycles && !interrupted; ++k) {
     if (options.realtime) {
       const auto due = wall_start + seconds_to_ns(static_cast<double>(k) * period);
@@ -209,54 +193,26 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     longest_wait = std::max<std::chrono::nanoseconds>(longest_wait, Clock::now() - started);
     status.set(k, "stepping");
     const learning::CycleResult c = plant_node.end_cycle();
-    recorder.value()->record(c.step);
-    log->row(c.step.time, c, plant_node.views());
+    files->cycle(c, plant_node.views());
     cycles_run = k + 1;
-    if (progress) progress->cycle(c.step.time, recorder.value()->net_progress(kRunningWindowS), plant_node.views());
   }
-  if (progress) progress->finish();
+  files->cycles_done();
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
   // STATUS error pages follow the summary a node sends last in a cycle: count the final cycle's too.
   status.set(cycles_run, "draining", Clock::now() + kMaxDrain);
   drain(port.fd(), [&] { plant_node.absorb(); });
   const hal::BusStats cycle_stats = tally.stats();
 
-  std::vector<learning::ModuleReport> reports;
-  int images_saved = 0;
-  int save_failures = 0;
-  for (int j = 1; j <= profile.modules; ++j) {
-    const learning::ModuleView& view = plant_node.views()[static_cast<std::size_t>(j - 1)];
-    learning::ReadoutOptions readout;
-    if (view.failed) readout.attempts = 1;  // most likely gone: do not wait long for it
-    auto wait = [&](protocol::CanFrame& f) { return port.receive_for(f, kServiceWait); };
-    learning::ModuleReport report;
-    report.module = j;
-    if (status.enabled()) status.set(cycles_run, "reading_rules", {}, "module " + std::to_string(j));
-    auto rules = learning::read_rule_table(port, static_cast<std::uint8_t>(j), wait, readout);
-    if (rules) {
-      report.rules = std::move(rules.value());
-    } else {
-      report.rules_error = rules.error().message;
-    }
-    report.stats = {{"common_rules", view.common_rules}, {"specific_rules", view.specific_rules},
-                    {"failed", view.failed}};
-    if (options.save_images) {
-      if (status.enabled()) status.set(cycles_run, "saving_image", {}, "module " + std::to_string(j));
-      auto saved = learning::service_call(port, protocol::ServiceRequest::save_rules(static_cast<std::uint8_t>(j)),
-                                          wait, readout);
-      if (saved && saved->status == protocol::ServiceError::kOk) {
-        report.stats["image"] = {{"saved_rules", saved->rule}};
-        ++images_saved;
-      } else {
-        const std::string why = saved ? std::string(protocol::to_string(saved->status)) : saved.error().message;
-        report.stats["image"] = {{"save_error", why}};
-        ++save_failures;
-        std::fprintf(stderr, "module %d: image not saved: %s\n", j, why.c_str());
-      }
-    }
-    report.stats.update(board.counters(j));
-    reports.push_back(std::move(report));
-  }
+  // Each module's rules, counters and image over the plant's own socket (its frames are no longer tallied).
+  learning::ReadoutPlan plan;
+  plan.save_images = options.save_images;
+  const auto wait_for = [&port](int) {
+    return [&port](protocol::CanFrame& f) { return port.receive_for(f, kServiceWait); };
+  };
+  const learning::ModuleReadout readout =
+      learning::read_out_modules(port, plant_node, plan, wait_for, [&](const char* state, int j) {
+        if (status.enabled()) status.set(cycles_run, state, {}, "module " + std::to_string(j));
+      });
 
   status.set(cycles_run, "writing");
   learning::RunFacts facts;
@@ -264,12 +220,12 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   facts.seconds = static_cast<double>(cycles_run) * period;
   facts.period = period;
   facts.body_length = plant.body_length();
-  facts.net = recorder.value()->net_progress();
+  facts.net = files->recorder().net_progress();
   facts.command_line = options.command_line;
-  nlohmann::json& summary = recorder.value()->summary();
-  Result<void> reported = learning::report_run(summary, *log, config, profile, facts, plant_node.failures(),
-                                               cycle_stats, reports, options.out);
+  Result<void> reported =
+      files->report(config, profile, facts, plant_node.failures(), cycle_stats, plan, readout);
   if (!reported) return reported.error();
+  nlohmann::json& summary = files->summary();
   const hal::CanPortCounters pc = port.counters();
   summary["socketcan"] = {{"iface", options.iface},
                           {"realtime", options.realtime},
@@ -283,11 +239,10 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
                           {"plant_send_dropped", pc.send_dropped},
                           {"plant_bus_errors", pc.bus_errors}};
   summary["interrupted"] = interrupted;
-  if (options.save_images) summary["images"] = {{"saved", images_saved}, {"save_failures", save_failures}};
-  Result<void> closed = recorder.value()->finish();
-  if (!closed) return closed.error();
+  Result<nlohmann::json> written = files->finish();
+  if (!written) return written.error();
   status.set(cycles_run, interrupted ? "interrupted" : "done");
-  return recorder.value()->summary_now();
+  return written;
 }
 
 }  // namespace vertebra::sim::hil

@@ -14,14 +14,10 @@
 #include "hal/host/simulated_joint_io.hpp"
 #include "sim_host/learning/decision_log.hpp"
 #include "sim_host/learning/image_files.hpp"
-#include "sim_host/learning/learning_log.hpp"
-#include "sim_host/learning/learning_progress.hpp"
 #include "sim_host/learning/profile_config.hpp"
 #include "sim_host/learning/plant_node.hpp"
-#include "sim_host/learning/rule_readout.hpp"
 #include "sim_host/learning/run_report.hpp"
 #include "sim_host/plant.hpp"
-#include "sim_host/recorder.hpp"
 #include "sim_host/run_dir.hpp"
 
 namespace vertebra::sim::learning {
@@ -56,14 +52,18 @@ struct Module {
 
 std::uint64_t to_us(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e6)); }
 
-// What a node made of its image at start, for summary.json: exactly what is in its learner.
-nlohmann::json restore_summary(const Module& m) {
+// What a node made of its image at start (its init() result: exactly what is in its learner), and what the
+// runner did with an unusable file. No frame carries it (run_report.hpp, ImageStart).
+ImageStart image_start(const Module& m) {
   const app::ImageResult& r = m.node->restored();
-  nlohmann::json j = {{"file", m.store->path()}, {"restored", r.ok()}, {"restored_rules", r.ok() ? r.rules : 0},
-                      {"restored_samples", r.ok() ? r.samples : 0}};
-  if (!m.restore_error.empty()) j["restore_error"] = m.restore_error;
-  if (!m.moved_aside.empty()) j["moved_aside"] = m.moved_aside;
-  return j;
+  ImageStart s;
+  s.file = m.store->path();
+  s.restored = r.ok();
+  s.restored_rules = r.ok() ? r.rules : 0;
+  s.restored_samples = r.ok() ? r.samples : 0;
+  s.restore_error = m.restore_error;
+  s.moved_aside = m.moved_aside;
+  return s;
 }
 }  // namespace
 
@@ -134,28 +134,18 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   auto staged = StagedRun::begin(options.out);
   if (!staged) return staged.error();
   const std::string& out = staged->dir();
-  RecorderOptions rec_options;
-  rec_options.trajectory = options.trajectory;
-  auto recorder = RunRecorder::open(out, plant, rec_options);
-  if (!recorder) return recorder.error();
-  LearningStart learning_start;
-  learning_start.period = config.robot.control.period;
-  learning_start.com = plant.com();
-  const ReferenceLookup reference = load_run_reference(config);
-  learning_start.reference = reference.reference;
-  learning_start.no_reference_because = reference.why_none;
-  auto log = LearningLog::open(out, profile.modules, learning_start);
-  if (!log) return log.error();
+  const double period = config.robot.control.period;
+  const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
+  auto files = RunFiles::open(out, config, profile, plant, options.trajectory, options.progress, cycles);
+  if (!files) return files.error();
   auto decisions = DecisionLog::open(out, profile.modules);
   if (!decisions) return decisions.error();
 
-  const double period = config.robot.control.period;
-  const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
   const std::uint64_t timeout_us = to_us(options.plant_timeout_s);
   const std::uint64_t poll_us = std::max<std::uint64_t>(1, to_us(options.poll_step_s));
-  std::optional<LearningProgress> progress;
-  if (options.progress) progress.emplace(static_cast<double>(cycles) * period, period);
+  const auto alive = [&](const Module& m) { return m.dies_at < 0.0 || plant.time() < m.dies_at; };
   std::vector<std::string> deciding(modules.size());
+  files->begin_cycles();
   if (options.observer != nullptr) options.observer->started(plant, options.mission);
   for (std::uint32_t k = 0; k < cycles; ++k) {
     clock.set_us(to_us(plant.time()));
@@ -163,15 +153,14 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
     const std::uint64_t start = clock.now_us();
     for (;;) {
       for (Module& m : modules) {
-        if (m.dies_at < 0.0 || plant.time() < m.dies_at) m.node->poll();
+        if (alive(m)) m.node->poll();
       }
       if (plant_node.absorb()) break;
       if (clock.now_us() - start >= timeout_us) break;
       clock.advance_us(poll_us);
     }
     const CycleResult c = plant_node.end_cycle();
-    recorder.value()->record(c.step);
-    log->row(c.step.time, c, plant_node.views());
+    files->cycle(c, plant_node.views());
     // The rule that decided each module's output in this period, read from the node (no frame carries it): only
     // where the node acted in cycle k and the plant heard its SAMPLE, so "random" matches learning.csv.
     for (std::size_t j = 0; j < modules.size(); ++j) {
@@ -184,95 +173,54 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
       options.observer->decisions(deciding);
       options.observer->cycle(plant, c, plant_node.views());
     }
-    if (progress) progress->cycle(c.step.time, recorder.value()->net_progress(kRunningWindowS), plant_node.views());
   }
-  if (progress) progress->finish();
+  files->cycles_done();
 
   // The cycles' traffic only: the rule transfer below adds its own frames.
   const hal::BusStats cycle_stats = bus.stats();
 
-  // Each module's rules come over the bus, through the service transfer, as in the SocketCAN run.
+  // Each module's rules, counters and image come over the bus, through a service client of its own, as in the
+  // SocketCAN run; a node stopped by --kill is no longer polled, so it answers nothing.
   Port& client = bus.attach(kNodeQueue);
   const hal::CanFilter responses{protocol::type_filter_id(protocol::MessageType::kServiceResponse),
                                  protocol::kFunctionMask};
   if (!client.set_filters(&responses, 1)) return Error{"the service client's CAN port refused its filter"};
-  std::vector<ModuleReport> reports;
-  int images_saved = 0;
-  int save_failures = 0;
-  int moved_aside = 0;
-  int restored = 0;
-  for (std::size_t j = 0; j < modules.size(); ++j) {
-    Module& m = modules[j];
-    const bool alive = m.dies_at < 0.0 || plant.time() < m.dies_at;
-    auto wait = [&](protocol::CanFrame& frame) {
-      if (alive) m.node->poll();
+  ReadoutPlan plan;
+  if (!options.images.empty()) {
+    plan.save_images = true;
+    plan.images_dir = options.images;
+    for (const Module& m : modules) plan.image_starts.push_back(image_start(m));
+    plan.save_skipped = [&](int id) {
+      return alive(modules[static_cast<std::size_t>(id - 1)])
+                 ? std::string()
+                 : std::string("the module's node was stopped (--kill); its image is left as it was");
+    };
+    plan.storage_error = [&](int id) { return modules[static_cast<std::size_t>(id - 1)].store->last_error(); };
+  }
+  const auto wait_for = [&](int id) {
+    Module& m = modules[static_cast<std::size_t>(id - 1)];
+    return [&m, &client, polled = alive(m)](protocol::CanFrame& frame) {
+      if (polled) m.node->poll();
       return client.receive(frame);
     };
-    ModuleReport report;
-    report.module = static_cast<int>(j + 1);
-    auto rules = read_rule_table(client, static_cast<std::uint8_t>(j + 1), wait);
-    if (rules) {
-      report.rules = std::move(rules.value());
-    } else {
-      report.rules_error = rules.error().message;
-    }
-    const Node& n = *m.node;
-    const app::NodeCounters& nc = n.counters();
-    report.stats = {{"common_rules", n.common_rules()},
-                    {"specific_rules", n.specific_rules()},
-                    {"decisions", nc.decisions},
-                    {"random_decisions", nc.random_decisions},
-                    {"missing_rewards", nc.missing_rewards},
-                    {"missing_samples", nc.missing_samples},
-                    {"malformed_frames", nc.malformed_frames},
-                    {"unknown_frames", nc.unknown_frames}};
-    if (m.store) {
-      nlohmann::json image = restore_summary(m);
-      // Saved the way a service tool saves: the kSaveRules request over the bus.
-      if (!alive) {
-        image["save_skipped"] = "the module's node was stopped (--kill); its image is left as it was";
-      } else {
-        auto saved = service_call(client, protocol::ServiceRequest::save_rules(static_cast<std::uint8_t>(j + 1)), wait);
-        if (saved && saved->status == protocol::ServiceError::kOk) {
-          image["saved_rules"] = saved->rule;
-          image["saved_samples"] = n.learner().window_size();
-          ++images_saved;
-        } else {
-          std::string why = saved ? std::string(protocol::to_string(saved->status)) : saved.error().message;
-          if (saved && !m.store->last_error().empty()) why += ": " + m.store->last_error();
-          image["save_error"] = why;
-          ++save_failures;
-          std::fprintf(stderr, "module %d: image not saved: %s\n", report.module, why.c_str());
-        }
-      }
-      if (!m.moved_aside.empty()) ++moved_aside;
-      if (m.node->restored().ok()) ++restored;
-      report.stats["image"] = std::move(image);
-    }
-    reports.push_back(std::move(report));
-  }
+  };
+  const ModuleReadout readout = read_out_modules(client, plant_node, plan, wait_for, [](const char*, int) {});
 
   RunFacts facts;
   facts.mode = "in-process";
   facts.seconds = static_cast<double>(cycles) * period;
   facts.period = period;
   facts.body_length = plant.body_length();
-  facts.net = recorder.value()->net_progress();
+  facts.net = files->recorder().net_progress();
   facts.command_line = options.command_line;
-  Result<void> reported = report_run(recorder.value()->summary(), *log, config, profile, facts, plant_node.failures(),
-                                     cycle_stats, reports, out);
+  Result<void> reported = files->report(config, profile, facts, plant_node.failures(), cycle_stats, plan, readout);
   if (!reported) return reported.error();
   Result<void> decided = decisions->finish();
   if (!decided) return decided.error();
-  if (!options.images.empty()) {
-    recorder.value()->summary()["images"] = {{"dir", options.images},     {"restored", restored},
-                                             {"moved_aside", moved_aside}, {"saved", images_saved},
-                                             {"save_failures", save_failures}};
-  }
-  Result<void> closed = recorder.value()->finish();
-  if (!closed) return closed.error();
+  Result<nlohmann::json> summary = files->finish();
+  if (!summary) return summary.error();
   if (auto committed = staged->commit(); !committed) return committed.error();
-  return recorder.value()->summary_now();
+  return summary;
 }
 
 }  // namespace vertebra::sim::learning

@@ -2,7 +2,8 @@
 //   begin_cycle(k): send SYNC(k), then every module's SENSOR(k) (its joint's measured angles and the goal
 //                   bearing), then REWARD(k-1);
 //   absorb():       drain the port: MOTOR(k) of each module (its targets), SAMPLE(k) (whether its output was
-//                   random) and STATUS (its rule counts); true once every live module's MOTOR(k) is in;
+//                   random) and STATUS (its rule counts, and its counters on the error pages); true once every
+//                   live module's MOTOR(k) is in;
 //                   all_reported() says whether its SAMPLE(k) and STATUS(k) summary are in too (a runner whose
 //                   nodes run concurrently waits for that, so that the next SYNC finds every peer's SAMPLE(k)
 //                   already queued at every node and the log's rule counts are those of cycle k);
@@ -10,12 +11,14 @@
 //                   again until it speaks); the targets are applied and the physics steps one period.
 // The caller decides how long to wait between begin_cycle and end_cycle: the in-process runner polls the nodes
 // on a simulated clock, the SocketCAN runner waits on the socket. Both see the same frames, so both write the
-// same learning log. Host code: templated over a hal::CanPort.
+// same learning log and the same report (run_report.hpp reads every module's figures from views() and
+// heard()). Host code: templated over a hal::CanPort.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +45,16 @@ struct ModuleView {
   std::uint16_t specific_rules = 0;
   protocol::NodeState state = protocol::NodeState::kBooting;
   protocol::Motor motor;       // the latest MOTOR of this cycle
+};
+
+// What a module has said about itself on the bus over the whole run, for the run's report: one SAMPLE per
+// decision it took, and its latest STATUS error pages (one page every `error_page_every` cycles, in turn).
+struct ModuleHeard {
+  std::uint32_t samples = 0;         // SAMPLE frames from the module, of any cycle
+  std::uint32_t random_samples = 0;  // of which with a random output (no rule, or exploration)
+  std::optional<protocol::StatusFrameErrors> frame_errors;
+  std::optional<protocol::StatusLearningErrors> learning_errors;
+  std::optional<protocol::StatusIoErrors> io_errors;
 };
 
 struct FailureEvent {
@@ -72,12 +85,14 @@ class PlantNode {
  public:
   PlantNode(Plant& plant, Port& port) : plant_(plant), port_(port), modules_(plant.joint_count()) {
     views_.resize(static_cast<std::size_t>(modules_));
+    heard_.resize(static_cast<std::size_t>(modules_));
     const hal::CanFilter all{0, 0};
     if (!port_.set_filters(&all, 1)) throw std::runtime_error("the plant's CAN port refused its filter");
   }
 
   int modules() const { return modules_; }
   const std::vector<ModuleView>& views() const { return views_; }
+  const std::vector<ModuleHeard>& heard() const { return heard_; }
   const std::vector<FailureEvent>& failures() const { return failures_; }
   const PlantNodeCounters& counters() const { return counters_; }
   std::uint32_t cycle() const { return cycle_; }
@@ -179,6 +194,22 @@ class PlantNode {
     if (node < 1 || node > modules_) return nullptr;
     return &views_[node - 1u];
   }
+  ModuleHeard* heard(std::uint8_t node) {
+    if (node < 1 || node > modules_) return nullptr;
+    return &heard_[node - 1u];
+  }
+
+  // An error page: kept as module `node`'s latest of its kind.
+  template <class Page>
+  void keep_page(const protocol::CanFrame& f, std::optional<Page> ModuleHeard::*slot) {
+    Page page;
+    if (!protocol::decode(f, page).ok()) {
+      ++counters_.malformed_frames;
+      return;
+    }
+    ModuleHeard* h = heard(page.node);
+    if (h != nullptr) h->*slot = page;
+  }
 
   void handle(const protocol::CanFrame& f) {
     ++counters_.frames_received;
@@ -217,6 +248,9 @@ class PlantNode {
         }
         ModuleView* v = view(s.node);
         if (v == nullptr) return;
+        ModuleHeard& h = heard_[s.node - 1u];
+        ++h.samples;
+        if (s.no_rule || s.exploration) ++h.random_samples;
         if (!protocol::is_cycle(s.cycle, cycle_)) {
           ++counters_.late_frames;
           return;
@@ -233,7 +267,12 @@ class PlantNode {
           ++counters_.malformed_frames;
           return;
         }
-        if (page != protocol::StatusPage::kSummary) return;
+        switch (page) {
+          case protocol::StatusPage::kSummary: break;
+          case protocol::StatusPage::kFrameErrors: keep_page(f, &ModuleHeard::frame_errors); return;
+          case protocol::StatusPage::kLearningErrors: keep_page(f, &ModuleHeard::learning_errors); return;
+          case protocol::StatusPage::kIoErrors: keep_page(f, &ModuleHeard::io_errors); return;
+        }
         protocol::StatusSummary s;
         if (!protocol::decode(f, s).ok()) {
           ++counters_.malformed_frames;
@@ -255,6 +294,7 @@ class PlantNode {
   Port& port_;
   int modules_ = 0;
   std::vector<ModuleView> views_;
+  std::vector<ModuleHeard> heard_;
   std::vector<FailureEvent> failures_;
   PlantNodeCounters counters_;
   std::uint32_t cycle_ = 0;

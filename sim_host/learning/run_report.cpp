@@ -32,17 +32,86 @@ nlohmann::json bus_summary(const hal::BusStats& stats, double seconds) {
           {"load_1mbit", stats.load(seconds, 1000000)}};
 }
 
-Result<void> report_run(nlohmann::json& summary, LearningLog& log, const LoadedConfig& config,
-                        const app::RobotProfile& profile, const RunFacts& facts,
-                        const std::vector<FailureEvent>& failures, const hal::BusStats& bus,
-                        const std::vector<ModuleReport>& modules, const std::string& out_dir) {
+nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard) {
+  // A counter of a page never heard is null, so that every run has the same keys whatever its length.
+  const auto field = [](const auto& page, auto member) {
+    return page ? nlohmann::json((*page).*member) : nlohmann::json(nullptr);
+  };
+  const auto& f = heard.frame_errors;
+  const auto& l = heard.learning_errors;
+  const auto& io = heard.io_errors;
+  return {{"common_rules", view.common_rules},
+          {"specific_rules", view.specific_rules},
+          {"failed", view.failed},
+          {"decisions", heard.samples},
+          {"random_decisions", heard.random_samples},
+          {"malformed_frames", field(f, &protocol::StatusFrameErrors::malformed_frames)},
+          {"unknown_frames", field(f, &protocol::StatusFrameErrors::unknown_frames)},
+          {"receive_overruns", field(f, &protocol::StatusFrameErrors::receive_overruns)},
+          {"missing_rewards", field(l, &protocol::StatusLearningErrors::missing_rewards)},
+          {"missing_samples", field(l, &protocol::StatusLearningErrors::missing_samples)},
+          {"table_overflows", field(l, &protocol::StatusLearningErrors::table_overflows)},
+          {"send_failures", field(io, &protocol::StatusIoErrors::send_failures)},
+          {"storage_errors", field(io, &protocol::StatusIoErrors::storage_errors)},
+          {"late_frames", field(io, &protocol::StatusIoErrors::late_frames)}};
+}
+
+namespace report_detail {
+nlohmann::json image_start_summary(const ImageStart& start) {
+  nlohmann::json j = {{"file", start.file},
+                      {"restored", start.restored},
+                      {"restored_rules", start.restored_rules},
+                      {"restored_samples", start.restored_samples}};
+  if (!start.restore_error.empty()) j["restore_error"] = start.restore_error;
+  if (!start.moved_aside.empty()) j["moved_aside"] = start.moved_aside;
+  return j;
+}
+}  // namespace report_detail
+
+Result<RunFiles> RunFiles::open(const std::string& out, const LoadedConfig& config, const app::RobotProfile& profile,
+                                Plant& plant, bool trajectory, bool progress, std::uint32_t cycles) {
+  RecorderOptions rec_options;
+  rec_options.trajectory = trajectory;
+  auto recorder = RunRecorder::open(out, plant, rec_options);
+  if (!recorder) return recorder.error();
+  LearningStart learning_start;
+  learning_start.period = config.robot.control.period;
+  learning_start.com = plant.com();
+  const ReferenceLookup reference = load_run_reference(config);
+  learning_start.reference = reference.reference;
+  learning_start.no_reference_because = reference.why_none;
+  auto log = LearningLog::open(out, profile.modules, learning_start);
+  if (!log) return log.error();
+  const double period = config.robot.control.period;
+  return RunFiles(out, std::move(recorder.value()), std::move(log.value()),
+                  progress ? static_cast<double>(cycles) * period : -1.0, period);
+}
+
+void RunFiles::begin_cycles() {
+  if (progress_s_ >= 0.0) progress_ = std::make_unique<LearningProgress>(progress_s_, period_);
+}
+
+void RunFiles::cycle(const CycleResult& c, const std::vector<ModuleView>& views) {
+  recorder_->record(c.step);
+  log_.row(c.step.time, c, views);
+  if (progress_) progress_->cycle(c.step.time, recorder_->net_progress(kRunningWindowS), views);
+}
+
+void RunFiles::cycles_done() {
+  if (progress_) progress_->finish();
+}
+
+Result<void> RunFiles::report(const LoadedConfig& config, const app::RobotProfile& profile, const RunFacts& facts,
+                              const std::vector<FailureEvent>& failures, const hal::BusStats& bus,
+                              const ReadoutPlan& plan, const ModuleReadout& readout) {
+  nlohmann::json& summary = recorder_->summary();
   summary["mode"] = facts.mode;
   summary["robot"] = config.robot.name();
   summary["modules"] = profile.modules;
   summary["control_period_s"] = facts.period;
   summary["command_line"] = facts.command_line;
   summary["profile"] = profile_summary(profile);
-  Result<void> finished = log.finish(summary, facts.body_length, facts.net);
+  Result<void> finished = log_.finish(summary, facts.body_length, facts.net);
   if (!finished) return finished.error();
 
   nlohmann::json failed = nlohmann::json::array();
@@ -54,7 +123,7 @@ Result<void> report_run(nlohmann::json& summary, LearningLog& log, const LoadedC
 
   const float scale = app::RobotProfile::reward_scale();
   nlohmann::json per_module = nlohmann::json::array();
-  for (const ModuleReport& m : modules) {
+  for (const ModuleReport& m : readout.modules) {
     nlohmann::json entry = {{"module", m.module}};
     entry.update(m.stats);
     if (m.rules_error) {
@@ -62,7 +131,7 @@ Result<void> report_run(nlohmann::json& summary, LearningLog& log, const LoadedC
       entry["rules_error"] = *m.rules_error;
     } else {
       const std::vector<std::string> lines = format_rule_records(m.rules, scale);
-      auto written = write_rule_file(out_dir, m.module, lines);
+      auto written = write_rule_file(out_, m.module, lines);
       if (!written) return written.error();
       entry["rule_table_size"] = m.rules.size();
       entry["laws"] = lines.size();
@@ -70,7 +139,29 @@ Result<void> report_run(nlohmann::json& summary, LearningLog& log, const LoadedC
     per_module.push_back(std::move(entry));
   }
   summary["module_stats"] = per_module;
+
+  if (plan.save_images) {
+    nlohmann::json images = {{"saved", readout.saved}, {"save_failures", readout.save_failures}};
+    if (!plan.image_starts.empty()) {
+      int restored = 0;
+      int moved_aside = 0;
+      for (const ImageStart& s : plan.image_starts) {
+        restored += s.restored ? 1 : 0;
+        moved_aside += s.moved_aside.empty() ? 0 : 1;
+      }
+      images["dir"] = plan.images_dir;
+      images["restored"] = restored;
+      images["moved_aside"] = moved_aside;
+    }
+    summary["images"] = std::move(images);
+  }
   return {};
+}
+
+Result<nlohmann::json> RunFiles::finish() {
+  Result<void> closed = recorder_->finish();
+  if (!closed) return closed.error();
+  return recorder_->summary_now();
 }
 
 }  // namespace vertebra::sim::learning

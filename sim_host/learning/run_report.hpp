@@ -1,9 +1,21 @@
-// What every learning run writes after its last cycle, whichever bus carried it (the in-process runner and the
-// SocketCAN simulator share this): the learning metrics (LearningLog::finish), the module failures the plant
-// detected, the bus statistics, and per module its rules (DIR/rules/module_<i>.txt, formatted from the records
-// read over the bus) and its counters, all into summary.json's keys.
+// The one report path of every learning run, whichever bus carried it (the in-process runner and the SocketCAN
+// simulator both use it, so their files and summary.json keys are the same):
+//   RunFiles            opens log.csv, learning.csv and trajectory.bin (the recorder and the learning log), and
+//                       after every cycle writes their rows and the `--progress` line;
+//   read_out_modules()  after the last cycle: every module's rule table over the bus (the service transfer),
+//                       its counters as the plant node heard them (module_counters()), and, when the run keeps
+//                       learner images, the save-rules request and what it saved;
+//   RunFiles::report()  the learning metrics (LearningLog::finish), the module failures the plant detected, the
+//                       bus statistics, and per module its rules (DIR/rules/module_<i>.txt, formatted from the
+//                       records read over the bus) and its counters, into summary.json's keys.
+// Every figure comes from the frames: the rule counts from the STATUS summaries, the decisions from the SAMPLE
+// frames, the other counters from the STATUS error pages (plant_node.hpp, ModuleHeard). The only figures that
+// do not are what a runner did with the learner image files before the first cycle (ImageStart, below).
 #pragma once
 
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,9 +25,13 @@
 #include "firmware/app/robot_profile.hpp"
 #include "hal/host/in_process_bus.hpp"
 #include "protocol/rule_record.hpp"
+#include "protocol/service.hpp"
 #include "sim_host/learning/learning_log.hpp"
+#include "sim_host/learning/learning_progress.hpp"
 #include "sim_host/learning/plant_node.hpp"
+#include "sim_host/learning/rule_readout.hpp"
 #include "sim_host/progress.hpp"
+#include "sim_host/recorder.hpp"
 #include "sim_host/reference_speeds.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
@@ -28,7 +44,7 @@ struct ModuleReport {
   // read (a dead node): then no rule file is written for it.
   std::vector<protocol::RuleRecord> rules;
   std::optional<std::string> rules_error;
-  nlohmann::json stats = nlohmann::json::object();  // the counters the runner could see, by name
+  nlohmann::json stats = nlohmann::json::object();  // module_counters(), and `image` with learner images
 };
 
 struct RunFacts {
@@ -48,11 +64,147 @@ ReferenceLookup load_run_reference(const LoadedConfig& config);
 // the load they make at 500 kbit/s and 1 Mbit/s (protocol/bus_load.hpp).
 nlohmann::json bus_summary(const hal::BusStats& stats, double seconds);
 
-// Adds the run's keys to `summary` (mode, robot, modules, control period, learning metrics, reference speed,
-// module_failures, bus, module_stats) and writes the rule files into `out_dir`.
-Result<void> report_run(nlohmann::json& summary, LearningLog& log, const LoadedConfig& config,
-                        const app::RobotProfile& profile, const RunFacts& facts,
-                        const std::vector<FailureEvent>& failures, const hal::BusStats& bus,
-                        const std::vector<ModuleReport>& modules, const std::string& out_dir);
+// module_stats[i]'s counters, all from frames the plant node heard: `common_rules` and `specific_rules` (the
+// latest STATUS summary), `failed` (the plant's own verdict), `decisions` and `random_decisions` (the SAMPLE
+// frames: one per decision), and the counters of the latest STATUS error pages (`malformed_frames`,
+// `unknown_frames`, `receive_overruns`; `missing_rewards`, `missing_samples`, `table_overflows`;
+// `send_failures`, `storage_errors`, `late_frames`), null while no page of that kind was heard. The pages
+// rotate, one every `error_page_every` cycles, so their counters may be up to three rotations old.
+nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard);
+
+// What a runner did with a module's learner image file before the first cycle. No frame carries it: a node
+// restores its image inside init(), before it is on the bus, and the refusal or the move aside of an unusable
+// file is the host's business. The in-process runner creates the nodes and handles their files, so it knows;
+// over SocketCAN each node says it on its own stderr and the supervisor checks the files before it starts
+// them, so the simulator has none of it (ReadoutPlan::image_starts stays empty there).
+struct ImageStart {
+  std::string file;
+  bool restored = false;
+  int restored_rules = 0;    // 0 unless restored: a failed restore leaves nothing in the learner
+  int restored_samples = 0;
+  std::string restore_error;  // why the image could not be used ("" when it could, or there was none)
+  std::string moved_aside;    // where it went (--fresh-images)
+};
+
+// What read_out_modules() does besides reading the rules.
+struct ReadoutPlan {
+  bool save_images = false;  // send every module the save-rules request, and ask what it saved
+  // Per module (index module - 1), when the runner handled the image files itself (ImageStart); else empty.
+  std::vector<ImageStart> image_starts;
+  std::string images_dir;    // with image_starts: summary["images"]["dir"]
+  // Why module `module` is not asked to save ("" to ask): the in-process runner stopped its node (--kill).
+  std::function<std::string(int module)> save_skipped;
+  // What the host's storage said about a refused save of module `module` ("" for nothing more).
+  std::function<std::string(int module)> storage_error;
+};
+
+struct ModuleReadout {
+  std::vector<ModuleReport> modules;
+  int saved = 0;
+  int save_failures = 0;
+};
+
+namespace report_detail {
+nlohmann::json image_start_summary(const ImageStart& start);
+}  // namespace report_detail
+
+// After the last cycle: every module's rules over `client` and its counters from `plant`'s views; with
+// `plan.save_images`, the save-rules request and the window it saved ("read param window_fill"). `wait_for(j)`
+// returns module j's wait (rule_readout.hpp: `bool wait(CanFrame&)`); `phase(state, j)` is told before each
+// step ("reading_rules", "saving_image") for a status file. A module the plant has failed is asked once per
+// request, not three times: it is most likely gone.
+template <hal::CanPort Client, class PlantPort, class WaitFor, class Phase>
+ModuleReadout read_out_modules(Client& client, const PlantNode<PlantPort>& plant, const ReadoutPlan& plan,
+                               WaitFor&& wait_for, Phase&& phase) {
+  ModuleReadout out;
+  for (int j = 1; j <= plant.modules(); ++j) {
+    const auto id = static_cast<std::uint8_t>(j);
+    const auto index = static_cast<std::size_t>(j - 1);
+    const ModuleView& view = plant.views()[index];
+    ReadoutOptions readout;
+    if (view.failed) readout.attempts = 1;
+    auto wait = wait_for(j);
+    ModuleReport report;
+    report.module = j;
+    phase("reading_rules", j);
+    auto rules = read_rule_table(client, id, wait, readout);
+    if (rules) {
+      report.rules = std::move(rules.value());
+    } else {
+      report.rules_error = rules.error().message;
+    }
+    report.stats = module_counters(view, plant.heard()[index]);
+    const bool start_known = index < plan.image_starts.size();
+    if (plan.save_images) {
+      nlohmann::json image =
+          start_known ? report_detail::image_start_summary(plan.image_starts[index]) : nlohmann::json::object();
+      const std::string skipped = plan.save_skipped ? plan.save_skipped(j) : std::string();
+      if (!skipped.empty()) {
+        image["save_skipped"] = skipped;
+      } else {
+        phase("saving_image", j);
+        // Saved the way a service tool saves: the kSaveRules request over the bus.
+        auto saved = service_call(client, protocol::ServiceRequest::save_rules(id), wait, readout);
+        if (saved && saved->status == protocol::ServiceError::kOk) {
+          image["saved_rules"] = saved->rule;
+          auto fill = service_call(client, protocol::ServiceRequest::read_param(id, protocol::ParamId::kWindowFill),
+                                   wait, readout);
+          image["saved_samples"] = fill && fill->status == protocol::ServiceError::kOk ? nlohmann::json(fill->value)
+                                                                                       : nlohmann::json(nullptr);
+          ++out.saved;
+        } else {
+          std::string why = saved ? std::string(protocol::to_string(saved->status)) : saved.error().message;
+          const std::string detail = saved && plan.storage_error ? plan.storage_error(j) : std::string();
+          if (!detail.empty()) why += ": " + detail;
+          image["save_error"] = why;
+          ++out.save_failures;
+          std::fprintf(stderr, "module %d: image not saved: %s\n", j, why.c_str());
+        }
+      }
+      report.stats["image"] = std::move(image);
+    }
+    out.modules.push_back(std::move(report));
+  }
+  return out;
+}
+
+// The files of a learning run and its `--progress`, from the first cycle to summary.json.
+class RunFiles {
+ public:
+  // log.csv, trajectory.bin (unless `trajectory` is false) and learning.csv in `out`; `--progress` on stderr
+  // when `progress`, over `cycles` periods.
+  static Result<RunFiles> open(const std::string& out, const LoadedConfig& config, const app::RobotProfile& profile,
+                               Plant& plant, bool trajectory, bool progress, std::uint32_t cycles);
+
+  // Just before the first cycle: the progress display's wall time counts from here.
+  void begin_cycles();
+  // After PlantNode::end_cycle(): the rows of log.csv and learning.csv, and the progress line.
+  void cycle(const CycleResult& c, const std::vector<ModuleView>& views);
+  // After the last cycle: ends the progress display.
+  void cycles_done();
+
+  RunRecorder& recorder() { return *recorder_; }
+  nlohmann::json& summary() { return recorder_->summary(); }
+
+  // Adds the run's keys to summary.json (mode, robot, modules, control period, learning metrics, reference
+  // speed, module_failures, bus, module_stats, and `images` when the plan saved images) and writes the rule
+  // files.
+  Result<void> report(const LoadedConfig& config, const app::RobotProfile& profile, const RunFacts& facts,
+                      const std::vector<FailureEvent>& failures, const hal::BusStats& bus, const ReadoutPlan& plan,
+                      const ModuleReadout& readout);
+  // Writes summary.json and closes every file; the summary.
+  Result<nlohmann::json> finish();
+
+ private:
+  RunFiles(std::string out, std::unique_ptr<RunRecorder> recorder, LearningLog log, double progress_s, double period)
+      : out_(std::move(out)), recorder_(std::move(recorder)), log_(std::move(log)), progress_s_(progress_s),
+        period_(period) {}
+  std::string out_;
+  std::unique_ptr<RunRecorder> recorder_;
+  LearningLog log_;
+  double progress_s_;  // the run's simulated length for --progress; < 0 without
+  double period_;
+  std::unique_ptr<LearningProgress> progress_;  // from begin_cycles(), with --progress
+};
 
 }  // namespace vertebra::sim::learning
