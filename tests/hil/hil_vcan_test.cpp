@@ -1,6 +1,7 @@
 // Host-in-the-loop over SocketCAN, end to end with the `vertebra` executable. Runs under tools/vcan-run (vcan0).
 //   - a snake6 `vertebra hil` run moves forward and writes the same learning.csv, log.csv and rule files as the
-//     in-process `vertebra learn` with the same seed, with the same frame counts; a candump -L log of it decodes
+//     in-process `vertebra learn` with the same seed, with the same frame counts, the same summary.json keys and
+//     the same module counters (one report path, fed from the frames); a candump -L log of it decodes
 //     with tools/candump-decode and the project's DBC, and agrees with those counts;
 //   - a `vertebra node` driven by this test as the plant survives malformed frames sent with cansend, counts
 //     them in its STATUS page, keeps working across a simulator restart, and exits 0 on SIGTERM;
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -149,6 +151,35 @@ TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
   EXPECT_EQ(h["socketcan"]["cycles_timed_out"], 0);
   EXPECT_EQ(h["socketcan"]["plant_receive_overruns"], 0);
   EXPECT_TRUE(h["module_failures"].empty());
+
+  // One report path, fed from the frames in both runs: the same keys (the SocketCAN run adds its own two), and
+  // every module's counters equal. Of the images, the in-process runner also says what each node restored and
+  // which file it used (it handles the files itself, run_report.hpp: ImageStart); what was saved is the same.
+  const auto keys_of = [](const nlohmann::json& object) {
+    std::set<std::string> keys;
+    for (auto it = object.begin(); it != object.end(); ++it) keys.insert(it.key());
+    return keys;
+  };
+  std::set<std::string> h_keys = keys_of(h);
+  EXPECT_EQ(h_keys.erase("socketcan") + h_keys.erase("interrupted"), 2u);
+  EXPECT_EQ(h_keys, keys_of(l));
+  ASSERT_EQ(h["module_stats"].size(), 5u);
+  ASSERT_EQ(l["module_stats"].size(), 5u);
+  for (std::size_t j = 0; j < 5; ++j) {
+    nlohmann::json hm = h["module_stats"][j];
+    nlohmann::json lm = l["module_stats"][j];
+    const nlohmann::json h_image = hm["image"];
+    const nlohmann::json l_image = lm["image"];
+    hm.erase("image");
+    lm.erase("image");
+    EXPECT_EQ(hm, lm) << "module " << j + 1;
+    EXPECT_EQ(hm["decisions"], 200) << "module " << j + 1;
+    EXPECT_EQ(keys_of(h_image), (std::set<std::string>{"saved_rules", "saved_samples"})) << h_image.dump();
+    for (const char* key : {"saved_rules", "saved_samples"}) EXPECT_EQ(h_image[key], l_image[key]) << key;
+  }
+  EXPECT_EQ(h["images"]["saved"], 5);
+  EXPECT_EQ(h["images"]["saved"], l["images"]["saved"]);
+  EXPECT_EQ(h["images"]["save_failures"], l["images"]["save_failures"]);
 
   // The candump log decodes with the project's DBC; every frame is in the message set except the marker.
   const int decoded = run({kDecoder, "--summary", "--json", "--quiet", log}, dir, "decode");

@@ -1,6 +1,7 @@
 # Integration suite: the learning runner (sim_host/learning) end to end: the lockstep timeout, determinism, the
-# [learner]/[neurons] parser, the learning metrics and log, the `vertebra learn` command line, and a short
-# learning run of snake6 that must end above a speed threshold. Keep it under about two minutes in Debug.
+# [learner]/[neurons] parser, the learning metrics and log, the report's counters read from the frames, the
+# `vertebra learn` command line, and a short learning run of snake6 that must end above a speed threshold.
+# Keep it under about two minutes in Debug.
 add_executable(integration_tests
   lockstep_timeout_test.cpp
   determinism_test.cpp
