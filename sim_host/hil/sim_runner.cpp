@@ -215,18 +215,12 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
       });
 
   status.set(cycles_run, "writing");
-  learning::RunFacts facts;
-  facts.mode = "socketcan";
-  facts.seconds = static_cast<double>(cycles_run) * period;
-  facts.period = period;
-  facts.body_length = plant.body_length();
-  facts.net = files->recorder().net_progress();
-  facts.command_line = options.command_line;
-  Result<void> reported =
-      files->report(config, profile, facts, plant_node.failures(), cycle_stats, plan, readout);
+  const learning::RunFacts facts{"socketcan", cycles_run, options.command_line};
+  Result<void> reported = files->report(facts, plant_node.failures(), cycle_stats, plan, readout);
   if (!reported) return reported.error();
   nlohmann::json& summary = files->summary();
   const hal::CanPortCounters pc = port.counters();
+  const double simulated_s = static_cast<double>(cycles_run) * period;
   summary["socketcan"] = {{"iface", options.iface},
                           {"realtime", options.realtime},
                           {"timeout_s", options.timeout_s},
@@ -234,7 +228,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
                           {"cycles_timed_out", timed_out},
                           {"longest_cycle_wait_ms", std::chrono::duration<double, std::milli>(longest_wait).count()},
                           {"lockstep_wall_s", wall},
-                          {"simulated_s_per_wall_s", wall > 0 ? facts.seconds / wall : 0.0},
+                          {"simulated_s_per_wall_s", wall > 0 ? simulated_s / wall : 0.0},
                           {"plant_receive_overruns", pc.receive_overruns},
                           {"plant_send_dropped", pc.send_dropped},
                           {"plant_bus_errors", pc.bus_errors}};

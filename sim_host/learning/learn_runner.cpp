@@ -206,14 +206,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   };
   const ModuleReadout readout = read_out_modules(client, plant_node, plan, wait_for, [](const char*, int) {});
 
-  RunFacts facts;
-  facts.mode = "in-process";
-  facts.seconds = static_cast<double>(cycles) * period;
-  facts.period = period;
-  facts.body_length = plant.body_length();
-  facts.net = files->recorder().net_progress();
-  facts.command_line = options.command_line;
-  Result<void> reported = files->report(config, profile, facts, plant_node.failures(), cycle_stats, plan, readout);
+  const RunFacts facts{"in-process", cycles, options.command_line};
+  Result<void> reported = files->report(facts, plant_node.failures(), cycle_stats, plan, readout);
   if (!reported) return reported.error();
   Result<void> decided = decisions->finish();
   if (!decided) return decided.error();

@@ -82,13 +82,13 @@ Result<RunFiles> RunFiles::open(const std::string& out, const LoadedConfig& conf
   learning_start.no_reference_because = reference.why_none;
   auto log = LearningLog::open(out, profile.modules, learning_start);
   if (!log) return log.error();
-  const double period = config.robot.control.period;
-  return RunFiles(out, std::move(recorder.value()), std::move(log.value()),
-                  progress ? static_cast<double>(cycles) * period : -1.0, period);
+  const double total_s = static_cast<double>(cycles) * config.robot.control.period;
+  return RunFiles(out, config, profile, plant, std::move(recorder.value()), std::move(log.value()),
+                  progress ? total_s : -1.0);
 }
 
 void RunFiles::begin_cycles() {
-  if (progress_s_ >= 0.0) progress_ = std::make_unique<LearningProgress>(progress_s_, period_);
+  if (progress_s_ >= 0.0) progress_ = std::make_unique<LearningProgress>(progress_s_, config_->robot.control.period);
 }
 
 void RunFiles::cycle(const CycleResult& c, const std::vector<ModuleView>& views) {
@@ -101,17 +101,18 @@ void RunFiles::cycles_done() {
   if (progress_) progress_->finish();
 }
 
-Result<void> RunFiles::report(const LoadedConfig& config, const app::RobotProfile& profile, const RunFacts& facts,
-                              const std::vector<FailureEvent>& failures, const hal::BusStats& bus,
-                              const ReadoutPlan& plan, const ModuleReadout& readout) {
+Result<void> RunFiles::report(const RunFacts& facts, const std::vector<FailureEvent>& failures,
+                              const hal::BusStats& bus, const ReadoutPlan& plan, const ModuleReadout& readout) {
+  const double period = config_->robot.control.period;
+  const double seconds = static_cast<double>(facts.cycles) * period;
   nlohmann::json& summary = recorder_->summary();
   summary["mode"] = facts.mode;
-  summary["robot"] = config.robot.name();
-  summary["modules"] = profile.modules;
-  summary["control_period_s"] = facts.period;
+  summary["robot"] = config_->robot.name();
+  summary["modules"] = profile_->modules;
+  summary["control_period_s"] = period;
   summary["command_line"] = facts.command_line;
-  summary["profile"] = profile_summary(profile);
-  Result<void> finished = log_.finish(summary, facts.body_length, facts.net);
+  summary["profile"] = profile_summary(*profile_);
+  Result<void> finished = log_.finish(summary, plant_->body_length(), recorder_->net_progress());
   if (!finished) return finished.error();
 
   nlohmann::json failed = nlohmann::json::array();
@@ -119,7 +120,7 @@ Result<void> RunFiles::report(const LoadedConfig& config, const app::RobotProfil
     failed.push_back({{"module", f.module}, {"cycle", f.cycle}, {"time_s", f.time}, {"recovered", f.recovered}});
   }
   summary["module_failures"] = failed;
-  summary["bus"] = bus_summary(bus, facts.seconds);
+  summary["bus"] = bus_summary(bus, seconds);
 
   const float scale = app::RobotProfile::reward_scale();
   nlohmann::json per_module = nlohmann::json::array();

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -30,6 +31,7 @@
 #include "sim_host/learning/learning_progress.hpp"
 #include "sim_host/learning/plant_node.hpp"
 #include "sim_host/learning/rule_readout.hpp"
+#include "sim_host/plant.hpp"
 #include "sim_host/progress.hpp"
 #include "sim_host/recorder.hpp"
 #include "sim_host/reference_speeds.hpp"
@@ -48,11 +50,8 @@ struct ModuleReport {
 };
 
 struct RunFacts {
-  std::string mode;        // "in-process" or "socketcan"
-  double seconds = 0.0;    // simulated seconds of the cycles run
-  double period = 0.0;     // control period, s
-  double body_length = 0.0;
-  NetProgress net;         // over the last minute of the run (the recorder's)
+  std::string mode;          // "in-process" or "socketcan"
+  std::uint32_t cycles = 0;  // control cycles run
   std::string command_line;
 };
 
@@ -134,10 +133,10 @@ ModuleReadout read_out_modules(Client& client, const PlantNode<PlantPort>& plant
       report.rules_error = rules.error().message;
     }
     report.stats = module_counters(view, plant.heard()[index]);
-    const bool start_known = index < plan.image_starts.size();
     if (plan.save_images) {
-      nlohmann::json image =
-          start_known ? report_detail::image_start_summary(plan.image_starts[index]) : nlohmann::json::object();
+      nlohmann::json image = index < plan.image_starts.size()
+                                 ? report_detail::image_start_summary(plan.image_starts[index])
+                                 : nlohmann::json::object();
       const std::string skipped = plan.save_skipped ? plan.save_skipped(j) : std::string();
       if (!skipped.empty()) {
         image["save_skipped"] = skipped;
@@ -172,7 +171,7 @@ ModuleReadout read_out_modules(Client& client, const PlantNode<PlantPort>& plant
 class RunFiles {
  public:
   // log.csv, trajectory.bin (unless `trajectory` is false) and learning.csv in `out`; `--progress` on stderr
-  // when `progress`, over `cycles` periods.
+  // when `progress`, over `cycles` periods. `config`, `profile` and `plant` must outlive the RunFiles.
   static Result<RunFiles> open(const std::string& out, const LoadedConfig& config, const app::RobotProfile& profile,
                                Plant& plant, bool trajectory, bool progress, std::uint32_t cycles);
 
@@ -183,27 +182,28 @@ class RunFiles {
   // After the last cycle: ends the progress display.
   void cycles_done();
 
-  RunRecorder& recorder() { return *recorder_; }
   nlohmann::json& summary() { return recorder_->summary(); }
 
   // Adds the run's keys to summary.json (mode, robot, modules, control period, learning metrics, reference
-  // speed, module_failures, bus, module_stats, and `images` when the plan saved images) and writes the rule
-  // files.
-  Result<void> report(const LoadedConfig& config, const app::RobotProfile& profile, const RunFacts& facts,
-                      const std::vector<FailureEvent>& failures, const hal::BusStats& bus, const ReadoutPlan& plan,
-                      const ModuleReadout& readout);
+  // speed, module_failures, bus from `bus` (the cycles' traffic), module_stats, and `images` when the plan saved
+  // images) and writes the rule files.
+  Result<void> report(const RunFacts& facts, const std::vector<FailureEvent>& failures, const hal::BusStats& bus,
+                      const ReadoutPlan& plan, const ModuleReadout& readout);
   // Writes summary.json and closes every file; the summary.
   Result<nlohmann::json> finish();
 
  private:
-  RunFiles(std::string out, std::unique_ptr<RunRecorder> recorder, LearningLog log, double progress_s, double period)
-      : out_(std::move(out)), recorder_(std::move(recorder)), log_(std::move(log)), progress_s_(progress_s),
-        period_(period) {}
+  RunFiles(std::string out, const LoadedConfig& config, const app::RobotProfile& profile, const Plant& plant,
+           std::unique_ptr<RunRecorder> recorder, LearningLog log, double progress_s)
+      : out_(std::move(out)), config_(&config), profile_(&profile), plant_(&plant), recorder_(std::move(recorder)),
+        log_(std::move(log)), progress_s_(progress_s) {}
   std::string out_;
+  const LoadedConfig* config_;
+  const app::RobotProfile* profile_;
+  const Plant* plant_;
   std::unique_ptr<RunRecorder> recorder_;
   LearningLog log_;
   double progress_s_;  // the run's simulated length for --progress; < 0 without
-  double period_;
   std::unique_ptr<LearningProgress> progress_;  // from begin_cycles(), with --progress
 };
 

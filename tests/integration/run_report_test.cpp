@@ -67,10 +67,10 @@ TEST(RunReport, TheCountersFromTheFramesAreTheNodesOwn) {
   }
   Port& noise = bus.attach(16);
   protocol::CanFrame unknown;
-  unknown.id = 0x7AA;  // outside the message set
+  unknown.id = 0x03F;  // function code 0: outside the message set
   unknown.length = 1;
   protocol::CanFrame short_reward;
-  short_reward.id = protocol::type_filter_id(protocol::MessageType::kReward);  // REWARD, too short to decode
+  short_reward.id = protocol::make_id(protocol::MessageType::kReward, protocol::kPlantNodeId);  // too short to decode
   short_reward.length = 1;
 
   // 70 cycles: every disturbance is over by cycle 16, and the last pages of each kind go out at cycles 40
