@@ -71,11 +71,13 @@ nlohmann::json bus_summary(const hal::BusStats& stats, double seconds);
 // rotate, one every `error_page_every` cycles, so their counters may be up to three rotations old.
 nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard);
 
-// What a runner did with a module's learner image file before the first cycle. No frame carries it: a node
-// restores its image inside init(), before it is on the bus, and the refusal or the move aside of an unusable
-// file is the host's business. The in-process runner creates the nodes and handles their files, so it knows;
-// over SocketCAN each node says it on its own stderr and the supervisor checks the files before it starts
-// them, so the simulator has none of it (ReadoutPlan::image_starts stays empty there).
+// What a runner did with a module's learner image file before the first cycle: the one part of the report that
+// does not come from the frames. A node restores its image inside init(), before it is on the bus, and no
+// status page or parameter says whether that succeeded or why not (the counts alone could be read before cycle
+// 0 with "read param rule_count" and "window_fill", but not the outcome); the refusal or the move aside of an
+// unusable file is the host's business. The in-process runner creates the nodes and handles their files, so
+// it knows; over SocketCAN each node says it on its own stderr and the supervisor checks the files before it
+// starts them, so the simulator has none of it (ReadoutPlan::image_starts stays empty there).
 struct ImageStart {
   std::string file;
   bool restored = false;
