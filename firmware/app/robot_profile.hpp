@@ -17,7 +17,8 @@
 //                    its IMU or compass gives it). Not in the paper: its reward is the speed along the body's own
 //                    heading, which pays a robot going round in circles as much as one going somewhere. With a
 //                    reward for progress towards a goal, the reward depends on the heading, and a rule can only
-//                    predict what it can see: the head needs the bearing to steer (docs/learning.md).
+//                    predict what it can see: every module reads the bearing by default, so that the rules
+//                    that steer are common to all modules (wire_goal_bearing; docs/learning.md).
 // Each slot also has a scope: every neuron, the head only, or the followers only. Outside its scope the input is
 // absent, so its X predicates are false there (the paper's rule for neuron-specific inputs). The head's inputs
 // are slots of their own, not the followers' slots: the head's delayed output is not "the output of the neuron
@@ -374,14 +375,26 @@ constexpr core::LearnerParams step_learner() {
 }
 inline constexpr std::uint8_t kStepRewardHorizon = 6;
 
-// The goal bearing on input slot `slot`, head only, in `bins` equal sectors of the circle centred on "straight
-// ahead" (an odd count has a middle bin for "on course"); bins = 0 leaves the slot empty.
-constexpr void wire_goal_bearing(RobotProfile& p, std::size_t slot, std::uint8_t bins) {
+// The goal bearing on input slot `slot`, in `bins` equal sectors of the circle centred on "straight ahead" (an
+// odd count has a middle bin for "on course"); bins = 0 leaves the slot empty. Every module reads it by default
+// (kAll), each from its own SENSOR frame: the reward depends on the heading, so every module's rules must be able
+// to see it, and a rule such as "(bearing = left) & (y = turn left)" is then common to all modules and learned
+// from all their samples. Read by the head alone (kHead), the bearing explains the pay to one neuron, and the
+// followers' estimates of the wave fall whenever the body faces away from the goal (docs/learning.md).
+constexpr void wire_goal_bearing(RobotProfile& p, std::size_t slot, std::uint8_t bins,
+                                 InputScope scope = InputScope::kAll) {
   if (bins == 0 || slot >= Cap::kInputs) return;
   constexpr float kPi = 3.14159265358979f;
   p.inputs[slot].source = InputSource::kGoalBearing;
-  p.inputs[slot].scope = InputScope::kHead;
+  p.inputs[slot].scope = scope;
   p.inputs[slot].quantizer = core::Quantizer<Cap::kLevels>::uniform(-kPi, kPi, bins);
+}
+
+// Who reads the goal bearing, wherever `p` wires it (no change if it wires none).
+constexpr void set_bearing_scope(RobotProfile& p, InputScope scope) {
+  for (InputSpec& in : p.inputs) {
+    if (in.source == InputSource::kGoalBearing) in.scope = scope;
+  }
 }
 
 // The paper's snake wiring (Fig. 3): x1 = the previous neuron's delayed output (followers), x2 = the head's own
@@ -501,10 +514,12 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs
 // (AlphabetKind::kStep), and the paper's wiring read as phases: a follower's x1 is its feeder's last phase, the
 // head's x2 its own. The head keeps x3, its bending angle, in `angle_bins` bins over [-A, A] (0: none), and x4,
-// the goal bearing, in `bearing_bins` sectors (0: none).
+// the goal bearing, every module's, in `bearing_bins` sectors (0: none): 5 by default, with the two turn
+// outputs (Turn), the multiped's defaults too. With the bearing read by every module, the snake steers by them:
+// it reached a goal point in every one of 20 tuning runs (docs/learning.md, "Steering").
 constexpr RobotProfile snake_step_profile(std::uint8_t joints, std::uint8_t steps = 6, std::uint8_t deviations = 5,
                                           float amplitude = 1.0f, std::uint8_t angle_bins = 0,
-                                          std::uint8_t bearing_bins = 3, bool turns = false) {
+                                          std::uint8_t bearing_bins = 5, bool turns = true) {
   RobotProfile p = snake_cycle_profile(joints, steps, amplitude, angle_bins, bearing_bins);
   p.learner = step_learner();
   p.reward_horizon = kStepRewardHorizon;
@@ -569,7 +584,7 @@ constexpr RobotProfile multiped_cycle_profile(std::uint8_t modules, std::uint8_t
 
 // The multiped with the step alphabet (the default): the cycle alphabet's leg path in `steps` phases,
 // `deviations` outputs, and the snake's phase wiring: a follower's x1 is the previous module's last phase (heard
-// in its SAMPLE), the head's x2 its own; x4 the head's goal bearing in `bearing_bins` sectors: 5 by default,
+// in its SAMPLE), the head's x2 its own; x4 every module's goal bearing in `bearing_bins` sectors: 5 by default,
 // since with the snake's 3 the multiped held the goal's direction much less often (docs/learning.md); and by
 // default the two turn outputs (Turn), with which it holds the goal's direction far more often. The paper's
 // multiped reads the previous module's leg angles instead: a step needs the phase it steps from, and with the

@@ -47,11 +47,17 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     t.boolean("turns", turns);
     return turns;
   };
+  // Who reads the goal bearing (robot_profile.hpp, wire_goal_bearing): every module, or the head alone.
+  const auto read_bearing_scope = [&t](app::RobotProfile& p) {
+    std::string scope = "all";
+    t.choice("bearing_scope", scope, {"all", "head"});
+    app::set_bearing_scope(p, scope == "head" ? app::InputScope::kHead : app::InputScope::kAll);
+  };
   if (robot.kind == RobotKind::kSnake && phased) {
     const bool step = alphabet == "step";
     int steps = 6;
     int bins = step ? 0 : 3;
-    int bearing_bins = step ? 3 : 0;
+    int bearing_bins = step ? 5 : 0;  // snake_step_profile's default; the cycle alphabet's none
     double amplitude = 1.0;
     t.integer("cycle_steps", steps, 3, std::min(max_outputs, max_bins));
     t.number("output_amplitude", amplitude, 0.0, robot.limits.horizontal, true);
@@ -61,8 +67,9 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     const auto a = static_cast<float>(amplitude);
     const auto ab = static_cast<std::uint8_t>(bins);
     const auto bb = static_cast<std::uint8_t>(bearing_bins);
-    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns(false))
+    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns(true))
                    : app::snake_cycle_profile(n, s, a, ab, bb);
+    read_bearing_scope(profile);
   } else if (robot.kind == RobotKind::kSnake) {
     int levels = 3;
     double amplitude = 0.8;
@@ -93,6 +100,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
       profile = app::multiped_step_profile(n, s, read_deviations(steps), static_cast<float>(swing),
                                            static_cast<float>(lift), static_cast<float>(lift_phase),
                                            static_cast<std::uint8_t>(bearing_bins), read_turns(true));
+      read_bearing_scope(profile);
     } else {
       int swing_bins = 3;
       int lift_bins = 3;

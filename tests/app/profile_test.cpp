@@ -87,6 +87,27 @@ TEST(Profile, MultipedCycleAlphabetIsTheMetachronalLegTrajectory) {
   EXPECT_EQ(p.validate(), ProfileError::kOk);
 }
 
+// The step profiles' defaults: every module reads the goal bearing (5 sectors), and the two turn outputs follow
+// the deviations; set_bearing_scope gives the bearing back to the head alone.
+TEST(Profile, StepProfilesGiveEveryModuleTheBearing) {
+  for (RobotProfile p : {snake_step_profile(5), multiped_step_profile(6)}) {
+    EXPECT_EQ(p.inputs[3].source, InputSource::kGoalBearing);
+    EXPECT_EQ(p.inputs[3].scope, InputScope::kAll);
+    EXPECT_EQ(p.inputs[3].quantizer.levels(), 5);
+    EXPECT_EQ(p.turn_outputs, 2);
+    EXPECT_EQ(p.outputs, 7);
+    for (std::uint8_t j = 0; j < p.modules; ++j) EXPECT_TRUE(p.input_present(j, 3)) << int{j};
+    EXPECT_EQ(p.validate(), ProfileError::kOk);
+    set_bearing_scope(p, InputScope::kHead);
+    EXPECT_TRUE(p.input_present(0, 3));
+    for (std::uint8_t j = 1; j < p.modules; ++j) EXPECT_FALSE(p.input_present(j, 3)) << int{j};
+  }
+  // A profile with no bearing input is left as it is.
+  RobotProfile none = snake_step_profile(5, 6, 5, 1.0f, 0, 0);
+  set_bearing_scope(none, InputScope::kHead);
+  for (std::uint8_t j = 0; j < none.modules; ++j) EXPECT_FALSE(none.input_present(j, 3)) << int{j};
+}
+
 TEST(Profile, CycleAlphabetBeyondTheCapacityIsRefused) {
   const RobotProfile p = snake_cycle_profile(5, static_cast<std::uint8_t>(Cap::kOutputs + 1), 1.0f, 3);
   EXPECT_EQ(p.validate(), ProfileError::kTooManyOutputs);

@@ -110,10 +110,25 @@ TEST(ProfileConfig, StepAlphabetKeys) {
   EXPECT_FALSE(load(kMultiped + "[neurons]\nswing_bins = 3\n").ok);
 }
 
+TEST(ProfileConfig, BearingScopeChoosesWhoReadsTheBearing) {
+  for (const std::string& robot : {kSnake, kMultiped}) {
+    const Loaded all = load(robot + "[neurons]\nbearing_scope = \"all\"\n");
+    ASSERT_TRUE(all.ok) << all.error;
+    EXPECT_EQ(all.profile.inputs[3].scope, app::InputScope::kAll);
+    const Loaded head = load(robot + "[neurons]\nbearing_scope = \"head\"\n");
+    ASSERT_TRUE(head.ok) << head.error;
+    EXPECT_EQ(head.profile.inputs[3].source, app::InputSource::kGoalBearing);
+    EXPECT_EQ(head.profile.inputs[3].scope, app::InputScope::kHead);
+    expect_error_at(load(robot + "[neurons]\nbearing_scope = \"tail\"\n"), 5, "neurons.bearing_scope");
+  }
+  // The levels alphabet has no bearing to scope.
+  EXPECT_FALSE(load(kSnake + "[neurons]\nalphabet = \"levels\"\nbearing_scope = \"head\"\n").ok);
+}
+
 TEST(ProfileConfig, TurnsAddTwoOutputsAfterTheDeviations) {
   const Loaded snake = load(kSnake + "[neurons]\nturns = true\n");
   ASSERT_TRUE(snake.ok) << snake.error;
-  expect_same(snake.profile, app::snake_step_profile(5, 6, 5, 1.0f, 0, 3, true));
+  expect_same(snake.profile, app::snake_step_profile(5, 6, 5, 1.0f, 0, 5, true));
   EXPECT_EQ(snake.profile.outputs, 7);
   EXPECT_EQ(snake.profile.deviations(), 5);
   EXPECT_EQ(snake.profile.turn_outputs, 2);
