@@ -48,13 +48,13 @@ TEST(BaselinesLearn, TheEvolutionStrategyFindsASnakeGait) {
 }
 
 TEST(BaselinesLearn, QLearningFindsAWaveWithThreeDeviations) {
-  // Random ties (no prior for the wave), three deviations (0, +1, -1) and 6-step returns. Measured when set:
-  // 0.048 m/s, then 0.127 m/s. Over full budgets Q-learning from a random start does little (docs/comparison.md).
+  // Random ties (no prior for the wave), three deviations (0, +1, -1) and no turn outputs, the bearing read by the
+  // head alone in 3 sectors (the earlier wiring), and 6-step returns. Measured when set: 0.048 m/s, then 0.127 m/s. Over full budgets Q-learning from a random start does little (docs/comparison.md).
   const std::string dir = scratch_dir();
   std::filesystem::create_directories(scratch_root());
   const std::string robot = (scratch_root() / "snake6_three_deviations.toml").string();
   std::ofstream(robot) << vertebra::test::read_file(source_path("configs/snake6.toml"))
-                       << "\n[neurons]\ndeviations = 3\n";
+                       << "\n[neurons]\ndeviations = 3\nturns = false\nbearing_bins = 3\nbearing_scope = \"head\"\n";
   auto loaded = load_robot_config(robot);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   auto profile = learning::load_profile(*loaded);

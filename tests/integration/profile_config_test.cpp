@@ -97,9 +97,9 @@ TEST(ProfileConfig, DefaultsAreTheFirmwaresProfiles) {
 
 TEST(ProfileConfig, StepAlphabetKeys) {
   const Loaded snake = load(kSnake + "[neurons]\nalphabet = \"step\"\ncycle_steps = 8\ndeviations = 3\n"
-                                     "output_amplitude = 0.9\nangle_bins = 5\nbearing_bins = 7\n");
+                                     "output_amplitude = 0.9\nangle_bins = 5\nbearing_bins = 7\nturns = false\n");
   ASSERT_TRUE(snake.ok) << snake.error;
-  expect_same(snake.profile, app::snake_step_profile(5, 8, 3, 0.9f, 5, 7));
+  expect_same(snake.profile, app::snake_step_profile(5, 8, 3, 0.9f, 5, 7, false));
   EXPECT_EQ(snake.profile.phases, 8);
   EXPECT_EQ(snake.profile.outputs, 3);
   const Loaded multiped = load(kMultiped + "[neurons]\ncycle_steps = 4\ndeviations = 4\nbearing_bins = 0\n");
