@@ -97,9 +97,9 @@ TEST(ProfileConfig, DefaultsAreTheFirmwaresProfiles) {
 
 TEST(ProfileConfig, StepAlphabetKeys) {
   const Loaded snake = load(kSnake + "[neurons]\nalphabet = \"step\"\ncycle_steps = 8\ndeviations = 3\n"
-                                     "output_amplitude = 0.9\nangle_bins = 5\nbearing_bins = 7\n");
+                                     "output_amplitude = 0.9\nangle_bins = 5\nbearing_bins = 7\nturns = false\n");
   ASSERT_TRUE(snake.ok) << snake.error;
-  expect_same(snake.profile, app::snake_step_profile(5, 8, 3, 0.9f, 5, 7));
+  expect_same(snake.profile, app::snake_step_profile(5, 8, 3, 0.9f, 5, 7, false));
   EXPECT_EQ(snake.profile.phases, 8);
   EXPECT_EQ(snake.profile.outputs, 3);
   const Loaded multiped = load(kMultiped + "[neurons]\ncycle_steps = 4\ndeviations = 4\nbearing_bins = 0\n");
@@ -110,10 +110,25 @@ TEST(ProfileConfig, StepAlphabetKeys) {
   EXPECT_FALSE(load(kMultiped + "[neurons]\nswing_bins = 3\n").ok);
 }
 
+TEST(ProfileConfig, BearingScopeChoosesWhoReadsTheBearing) {
+  for (const std::string& robot : {kSnake, kMultiped}) {
+    const Loaded all = load(robot + "[neurons]\nbearing_scope = \"all\"\n");
+    ASSERT_TRUE(all.ok) << all.error;
+    EXPECT_EQ(all.profile.inputs[3].scope, app::InputScope::kAll);
+    const Loaded head = load(robot + "[neurons]\nbearing_scope = \"head\"\n");
+    ASSERT_TRUE(head.ok) << head.error;
+    EXPECT_EQ(head.profile.inputs[3].source, app::InputSource::kGoalBearing);
+    EXPECT_EQ(head.profile.inputs[3].scope, app::InputScope::kHead);
+    expect_error_at(load(robot + "[neurons]\nbearing_scope = \"tail\"\n"), 5, "neurons.bearing_scope");
+  }
+  // The levels alphabet has no bearing to scope.
+  EXPECT_FALSE(load(kSnake + "[neurons]\nalphabet = \"levels\"\nbearing_scope = \"head\"\n").ok);
+}
+
 TEST(ProfileConfig, TurnsAddTwoOutputsAfterTheDeviations) {
   const Loaded snake = load(kSnake + "[neurons]\nturns = true\n");
   ASSERT_TRUE(snake.ok) << snake.error;
-  expect_same(snake.profile, app::snake_step_profile(5, 6, 5, 1.0f, 0, 3, true));
+  expect_same(snake.profile, app::snake_step_profile(5, 6, 5, 1.0f, 0, 5, true));
   EXPECT_EQ(snake.profile.outputs, 7);
   EXPECT_EQ(snake.profile.deviations(), 5);
   EXPECT_EQ(snake.profile.turn_outputs, 2);
