@@ -69,23 +69,24 @@ if(benchmark_FOUND)
   vertebra_strict(bench_sim_physics)
 endif()
 
-# The learning runner: the plant as a bus node and the module firmware (firmware/app) over the host HAL.
-add_library(vertebra_learning STATIC
-  learning/profile_config.cpp
-  learning/learning_log.cpp
-  learning/learning_progress.cpp
-  learning/decision_log.cpp
-  learning/rule_text.cpp
-  learning/image_files.cpp
-  learning/learn_runner.cpp
-  learning/run_report.cpp
-  learning/credit_probe.cpp
+# The lockstep kit: the plant as a bus node, the module profile from TOML, the run's files and report, and the
+# in-process runner of the module firmware (firmware/app) over the host HAL; hil/ builds its SocketCAN runner on it.
+add_library(vertebra_lockstep STATIC
+  lockstep/profile_config.cpp
+  lockstep/learning_log.cpp
+  lockstep/learning_progress.cpp
+  lockstep/decision_log.cpp
+  lockstep/rule_text.cpp
+  lockstep/image_files.cpp
+  lockstep/learn_runner.cpp
+  lockstep/run_report.cpp
+  lockstep/credit_probe.cpp
 )
-target_include_directories(vertebra_learning PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vertebra_learning PUBLIC vertebra_sim vertebra_app vertebra_hal_host)
-vertebra_strict(vertebra_learning)
+target_include_directories(vertebra_lockstep PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vertebra_lockstep PUBLIC vertebra_sim vertebra_app vertebra_hal_host)
+vertebra_strict(vertebra_lockstep)
 target_sources(vertebra_cli PRIVATE cli/cmd_learn.cpp)
-target_link_libraries(vertebra_cli PUBLIC vertebra_learning)
+target_link_libraries(vertebra_cli PUBLIC vertebra_lockstep)
 
 # Baseline controllers on the same body (sim_host/baselines, docs/comparison.md): `vertebra baseline`.
 add_library(vertebra_baselines STATIC
@@ -101,7 +102,7 @@ add_library(vertebra_baselines STATIC
   baselines/runner.cpp
 )
 target_include_directories(vertebra_baselines PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vertebra_baselines PUBLIC vertebra_learning)
+target_link_libraries(vertebra_baselines PUBLIC vertebra_lockstep)
 vertebra_strict(vertebra_baselines)
 target_sources(vertebra_cli PRIVATE cli/cmd_baseline.cpp)
 target_link_libraries(vertebra_cli PUBLIC vertebra_baselines)
@@ -115,7 +116,7 @@ add_library(vertebra_hil STATIC
   hil/supervisor.cpp
 )
 target_include_directories(vertebra_hil PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vertebra_hil PUBLIC vertebra_learning)
+target_link_libraries(vertebra_hil PUBLIC vertebra_lockstep)
 vertebra_strict(vertebra_hil)
 target_sources(vertebra_cli PRIVATE cli/learn_report.cpp cli/cmd_node.cpp cli/cmd_sim.cpp cli/cmd_hil.cpp cli/cmd_credit.cpp)
 target_link_libraries(vertebra_cli PUBLIC vertebra_hil)

@@ -2,7 +2,7 @@
 // inputs are wired (the neural circuits, Fig. 3 and Fig. 5, of the paper "Adaptive Locomotion Control System for
 // Modular Robots"), the output alphabet (which joint targets each output index stands for), and the learner's
 // parameters. Every module of a robot holds the same profile; the module id selects its own neuron. A plain value:
-// compiled into an MCU image, or built from a TOML file on the host (sim_host/learning/profile_config.*).
+// compiled into an MCU image, or built from a TOML file on the host (sim_host/lockstep/profile_config.*).
 //
 // Wiring, as in the paper, generalised to N modules. Neuron N_j (module id j, neuron index j-1) has a *feeder*:
 // itself for the head N_1, its predecessor N_{j-1} otherwise. Each input slot names what it carries:

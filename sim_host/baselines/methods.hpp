@@ -41,7 +41,7 @@ Result<MethodOutcome> run_spsa(const MethodRun& run);
 Result<MethodOutcome> run_es(const MethodRun& run);
 Result<MethodOutcome> run_q(const MethodRun& run);
 
-// The seed of stream `index` of run seed `seed` (modules, episodes): learning::module_seed's splitmix64.
+// The seed of stream `index` of run seed `seed` (modules, episodes): lockstep::module_seed's splitmix64.
 std::uint64_t stream_seed(std::uint64_t seed, int index);
 
 // A "t=... s" line on stderr every 60 simulated seconds, with BaselineOptions::progress.

@@ -15,7 +15,7 @@
 #include "sim_host/baselines/es.hpp"
 #include "sim_host/baselines/methods.hpp"
 #include "sim_host/gaits.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 #include "sim_host/plant.hpp"
 
 namespace vertebra::sim::baselines {
@@ -72,7 +72,7 @@ Result<MethodOutcome> run_es(const MethodRun& run) {
   for (const GaitParameterInfo& p : gait_parameters(kind)) columns.emplace_back(p.name);
   std::vector<double> values(columns.size());
 
-  auto created = learning::create_plant(run.config.robot, run.profile, run.options.seed);
+  auto created = lockstep::create_plant(run.config.robot, run.profile, run.options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
   plant.set_mission(run.options.mission);
@@ -106,7 +106,7 @@ Result<MethodOutcome> run_es(const MethodRun& run) {
   };
   // A new robot at the start pose; the first episode uses the plant every method starts with.
   const auto reset = [&]() -> Result<void> {
-    auto fresh = learning::create_plant(run.config.robot, run.profile, stream_seed(run.options.seed, 1000 + episodes));
+    auto fresh = lockstep::create_plant(run.config.robot, run.profile, stream_seed(run.options.seed, 1000 + episodes));
     if (!fresh) return fresh.error();
     plant = std::move(fresh.value());
     plant.set_mission(run.options.mission);

@@ -11,7 +11,7 @@
 #include "firmware/core/sample.hpp"
 #include "sim_host/baselines/methods.hpp"
 #include "sim_host/baselines/qlearning.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 #include "sim_host/plant.hpp"
 
 namespace vertebra::sim::baselines {
@@ -78,7 +78,7 @@ struct StateCode {
 
 Result<MethodOutcome> run_q(const MethodRun& run) {
   const app::RobotProfile& profile = run.profile;
-  auto created = learning::create_plant(run.config.robot, profile, run.options.seed);
+  auto created = lockstep::create_plant(run.config.robot, profile, run.options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
   plant.set_mission(run.options.mission);

@@ -8,7 +8,7 @@
 
 #include "sim_host/baselines/cpg.hpp"
 #include "sim_host/baselines/methods.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 #include "sim_host/plant.hpp"
 
 namespace vertebra::sim::baselines {
@@ -34,7 +34,7 @@ Result<MethodOutcome> run_spsa(const MethodRun& run) {
   if (!(s.min_frequency_hz < s.max_frequency_hz)) {
     return Error{"--set min_frequency_hz must be below max_frequency_hz"};
   }
-  auto created = learning::create_plant(run.config.robot, run.profile, run.options.seed);
+  auto created = lockstep::create_plant(run.config.robot, run.profile, run.options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
   plant.set_mission(run.options.mission);

@@ -6,13 +6,13 @@
 #include <utility>
 
 #include "sim_host/baselines/methods.hpp"
-#include "sim_host/learning/learn_runner.hpp"
+#include "sim_host/lockstep/learn_runner.hpp"
 #include "sim_host/run_dir.hpp"
 #include "sim_host/version.hpp"
 
 namespace vertebra::sim::baselines {
 
-std::uint64_t stream_seed(std::uint64_t seed, int index) { return learning::module_seed(seed, index); }
+std::uint64_t stream_seed(std::uint64_t seed, int index) { return lockstep::module_seed(seed, index); }
 
 void report_progress(const MethodRun& run, const BaselineLog& log, double& next) {
   if (!run.options.progress || log.time() + 1e-9 < next) return;

@@ -10,7 +10,7 @@
 #include "sim_host/baselines/settings.hpp"
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/run_flags.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 #include "sim_host/run_dir.hpp"
 
 namespace vertebra::sim::cli {
@@ -35,7 +35,7 @@ void run_baseline_command(const BaselineCommand& cmd) {
   }
   const LoadedConfig loaded = load_robot(cmd.robot);
   // The profile gives Q-learning the neurons' inputs and outputs, and every method the module count.
-  auto profile = learning::load_profile(loaded);
+  auto profile = lockstep::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
   baselines::BaselineOptions options;
   options.seconds = cmd.run.seconds;

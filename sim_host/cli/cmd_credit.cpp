@@ -1,4 +1,4 @@
-// vertebra credit: the credit probe (sim_host/learning/credit_probe.hpp). Runs the scripted travelling wave of a
+// vertebra credit: the credit probe (sim_host/lockstep/credit_probe.hpp). Runs the scripted travelling wave of a
 // cycle alphabet with some of the modules' decisions random, and prints how far one decision moves the reward it
 // is credited with, and the samples a law test would need to see it.
 #include <cmath>
@@ -8,20 +8,20 @@
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
-#include "sim_host/learning/credit_probe.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/credit_probe.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 
 namespace vertebra::sim::cli {
 namespace {
 
 struct CreditCommand {
   RobotFlags robot;
-  learning::CreditOptions options;
+  lockstep::CreditOptions options;
   MissionFlags mission;
   bool json = false;
 };
 
-void print_group(const char* name, const learning::CreditGroup& g) {
+void print_group(const char* name, const lockstep::CreditGroup& g) {
   std::printf("  %-9s  wave %.4f m/s (n %llu)  other %.4f m/s (n %llu)  sd %.4f  d = %+.3f  ", name, g.wave_mean,
               static_cast<unsigned long long>(g.wave_n), g.other_mean, static_cast<unsigned long long>(g.other_n),
               g.sd, g.d);
@@ -36,14 +36,14 @@ void print_group(const char* name, const learning::CreditGroup& g) {
 
 void run_credit_command(const CreditCommand& cmd) {
   const LoadedConfig loaded = load_robot(cmd.robot);
-  auto profile = learning::load_profile(loaded);
+  auto profile = lockstep::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
-  learning::CreditOptions options = cmd.options;
+  lockstep::CreditOptions options = cmd.options;
   options.mission = mission_from_flags(cmd.mission, loaded.robot.kind);
-  auto result = learning::run_credit_probe(loaded, *profile, options);
+  auto result = lockstep::run_credit_probe(loaded, *profile, options);
   if (!result) throw CommandError(result.error().message);
   if (cmd.json) {
-    std::printf("%s\n", learning::to_json(*result).dump(2).c_str());
+    std::printf("%s\n", lockstep::to_json(*result).dump(2).c_str());
     return;
   }
   std::printf("%s, %d phases: head follows the wave with p = %.2f, followers with p = %.2f; %d periods, seed %llu\n",

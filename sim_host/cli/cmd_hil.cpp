@@ -12,11 +12,11 @@
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
-#include "sim_host/learning/image_files.hpp"
+#include "sim_host/lockstep/image_files.hpp"
 #include "sim_host/run_dir.hpp"
 #include "sim_host/hil/supervisor.hpp"
-#include "sim_host/learning/learn_runner.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/learn_runner.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 
 namespace vertebra::sim::cli {
 namespace {
@@ -56,7 +56,7 @@ void run_hil_command(const HilCommand& cmd) {
   hil::StopSignals stop;
   // Everything the children would refuse is refused here first, before any process starts.
   const LoadedConfig loaded = load_robot(cmd.robot);
-  auto profile = learning::load_profile(loaded);
+  auto profile = lockstep::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
   {
     auto probe = hal::SocketCanPort::open(cmd.iface);
@@ -70,14 +70,14 @@ void run_hil_command(const HilCommand& cmd) {
     // aside with --fresh-images (the node then finds none).
     std::string refused;
     for (int j = 1; j <= profile->modules; ++j) {
-      const std::string path = learning::image_path(cmd.images, j);
-      const learning::ImageCheck check = learning::check_image(*profile, j, path);
+      const std::string path = lockstep::image_path(cmd.images, j);
+      const lockstep::ImageCheck check = lockstep::check_image(*profile, j, path);
       if (check.usable()) continue;
       if (!cmd.fresh_images) {
         refused += "\n  module " + std::to_string(j) + ": " + path + ": " + check.problem;
         continue;
       }
-      auto moved = learning::move_image_aside(path, learning::problem_suffix(check.result));
+      auto moved = lockstep::move_image_aside(path, lockstep::problem_suffix(check.result));
       if (!moved) throw CommandError(moved.error().message);
       std::fprintf(stderr, "module %d: its image %s could not be used (%s): moved to %s; it starts with no rules\n", j,
                    path.c_str(), check.problem.c_str(), moved->c_str());
@@ -101,7 +101,7 @@ void run_hil_command(const HilCommand& cmd) {
                          "--cycle-timeout-ms", exact_arg(cmd.node_cycle_timeout_ms), "--quiet"}};
     node.argv.insert(node.argv.end(), robot.begin(), robot.end());
     if (!cmd.images.empty()) {
-      node.argv.insert(node.argv.end(), {"--image", learning::image_path(cmd.images, j)});
+      node.argv.insert(node.argv.end(), {"--image", lockstep::image_path(cmd.images, j)});
     }
     if (!cmd.status_dir.empty()) {
       node.argv.insert(node.argv.end(), {"--status-file", cmd.status_dir + "/node" + std::to_string(j) + ".status"});

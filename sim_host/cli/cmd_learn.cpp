@@ -13,8 +13,8 @@
 #include "sim_host/cli/learn_report.hpp"
 #include "sim_host/cli/live_view.hpp"
 #include "sim_host/cli/run_flags.hpp"
-#include "sim_host/learning/learn_runner.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/learn_runner.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 #include "sim_host/run_dir.hpp"
 
 namespace vertebra::sim::cli {
@@ -36,9 +36,9 @@ struct LearnCommand {
 
 // MODULE@SECONDS. The syntax is checked here; whether MODULE is one of the robot's and SECONDS a finite time
 // >= 0 is said separately, naming the problem.
-learning::ModuleKill parse_kill(const std::string& text, int modules) {
+lockstep::ModuleKill parse_kill(const std::string& text, int modules) {
   const auto at = text.find('@');
-  learning::ModuleKill k;
+  lockstep::ModuleKill k;
   bool syntax = at != std::string::npos && at > 0;
   if (syntax) {
     const std::string module = text.substr(0, at);
@@ -73,9 +73,9 @@ int image_save_failures(const nlohmann::json& summary) {
 
 void run_learn_command(const LearnCommand& cmd) {
   const LoadedConfig loaded = load_robot(cmd.robot);
-  auto profile = learning::load_profile(loaded);
+  auto profile = lockstep::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
-  learning::LearnOptions options;
+  lockstep::LearnOptions options;
   options.seconds = cmd.run.seconds;
   options.seed = cmd.run.seed;
   options.out = cmd.run.out;
@@ -96,10 +96,10 @@ void run_learn_command(const LearnCommand& cmd) {
   }
   const auto start = std::chrono::steady_clock::now();
   std::optional<Result<nlohmann::json>> result;
-  const auto learn = [&](learning::RunObserver* observer) {
-    learning::LearnOptions watched = options;
+  const auto learn = [&](lockstep::RunObserver* observer) {
+    lockstep::LearnOptions watched = options;
     watched.observer = observer;
-    result.emplace(learning::run_learn(loaded, *profile, watched));
+    result.emplace(lockstep::run_learn(loaded, *profile, watched));
   };
   if (cmd.view) {
     learn_with_view(cmd.run.out, learn, cmd.view_frames, cmd.view_screenshot);

@@ -7,7 +7,7 @@
 #include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/hil/node_runner.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 
 namespace vertebra::sim::cli {
 namespace {
@@ -28,7 +28,7 @@ void run_node_command(const NodeCommand& cmd) {
   // Signals are blocked first, so a SIGTERM that comes while the robot file loads still ends the node cleanly.
   hil::StopSignals stop;
   const LoadedConfig loaded = load_robot(cmd.robot);
-  auto profile = learning::load_profile(loaded);
+  auto profile = lockstep::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
   hil::NodeOptions options;
   options.iface = cmd.iface;

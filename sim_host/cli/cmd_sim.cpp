@@ -10,7 +10,7 @@
 #include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/hil/sim_runner.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 
 namespace vertebra::sim::cli {
 namespace {
@@ -34,7 +34,7 @@ struct SimCommand {
 int run_sim_command(const SimCommand& cmd) {
   hil::StopSignals stop;
   const LoadedConfig loaded = load_robot(cmd.robot);
-  auto profile = learning::load_profile(loaded);
+  auto profile = lockstep::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
   hil::SimOptions options;
   options.iface = cmd.iface;

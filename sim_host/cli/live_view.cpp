@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sim_host/goal.hpp"
-#include "sim_host/learning/plant_node.hpp"
+#include "sim_host/lockstep/plant_node.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/viz/viewer.hpp"
 
@@ -28,7 +28,7 @@ sim::TrajectoryFrame frame_of(const Plant& plant) {
 }
 
 // What the runner's thread hands to the viewer's: everything since the viewer last took it, under one lock.
-class LiveFeed final : public learning::RunObserver, public viz::LiveSource {
+class LiveFeed final : public lockstep::RunObserver, public viz::LiveSource {
  public:
   void started(const Plant& plant, const Mission& mission) override {
     std::lock_guard lock(mutex_);
@@ -64,7 +64,7 @@ class LiveFeed final : public learning::RunObserver, public viz::LiveSource {
     next_rules_ = rules;
   }
 
-  void cycle(const Plant& plant, const learning::CycleResult& c, const std::vector<learning::ModuleView>& views) override {
+  void cycle(const Plant& plant, const lockstep::CycleResult& c, const std::vector<lockstep::ModuleView>& views) override {
     std::unique_lock lock(mutex_);
     frames_.push_back(frame_of(plant));
     decision_t_.push_back(c.step.time);
@@ -74,7 +74,7 @@ class LiveFeed final : public learning::RunObserver, public viz::LiveSource {
     log_.push_back({c.step.time, c.step.com.x, c.step.com.y, c.step.com.z, c.step.reward_mps, c.step.heading_speed_mps});
     std::vector<double> row = {c.step.time, 0.0, 0.0, 0.0};
     double randoms = 0.0;
-    for (const learning::ModuleView& v : views) {
+    for (const lockstep::ModuleView& v : views) {
       row[1] += v.common_rules / static_cast<double>(std::max<std::size_t>(1, views.size()));
       row[2] += v.specific_rules;
       randoms += v.random_output ? 1.0 : 0.0;
@@ -177,7 +177,7 @@ class LiveFeed final : public learning::RunObserver, public viz::LiveSource {
 
 bool viewer_built() { return true; }
 
-void learn_with_view(const std::string& out_dir, const std::function<void(learning::RunObserver*)>& learn, long frames,
+void learn_with_view(const std::string& out_dir, const std::function<void(lockstep::RunObserver*)>& learn, long frames,
                      const std::string& screenshot) {
   LiveFeed feed;
   std::exception_ptr failure;

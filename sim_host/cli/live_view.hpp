@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "sim_host/learning/learn_runner.hpp"
+#include "sim_host/lockstep/learn_runner.hpp"
 
 namespace vertebra::sim::cli {
 
@@ -22,7 +22,7 @@ inline constexpr const char* kNoViewer =
 // here. A window that cannot be opened is reported on stderr and the run goes on without it.
 // `frames` > 0 closes the window after that many frames, saving the last as the PNG `screenshot` unless it is ""
 // (scripted runs, tests).
-void learn_with_view(const std::string& out_dir, const std::function<void(learning::RunObserver*)>& learn,
+void learn_with_view(const std::string& out_dir, const std::function<void(lockstep::RunObserver*)>& learn,
                      long frames = 0, const std::string& screenshot = "");
 
 }  // namespace vertebra::sim::cli

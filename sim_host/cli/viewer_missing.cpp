@@ -24,7 +24,7 @@ void add_render_command(CLI::App& app) { add_stub(app, "render", "Render a run t
 
 bool viewer_built() { return false; }
 
-void learn_with_view(const std::string&, const std::function<void(learning::RunObserver*)>&, long, const std::string&) {
+void learn_with_view(const std::string&, const std::function<void(lockstep::RunObserver*)>&, long, const std::string&) {
   missing("vertebra learn --view");
 }
 

@@ -13,8 +13,8 @@
 #include "hal/host/socketcan_port.hpp"
 #include "protocol/ids.hpp"
 #include "sim_host/hil/status_file.hpp"
-#include "sim_host/learning/image_files.hpp"
-#include "sim_host/learning/learn_runner.hpp"
+#include "sim_host/lockstep/image_files.hpp"
+#include "sim_host/lockstep/learn_runner.hpp"
 
 namespace vertebra::sim::hil {
 namespace {
@@ -67,18 +67,18 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
   std::optional<hal::FileStorage> store;
   if (!options.image.empty()) store.emplace(options.image, app::kMaxImageSize<app::Cap>);
   Node node(node_port.value(), *joint, clock, store ? &*store : nullptr);
-  const std::uint64_t seed = learning::module_seed(options.run_seed, options.module);
+  const std::uint64_t seed = lockstep::module_seed(options.run_seed, options.module);
   app::NodeInitError e = node.init(profile, id, seed);
   std::string moved_aside;
   if (e == app::NodeInitError::kOk && node.keeps_unusable_image()) {
     // An image the node could not use is never overwritten by a later save-rules.
-    const std::string why = learning::restore_problem(node.restored(), *store);
+    const std::string why = lockstep::restore_problem(node.restored(), *store);
     if (!options.fresh_image) {
       return Error{"node " + std::to_string(options.module) + ": the image " + options.image +
                    " cannot be used: " + why + "; it is kept and the node did not start. Use another --image, or "
                    "pass --fresh-image to move it aside and start with no rules"};
     }
-    auto moved = learning::move_image_aside(options.image, learning::problem_suffix(node.restored()));
+    auto moved = lockstep::move_image_aside(options.image, lockstep::problem_suffix(node.restored()));
     if (!moved) return Error{"node " + std::to_string(options.module) + ": " + moved.error().message};
     moved_aside = *moved;
     std::fprintf(stderr, "node %d: the image %s could not be used (%s): moved to %s; starting with no rules\n",

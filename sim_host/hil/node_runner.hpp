@@ -19,7 +19,7 @@ namespace vertebra::sim::hil {
 struct NodeOptions {
   std::string iface;
   int module = 1;                 // module id, 1..profile.modules
-  std::uint64_t run_seed = 1;     // the run's seed: the node's own is learning::module_seed(run_seed, module)
+  std::uint64_t run_seed = 1;     // the run's seed: the node's own is lockstep::module_seed(run_seed, module)
   // How long the node waits after SYNC for its REWARD and SENSOR before it decides without them. The robot
   // file's [learner] cycle_timeout is sized for a bus where the plant answers at once; between processes on a
   // shared machine a scheduling delay must never make a node act early (that would change what it learns).

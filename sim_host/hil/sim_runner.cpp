@@ -9,9 +9,9 @@
 #include "hal/host/socketcan_port.hpp"
 #include "sim_host/hil/bus_monitor.hpp"
 #include "sim_host/hil/status_file.hpp"
-#include "sim_host/learning/profile_config.hpp"
-#include "sim_host/learning/plant_node.hpp"
-#include "sim_host/learning/run_report.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
+#include "sim_host/lockstep/plant_node.hpp"
+#include "sim_host/lockstep/run_report.hpp"
 #include "sim_host/plant.hpp"
 
 namespace vertebra::sim::hil {
@@ -103,7 +103,7 @@ template <class PlantNode>
 std::string missing_reports(const PlantNode& plant_node) {
   std::string out;
   for (std::size_t j = 0; j < plant_node.views().size(); ++j) {
-    const learning::ModuleView& v = plant_node.views()[j];
+    const lockstep::ModuleView& v = plant_node.views()[j];
     if (v.failed || (v.motor_in && v.sample_in && v.status_in)) continue;
     out += (out.empty() ? "waiting for " : ", ") + std::to_string(j + 1) + " (";
     if (!v.motor_in) out += "MOTOR ";
@@ -125,7 +125,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     if (!opened_status) return opened_status.error();
     status = std::move(opened_status.value());
   }
-  Result<Plant> created = learning::create_plant(config.robot, profile, options.seed);
+  Result<Plant> created = lockstep::create_plant(config.robot, profile, options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
   plant.set_mission(options.mission);
@@ -138,7 +138,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   const double period = config.robot.control.period;
   const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
   auto files =
-      learning::RunFiles::open(options.out, config, profile, plant, options.trajectory, options.progress, cycles);
+      lockstep::RunFiles::open(options.out, config, profile, plant, options.trajectory, options.progress, cycles);
   if (!files) return files.error();
 
   Result<void> ready = wait_for_nodes(port, profile.modules, options, stop, status);
@@ -151,7 +151,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
 
   BusTally tally;
   Monitored monitored(port, tally);
-  learning::PlantNode<Monitored> plant_node(plant, monitored);
+  lockstep::PlantNode<Monitored> plant_node(plant, monitored);
 
   const auto timeout = seconds_to_ns(options.timeout_s);
   const auto wall_start = Clock::now();
@@ -192,7 +192,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
     if (interrupted) break;
     longest_wait = std::max<std::chrono::nanoseconds>(longest_wait, Clock::now() - started);
     status.set(k, "stepping");
-    const learning::CycleResult c = plant_node.end_cycle();
+    const lockstep::CycleResult c = plant_node.end_cycle();
     files->cycle(c, plant_node.views());
     cycles_run = k + 1;
   }
@@ -204,18 +204,18 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   const hal::BusStats cycle_stats = tally.stats();
 
   // Each module's rules, counters and image over the plant's own socket (its frames are no longer tallied).
-  learning::ReadoutPlan plan;
+  lockstep::ReadoutPlan plan;
   plan.save_images = options.save_images;
   const auto wait_for = [&port](int) {
     return [&port](protocol::CanFrame& f) { return port.receive_for(f, kServiceWait); };
   };
-  const learning::ModuleReadout readout =
-      learning::read_out_modules(port, plant_node, plan, wait_for, [&](const char* state, int j) {
+  const lockstep::ModuleReadout readout =
+      lockstep::read_out_modules(port, plant_node, plan, wait_for, [&](const char* state, int j) {
         if (status.enabled()) status.set(cycles_run, state, {}, "module " + std::to_string(j));
       });
 
   status.set(cycles_run, "writing");
-  const learning::RunFacts facts{"socketcan", cycles_run, options.command_line};
+  const lockstep::RunFacts facts{"socketcan", cycles_run, options.command_line};
   Result<void> reported = files->report(facts, plant_node.failures(), cycle_stats, plan, readout);
   if (!reported) return reported.error();
   nlohmann::json& summary = files->summary();

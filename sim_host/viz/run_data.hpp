@@ -5,7 +5,7 @@
 //   summary.json     the goal, the reference gait's net speed (optional)
 //   rules/module_<i>.txt  each module's final laws in rulemine's text form (learning runs only)
 //   decisions.csv    per control period, the rule that decided each module's output, as text (in-process
-//                    learning runs only; sim_host/learning/decision_log.hpp)
+//                    learning runs only; sim_host/lockstep/decision_log.hpp)
 // A missing optional file leaves its part empty; a missing or corrupt required one is an Error naming it.
 #pragma once
 

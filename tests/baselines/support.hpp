@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim_host/baselines/runner.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 #include "sim_host/robot_config.hpp"
 #include "sim_host/turn_credit.hpp"
 #include "tests/support/files.hpp"
@@ -75,7 +75,7 @@ inline nlohmann::json run(const std::string& robot, Method method, const std::ve
   auto loaded = load_robot_config(source_path("configs/" + robot + ".toml"));
   EXPECT_TRUE(loaded.ok()) << (loaded.ok() ? "" : loaded.error().message);
   if (!loaded) return {};
-  auto profile = learning::load_profile(*loaded);
+  auto profile = lockstep::load_profile(*loaded);
   EXPECT_TRUE(profile.ok());
   if (!profile) return {};
   BaselineSettings s;

@@ -57,7 +57,7 @@ TEST(BaselinesLearn, QLearningFindsAWaveWithThreeDeviations) {
                        << "\n[neurons]\ndeviations = 3\nturns = false\nbearing_bins = 3\nbearing_scope = \"head\"\n";
   auto loaded = load_robot_config(robot);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  auto profile = learning::load_profile(*loaded);
+  auto profile = lockstep::load_profile(*loaded);
   ASSERT_TRUE(profile.ok()) << profile.error().message;
   ASSERT_EQ(profile->outputs, 3);
   BaselineSettings settings;

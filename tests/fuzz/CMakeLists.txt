@@ -24,7 +24,7 @@ vertebra_fuzzer(fuzz_node vertebra_app vertebra_hal_host)
 # The simulator library (the loader, and Plant, which profile_config.cpp names) and the profile's own source,
 # rather than the whole learning runner.
 vertebra_fuzzer(fuzz_robot_toml vertebra_sim vertebra_app)
-target_sources(fuzz_robot_toml PRIVATE ${PROJECT_SOURCE_DIR}/sim_host/learning/profile_config.cpp)
+target_sources(fuzz_robot_toml PRIVATE ${PROJECT_SOURCE_DIR}/sim_host/lockstep/profile_config.cpp)
 vertebra_fuzzer(fuzz_rulemine_csv rulemine_lib)
 
 # Writes the seed corpora (run once by hand; the files are committed): see make_corpus.cpp.
@@ -35,5 +35,5 @@ target_link_options(fuzz_make_corpus PRIVATE -fsanitize=fuzzer-no-link)
 vertebra_strict(fuzz_make_corpus)
 # clang (not GCC) reports -Wdouble-promotion for three float-to-double initialisations in profile_config.cpp;
 # they are exact widenings. Relaxed for this one file of this target only, to leave that file as it is.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/sim_host/learning/profile_config.cpp TARGET_DIRECTORY fuzz_robot_toml
+set_source_files_properties(${PROJECT_SOURCE_DIR}/sim_host/lockstep/profile_config.cpp TARGET_DIRECTORY fuzz_robot_toml
                             PROPERTIES COMPILE_OPTIONS -Wno-double-promotion)

@@ -1,5 +1,5 @@
 // The TOML robot loader (sim_host/robot_config.hpp) and the module profile built from it
-// (sim_host/learning/profile_config.hpp) on arbitrary file contents: every input is either a robot whose
+// (sim_host/lockstep/profile_config.hpp) on arbitrary file contents: every input is either a robot whose
 // relations hold (validate() passes, the profile validates) or an Error whose every line names the file, and
 // the loader never throws.
 // Input: the file's bytes.
@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 #include "sim_host/robot_config.hpp"
 
 namespace {
@@ -48,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (!vertebra::sim::validate(loaded->robot)) std::abort();  // the loader validated it
-  auto profile = vertebra::sim::learning::load_profile(*loaded);
+  auto profile = vertebra::sim::lockstep::load_profile(*loaded);
   if (!profile) {
     check_message(profile.error().message);
     return 0;

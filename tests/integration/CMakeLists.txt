@@ -1,4 +1,4 @@
-# Integration suite: the learning runner (sim_host/learning) end to end: the lockstep timeout, determinism, the
+# Integration suite: the learning runner (sim_host/lockstep) end to end: the lockstep timeout, determinism, the
 # [learner]/[neurons] parser, the learning metrics and log, the report's counters read from the frames, the
 # `vertebra learn` command line, and a short learning run of snake6 that must end above a speed threshold.
 # Keep it under about two minutes in Debug.
@@ -15,7 +15,7 @@ add_executable(integration_tests
   turn_outputs_test.cpp
   progress_test.cpp
   run_report_test.cpp)
-target_link_libraries(integration_tests PRIVATE vertebra_learning GTest::gtest_main)
+target_link_libraries(integration_tests PRIVATE vertebra_lockstep GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE
   VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VERTEBRA_CLI="$<TARGET_FILE:vertebra>")

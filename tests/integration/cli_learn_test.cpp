@@ -14,7 +14,7 @@
 #include "support.hpp"
 #include "tests/support/run_cli.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 using vertebra::test::mentions;
@@ -279,4 +279,4 @@ TEST(CliLearn, UnwritableOutputsFailBeforeTheRunAndLeaveNothing) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

@@ -1,4 +1,4 @@
-// The credit probe (sim_host/learning/credit_probe.hpp) and `vertebra credit`: the scripted wave of a cycle
+// The credit probe (sim_host/lockstep/credit_probe.hpp) and `vertebra credit`: the scripted wave of a cycle
 // alphabet moves the robot near its reference speed, one decision's effect is measured with the right sign,
 // the probe is deterministic, and it refuses a levels alphabet and bad flags with a clear message.
 #include <gtest/gtest.h>
@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "firmware/core/stats.hpp"
-#include "sim_host/learning/credit_probe.hpp"
+#include "sim_host/lockstep/credit_probe.hpp"
 #include "support.hpp"
 #include "tests/support/run_cli.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 using vertebra::test::mentions;
@@ -133,4 +133,4 @@ TEST(CliCredit, BadInputExitsWithTwoAndSaysWhy) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

@@ -1,4 +1,4 @@
-// DIR/decisions.csv (sim_host/learning/decision_log.hpp): one row per control period, at learning.csv's times;
+// DIR/decisions.csv (sim_host/lockstep/decision_log.hpp): one row per control period, at learning.csv's times;
 // each module's deciding rule emits the output learning.csv says the module sent (the rule's y), and it is
 // "random" exactly where learning.csv's m<i>_random is 1. A specific rule names its own module (i=<module>).
 // A module whose node was stopped decides nothing: "none" from then on.
@@ -10,7 +10,7 @@
 
 #include "support.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 int column(const std::vector<std::string>& header, const std::string& name) {
@@ -111,4 +111,4 @@ TEST(Decisions, AStoppedModuleDecidesNothing) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

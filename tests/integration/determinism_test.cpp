@@ -7,7 +7,7 @@
 
 #include "support.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 constexpr double kSeconds = 25.0;
@@ -56,4 +56,4 @@ TEST(Determinism, ModuleSeedsAreDistinct) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

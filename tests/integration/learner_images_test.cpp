@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim_host/learning/image_files.hpp"
+#include "sim_host/lockstep/image_files.hpp"
 #include "support.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 // common_rules + specific_rules in the first data row of DIR/learning.csv (-1 when the file has no such row).
@@ -195,4 +195,4 @@ TEST(LearnerImages, CheckImageSaysWhatANodeWouldMakeOfIt) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

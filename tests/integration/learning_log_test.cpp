@@ -8,10 +8,10 @@
 #include <cmath>
 #include <vector>
 
-#include "sim_host/learning/learning_log.hpp"
+#include "sim_host/lockstep/learning_log.hpp"
 #include "support.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 // Periods of 0.125 s (exact in binary): 80 samples per 10 s, 480 per 60 s.
@@ -209,4 +209,4 @@ TEST(LearningLog, AnUnwritableDirectoryIsAnError) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

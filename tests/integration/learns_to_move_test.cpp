@@ -12,7 +12,7 @@
 
 #include "support.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 constexpr double kSeconds = 120.0;
@@ -104,4 +104,4 @@ TEST(LearnsToMove, TheHeadingProjectedSpeedDecidesNothingByDefault) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

@@ -15,11 +15,11 @@
 #include "hal/host/clocks.hpp"
 #include "hal/host/in_process_bus.hpp"
 #include "hal/host/simulated_joint_io.hpp"
-#include "sim_host/learning/plant_node.hpp"
+#include "sim_host/lockstep/plant_node.hpp"
 #include "sim_host/plant.hpp"
 #include "support.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 using Port = hal::InProcessPort;
@@ -199,4 +199,4 @@ TEST(LockstepTimeout, AKillOfNoModuleIsRefused) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

@@ -6,7 +6,7 @@
 
 #include "support.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 const std::string kSnake = "[robot]\nkind = \"snake\"\nsegments = 6\n";       // lines 1-3
@@ -349,4 +349,4 @@ TEST(ProfileConfig, TheShippedFilesLoad) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

@@ -12,7 +12,7 @@
 #include "support.hpp"
 #include "tests/support/run_cli.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 TEST(Progress, PlainLineAtTheEndShowsTheRunsOwnFigures) {
@@ -36,4 +36,4 @@ TEST(Progress, PlainLineAtTheEndShowsTheRunsOwnFigures) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

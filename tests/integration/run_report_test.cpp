@@ -1,4 +1,4 @@
-// The one report path of both runners (sim_host/learning/run_report.hpp): every module's counters in
+// The one report path of both runners (sim_host/lockstep/run_report.hpp): every module's counters in
 // summary.json come from the frames the plant node hears (the STATUS summaries and error pages, the SAMPLEs),
 // not from the firmware objects. Here a lockstep run over the in-process bus, with frames that the nodes must
 // count (unknown identifiers, malformed frames, a module silent for three cycles), checks that those figures
@@ -21,12 +21,12 @@
 #include "hal/host/simulated_joint_io.hpp"
 #include "protocol/codec.hpp"
 #include "protocol/ids.hpp"
-#include "sim_host/learning/plant_node.hpp"
-#include "sim_host/learning/run_report.hpp"
+#include "sim_host/lockstep/plant_node.hpp"
+#include "sim_host/lockstep/run_report.hpp"
 #include "sim_host/plant.hpp"
 #include "support.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 using Port = hal::InProcessPort;
@@ -149,4 +149,4 @@ TEST(RunReport, EveryModuleEntryHasTheSameKeysWhateverTheRunsLength) {
 }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

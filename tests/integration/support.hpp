@@ -16,11 +16,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim_host/learning/learn_runner.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/learn_runner.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 #include "sim_host/robot_config.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 
 using vertebra::test::source_path;
 
@@ -86,4 +86,4 @@ inline nlohmann::json learn(const std::string& name, double seconds, std::uint64
   return summary.ok() ? summary.value() : nlohmann::json::object();
 }
 
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

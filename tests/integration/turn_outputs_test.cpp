@@ -10,7 +10,7 @@
 #include "sim_host/plant.hpp"
 #include "support.hpp"
 
-namespace vertebra::sim::learning::test {
+namespace vertebra::sim::lockstep::test {
 namespace {
 
 // The body's yaw change in rad (counterclockwise positive) over `seconds` of the wave, every follower
@@ -74,4 +74,4 @@ TEST(TurnOutputs, TheSnakesTurnsSteerItsBody) { expect_turns("snake6"); }
 TEST(TurnOutputs, TheMultipedsTurnsSteerItsBody) { expect_turns("multiped6"); }
 
 }  // namespace
-}  // namespace vertebra::sim::learning::test
+}  // namespace vertebra::sim::lockstep::test

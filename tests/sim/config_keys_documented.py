@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """sim.config_keys_documented: every key the robot-file readers accept (sim_host/robot_config.cpp,
-sim_host/learning/profile_config.cpp: each TableReader call names its key) has a row in the key tables of
+sim_host/lockstep/profile_config.cpp: each TableReader call names its key) has a row in the key tables of
 docs/simulator.md or docs/learning.md, written `table.key` or `key`.
 
     config_keys_documented.py SOURCE_DIR
@@ -9,7 +9,7 @@ import os
 import re
 import sys
 
-READERS = ["sim_host/robot_config.cpp", "sim_host/learning/profile_config.cpp"]
+READERS = ["sim_host/robot_config.cpp", "sim_host/lockstep/profile_config.cpp"]
 DOCS = ["docs/simulator.md", "docs/learning.md"]
 
 

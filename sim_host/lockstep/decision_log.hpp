@@ -17,7 +17,7 @@
 #include "firmware/core/decision.hpp"
 #include "sim_host/result.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 inline constexpr const char* kRandomDecision = "random";
 inline constexpr const char* kNoDecision = "none";
@@ -44,4 +44,4 @@ class DecisionLog {
   bool failed_ = false;
 };
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

@@ -1,4 +1,4 @@
-#include "sim_host/learning/image_files.hpp"
+#include "sim_host/lockstep/image_files.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <memory>
 #include <system_error>
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 std::string restore_problem(const app::ImageResult& r, const hal::FileStorage& store) {
   std::string why = app::to_string(r.error);
@@ -82,4 +82,4 @@ ImageCheck check_image(const app::RobotProfile& profile, int module, const std::
   return check;
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

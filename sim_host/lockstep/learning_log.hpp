@@ -29,8 +29,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim_host/learning/learning_progress.hpp"
-#include "sim_host/learning/plant_node.hpp"
+#include "sim_host/lockstep/learning_progress.hpp"
+#include "sim_host/lockstep/plant_node.hpp"
 #include "sim_host/net_speed_watch.hpp"
 #include "sim_host/progress.hpp"
 #include "sim_host/recent_values.hpp"
@@ -39,7 +39,7 @@
 #include "sim_host/speed_series.hpp"
 #include "sim_host/vec3.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 // What the metrics need to know before the first row.
 struct LearningStart {
@@ -84,4 +84,4 @@ class LearningLog {
 // DIR/rules/module_<i>.txt from already formatted rule lines.
 Result<void> write_rule_file(const std::string& dir, int module, const std::vector<std::string>& lines);
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

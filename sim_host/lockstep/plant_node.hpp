@@ -30,7 +30,7 @@
 #include "protocol/units.hpp"
 #include "sim_host/plant.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 // What the plant knows about one module after a cycle.
 struct ModuleView {
@@ -302,4 +302,4 @@ class PlantNode {
   bool has_reward_ = false;
 };
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

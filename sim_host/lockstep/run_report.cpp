@@ -1,12 +1,12 @@
-#include "sim_host/learning/run_report.hpp"
+#include "sim_host/lockstep/run_report.hpp"
 
 #include <cstdio>
 #include <string>
 
-#include "sim_host/learning/profile_config.hpp"
-#include "sim_host/learning/rule_text.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
+#include "sim_host/lockstep/rule_text.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 ReferenceLookup load_run_reference(const LoadedConfig& config) {
   auto ref = load_reference_speed(default_reference_speeds_path(config.robot), config.robot);
@@ -165,4 +165,4 @@ Result<nlohmann::json> RunFiles::finish() {
   return recorder_->summary_now();
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

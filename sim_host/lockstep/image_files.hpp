@@ -11,7 +11,7 @@
 #include "hal/host/file_storage.hpp"
 #include "sim_host/result.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 // Why a restore failed, for a person: the image error, the file storage's own message, the refused record.
 std::string restore_problem(const app::ImageResult& restored, const hal::FileStorage& store);
@@ -34,4 +34,4 @@ struct ImageCheck {
 };
 ImageCheck check_image(const app::RobotProfile& profile, int module, const std::string& path);
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

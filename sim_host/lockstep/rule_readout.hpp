@@ -22,7 +22,7 @@
 #include "protocol/service.hpp"
 #include "sim_host/result.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 struct ReadoutOptions {
   int attempts = 3;           // sends of one request before giving up
@@ -121,4 +121,4 @@ Result<std::vector<protocol::RuleRecord>> read_rule_table(Port& port, std::uint8
   return rules;
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

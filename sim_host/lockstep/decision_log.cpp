@@ -1,4 +1,4 @@
-#include "sim_host/learning/decision_log.hpp"
+#include "sim_host/lockstep/decision_log.hpp"
 
 #include <array>
 #include <cerrno>
@@ -9,7 +9,7 @@
 #include "firmware/core/format.hpp"
 #include "sim_host/recorder.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 std::string decision_text(const core::Decision<app::Cap>& d, float reward_scale) {
   if (!d.valid) return kNoDecision;
@@ -68,4 +68,4 @@ Result<void> DecisionLog::finish() {
   return {};
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

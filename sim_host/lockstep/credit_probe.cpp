@@ -1,4 +1,4 @@
-#include "sim_host/learning/credit_probe.hpp"
+#include "sim_host/lockstep/credit_probe.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 
 #include "firmware/core/rng.hpp"
 #include "firmware/core/stats.hpp"
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 namespace {
 
@@ -145,4 +145,4 @@ nlohmann::json to_json(const CreditResult& r) {
   return j;
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

@@ -1,11 +1,11 @@
-#include "sim_host/learning/rule_text.hpp"
+#include "sim_host/lockstep/rule_text.hpp"
 
 #include <algorithm>
 #include <array>
 
 #include "firmware/core/format.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 namespace {
 
 struct Row {
@@ -48,4 +48,4 @@ std::vector<std::string> format_rule_records(const std::vector<protocol::RuleRec
   return sorted_lines(rows);
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

@@ -5,11 +5,11 @@
 #include <chrono>
 #include <vector>
 
-#include "sim_host/learning/plant_node.hpp"
+#include "sim_host/lockstep/plant_node.hpp"
 #include "sim_host/progress.hpp"
 #include "sim_host/run_progress.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 // The rule counts of one period over every module (learning.csv's common_rules and specific_rules).
 RuleTotals rule_totals(const std::vector<ModuleView>& views);
@@ -36,4 +36,4 @@ class LearningProgress {
   ProgressReport report_;
 };
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

@@ -23,7 +23,7 @@
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 struct CreditOptions {
   double head = 1.0;          // probability the head follows the wave
@@ -61,4 +61,4 @@ Result<CreditResult> run_credit_probe(const LoadedConfig& config, const app::Rob
 
 nlohmann::json to_json(const CreditResult& result);
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

@@ -1,4 +1,4 @@
-#include "sim_host/learning/learn_runner.hpp"
+#include "sim_host/lockstep/learn_runner.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -12,15 +12,15 @@
 #include "hal/host/file_storage.hpp"
 #include "hal/host/in_process_bus.hpp"
 #include "hal/host/simulated_joint_io.hpp"
-#include "sim_host/learning/decision_log.hpp"
-#include "sim_host/learning/image_files.hpp"
-#include "sim_host/learning/profile_config.hpp"
-#include "sim_host/learning/plant_node.hpp"
-#include "sim_host/learning/run_report.hpp"
+#include "sim_host/lockstep/decision_log.hpp"
+#include "sim_host/lockstep/image_files.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
+#include "sim_host/lockstep/plant_node.hpp"
+#include "sim_host/lockstep/run_report.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/run_dir.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 std::uint64_t module_seed(std::uint64_t seed, int module) {
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(module + 1);
@@ -217,4 +217,4 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   return summary;
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

@@ -15,10 +15,10 @@
 #include "firmware/core/learner.hpp"
 #include "protocol/rule_record.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 // The laws among `records` (RuleRecord::law), formatted with core::format_rule; `reward_scale` turns the
 // estimate's speed units into m/s (core::NetworkConfig::reward_scale).
 std::vector<std::string> format_rule_records(const std::vector<protocol::RuleRecord>& records, float reward_scale);
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

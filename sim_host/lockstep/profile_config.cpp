@@ -1,4 +1,4 @@
-#include "sim_host/learning/profile_config.hpp"
+#include "sim_host/lockstep/profile_config.hpp"
 
 #include <algorithm>
 #include <string>
@@ -8,7 +8,7 @@
 #include "firmware/core/config_error.hpp"
 #include "sim_host/toml_reader.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 int module_count(const RobotConfig& robot) {
   return robot.kind == RobotKind::kSnake ? robot.snake.segments - 1 : robot.multiped.modules;
@@ -277,4 +277,4 @@ Result<app::RobotProfile> load_profile(const LoadedConfig& loaded) {
   return profile;
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

@@ -27,10 +27,10 @@
 #include "hal/host/in_process_bus.hpp"
 #include "protocol/rule_record.hpp"
 #include "protocol/service.hpp"
-#include "sim_host/learning/learning_log.hpp"
-#include "sim_host/learning/learning_progress.hpp"
-#include "sim_host/learning/plant_node.hpp"
-#include "sim_host/learning/rule_readout.hpp"
+#include "sim_host/lockstep/learning_log.hpp"
+#include "sim_host/lockstep/learning_progress.hpp"
+#include "sim_host/lockstep/plant_node.hpp"
+#include "sim_host/lockstep/rule_readout.hpp"
 #include "sim_host/plant.hpp"
 #include "sim_host/progress.hpp"
 #include "sim_host/recorder.hpp"
@@ -38,7 +38,7 @@
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 struct ModuleReport {
   int module = 0;
@@ -209,4 +209,4 @@ class RunFiles {
   std::unique_ptr<LearningProgress> progress_;  // from begin_cycles(), with --progress
 };
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

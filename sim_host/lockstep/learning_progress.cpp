@@ -1,8 +1,8 @@
-#include "sim_host/learning/learning_progress.hpp"
+#include "sim_host/lockstep/learning_progress.hpp"
 
 #include <cstdio>
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 namespace {
 constexpr double kProgressEveryS = 10.0;  // simulated seconds between plain progress lines
 }  // namespace
@@ -45,4 +45,4 @@ void LearningProgress::cycle(double t, const NetProgress& net, const std::vector
   report_.update(learning_progress(t, total_s_, wall_s, net, views), line);
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

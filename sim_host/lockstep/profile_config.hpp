@@ -14,7 +14,7 @@
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 // robot_config.hpp bounds every robot by the module node's capacity: the node's and its own must agree.
 static_assert(kMaxModules == static_cast<int>(app::Cap::kNeurons));
@@ -33,4 +33,4 @@ int module_count(const RobotConfig& robot);
 // The plant for a run of `profile`'s nodes: an Error when the robot's joints and the profile's modules differ.
 Result<Plant> create_plant(const RobotConfig& robot, const app::RobotProfile& profile, std::uint64_t seed);
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

@@ -1,4 +1,4 @@
-#include "sim_host/learning/learning_log.hpp"
+#include "sim_host/lockstep/learning_log.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "sim_host/recorder.hpp"
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 namespace {
 
 constexpr double kLastS = 60.0;  // random_share_last_60s
@@ -149,4 +149,4 @@ Result<void> write_rule_file(const std::string& dir, int module, const std::vect
   return {};
 }
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep

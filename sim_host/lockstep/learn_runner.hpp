@@ -19,7 +19,7 @@ namespace vertebra::sim {
 class Plant;
 }  // namespace vertebra::sim
 
-namespace vertebra::sim::learning {
+namespace vertebra::sim::lockstep {
 
 struct CycleResult;
 struct ModuleView;
@@ -79,4 +79,4 @@ std::string image_path(const std::string& dir, int module);
 // The seed of module `module`'s node for run seed `seed` (splitmix64 of both; distinct per module).
 std::uint64_t module_seed(std::uint64_t seed, int module);
 
-}  // namespace vertebra::sim::learning
+}  // namespace vertebra::sim::lockstep
