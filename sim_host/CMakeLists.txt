@@ -78,13 +78,14 @@ add_library(vertebra_learning STATIC
   learning/rule_text.cpp
   learning/image_files.cpp
   learning/learn_runner.cpp
+  learning/run_faults.cpp
   learning/run_report.cpp
   learning/credit_probe.cpp
 )
 target_include_directories(vertebra_learning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vertebra_learning PUBLIC vertebra_sim vertebra_app vertebra_hal_host)
 vertebra_strict(vertebra_learning)
-target_sources(vertebra_cli PRIVATE cli/cmd_learn.cpp)
+target_sources(vertebra_cli PRIVATE cli/cmd_learn.cpp cli/fault_flags.cpp)
 target_link_libraries(vertebra_cli PUBLIC vertebra_learning)
 
 # Baseline controllers on the same body (sim_host/baselines, docs/comparison.md): `vertebra baseline`.

@@ -18,13 +18,15 @@
 //
 // This header holds the frames, the cycle and the acting; the rest has its own: reward_horizon.hpp (when staged
 // samples join the window), status_pages.hpp (the STATUS frames), node_services.hpp (parameters and the rule
-// transfer), node_persistence.hpp (the saved learner image).
+// transfer), node_persistence.hpp (the saved learner image), neighbour_liveness.hpp (which peers are alive, and the
+// wiring that follows: a dead feeder is skipped, and the first live module plays the head).
 #pragma once
 
 #include <array>
 #include <cstdint>
 
 #include "firmware/app/learner_image.hpp"
+#include "firmware/app/neighbour_liveness.hpp"
 #include "firmware/app/node_counters.hpp"
 #include "firmware/app/node_persistence.hpp"
 #include "firmware/app/node_services.hpp"
@@ -81,6 +83,7 @@ class ModuleNode {
     id_ = module_id;
     neuron_ = static_cast<std::uint8_t>(module_id - 1);
     feeder_ = RobotProfile::feeder(neuron_);
+    role_ = neuron_;
     if (!learner_.configure(profile.shape(), profile.learner, neuron_).ok()) return NodeInitError::kBadLearner;
     // Every frame is let through: the node classifies in software so that unknown and malformed frames can be
     // counted (an MCU with few hardware filters would do the same).
@@ -113,6 +116,11 @@ class ModuleNode {
   std::uint32_t cycle() const { return current_.cycle; }
   bool decided() const { return decided_; }
   std::uint8_t last_output() const { return last_output_; }
+  // The wiring of the current cycle (neighbour_liveness.hpp): the neuron whose phase this one follows (itself
+  // when it plays the head) and the neuron whose inputs it takes (0 when it plays the head, else its own).
+  std::uint8_t feeder() const { return feeder_; }
+  std::uint8_t role() const { return role_; }
+  const NeighbourLiveness<Cap::kNeurons>& liveness() const { return liveness_; }
   // The learner's decision of the node's last act (a copy: the deciding rule's premise and its statistics then;
   // valid false before the first). Read only by host tools (the learning runner's decisions.csv); no frame
   // carries it.
@@ -135,6 +143,21 @@ class ModuleNode {
     reward_in_ = false;
     feeder_reading_valid_ = false;
     horizon_.clear();
+    // After a restart or a jump nothing heard before says who is alive now: every peer is, until silent.
+    liveness_.reset(profile_.modules, neuron_);
+    rewire();
+  }
+
+  // The wiring that follows from who is alive: counted when it changes.
+  void rewire() {
+    const std::uint8_t feeder = liveness_.feeder(neuron_);
+    const std::uint8_t role = liveness_.role(neuron_);
+    if (feeder == feeder_ && role == role_) return;
+    ++counters_.rewirings;
+    if (role != role_) ++counters_.role_changes;
+    feeder_ = feeder;
+    role_ = role;
+    feeder_reading_valid_ = false;
   }
 
   // --- Frames -------------------------------------------------------------------------------------------------
@@ -152,9 +175,14 @@ class ModuleNode {
       case protocol::MessageType::kServiceRequest:
         if (c.node == id_) on_service(frame);
         break;
+      case protocol::MessageType::kStatus:
+        // A peer's heartbeat: it is alive (its content is the plant's and the service tools' business).
+        if (c.node >= protocol::kFirstModuleId && c.node <= profile_.modules) {
+          liveness_.heard(static_cast<std::uint8_t>(c.node - 1));
+        }
+        break;
       case protocol::MessageType::kMotor:
       case protocol::MessageType::kServiceResponse:
-      case protocol::MessageType::kStatus:
       case protocol::MessageType::kUnknown: break;  // other nodes' traffic
     }
   }
@@ -193,6 +221,10 @@ class ModuleNode {
     sync_time_us_ = clock_.now_us();
     feeder_reading_valid_ = false;
     ++counters_.cycles;
+    const auto change = liveness_.on_cycle();
+    counters_.peers_lost += change.lost;
+    counters_.peers_back += change.back;
+    rewire();
   }
 
   void on_reward(const protocol::CanFrame& frame) {
@@ -221,8 +253,9 @@ class ModuleNode {
       return;
     }
     const auto j = static_cast<std::uint8_t>(s.node - 1);
+    liveness_.heard(j);
     core::Sample<Cap> sample;
-    sample.neuron = j;
+    sample.neuron = liveness_.role(j);  // the first live module's samples are the head's
     sample.output = s.output;
     for (std::size_t k = 0; k < Cap::kInputs; ++k) {
       sample.levels[k] = s.inputs[k] == protocol::kAbsentLevel ? core::kAbsent : s.inputs[k];
@@ -233,7 +266,7 @@ class ModuleNode {
 
   void on_sensor(const protocol::CanFrame& frame, std::uint8_t node) {
     // This module's own SENSOR is the JointIo's business; the node reads the feeder's when its wiring needs it.
-    if (node == id_ || node != feeder_ + 1 || !profile_.needs_feeder_sensor(neuron_)) return;
+    if (node == id_ || node != feeder_ + 1 || !profile_.needs_feeder_sensor(role_)) return;
     protocol::Sensor s;
     if (!decoded(protocol::decode(frame, s))) return;
     if (!current_.open || !protocol::is_cycle(s.cycle, current_.cycle)) {
@@ -263,7 +296,7 @@ class ModuleNode {
   void try_act() {
     if (!current_.open || decided_) return;
     const bool reward_ready = reward_in_ || episode_start_ || !previous_.open;
-    const bool sensors_ready = own_sensor_in() && (!profile_.needs_feeder_sensor(neuron_) || feeder_reading_valid_);
+    const bool sensors_ready = own_sensor_in() && (!profile_.needs_feeder_sensor(role_) || feeder_reading_valid_);
     const bool timed_out = hal::elapsed_us(sync_time_us_, clock_.now_us()) >= profile_.cycle_timeout_us;
     if (!(reward_ready && sensors_ready) && !timed_out) return;
     if (!reward_ready) {
@@ -280,7 +313,7 @@ class ModuleNode {
     const hal::JointReading& feeder = feeder_ == neuron_ ? own_reading_ : feeder_reading_;
     const bool feeder_ok = feeder_ == neuron_ ? own_ok : feeder_reading_valid_;
     for (std::size_t k = 0; k < Cap::kInputs; ++k) {
-      if (!profile_.input_present(neuron_, k)) continue;
+      if (!profile_.input_present(role_, k)) continue;
       const InputSpec& in = profile_.inputs[k];
       switch (in.source) {
         case InputSource::kNone: break;
@@ -305,7 +338,7 @@ class ModuleNode {
     const bool consecutive = !episode_start_ && previous_.cycle + 1 == current_.cycle;
     if (!consecutive || !previous_.present[j]) return core::kAbsent;
     const core::Sample<Cap>& s = previous_.samples[j];
-    return profile_.target_index(j, s.output, s.levels);
+    return profile_.target_index(s.neuron, s.output, s.levels);  // s.neuron: the role it played
   }
 
   void act() {
@@ -313,10 +346,10 @@ class ModuleNode {
       counters_.learn_units += learner_.learn_slice();
     }
     const core::Levels<Cap> levels = inputs();
-    const core::Decision<Cap> d = learner_.decide(neuron_, levels, rng_);
+    const core::Decision<Cap> d = learner_.decide(role_, levels, rng_);
     const std::uint8_t y = d.valid ? d.output : std::uint8_t{0};
     const hal::JointStatus js =
-        joint_.set_targets(profile_.alphabet[profile_.target_index(neuron_, y, levels)], current_.cycle);
+        joint_.set_targets(profile_.alphabet[profile_.target_index(role_, y, levels)], current_.cycle);
     if (js == hal::JointStatus::kSendFailed) ++counters_.send_failures;
 
     protocol::Sample out;
@@ -332,7 +365,7 @@ class ModuleNode {
     send(out);
 
     core::Sample<Cap> mine;
-    mine.neuron = neuron_;
+    mine.neuron = role_;
     mine.output = y;
     mine.levels = levels;
     current_.samples[neuron_] = mine;
@@ -432,6 +465,8 @@ class ModuleNode {
   std::uint8_t id_ = 0;
   std::uint8_t neuron_ = 0;
   std::uint8_t feeder_ = 0;
+  std::uint8_t role_ = 0;
+  NeighbourLiveness<Cap::kNeurons> liveness_{};
   bool learning_ = true;       // the service parameter
   bool sync_learning_ = true;  // the plant's SYNC flag
 

@@ -1,5 +1,7 @@
 #include "hal/host/in_process_bus.hpp"
 
+#include <algorithm>
+#include <cstddef>
 #include <stdexcept>
 
 #include "protocol/ids.hpp"
@@ -72,15 +74,46 @@ void InProcessBus::transmit(const InProcessPort& sender, const CanFrame& sent) {
   ++stats_.frames_by_type[static_cast<std::size_t>(protocol::classify(frame.id).type)];
   stats_.bits += protocol::worst_case_frame_bits(frame.length);
   stats_.unstuffed_bits += protocol::unstuffed_frame_bits(frame.length);
+  if (fault_ != nullptr) release(fault_->now_us());
   for (const auto& port : ports_) {
     if (port.get() == &sender || !port->connected_ || !port->accepts(frame.id)) continue;
-    if (port->deliver(frame)) {
-      ++stats_.deliveries;
-    } else {
-      ++stats_.overruns;
+    if (fault_ != nullptr) {
+      const std::optional<std::uint64_t> due = fault_->due_us(frame, sender.index_, port->index_);
+      if (!due) {
+        ++stats_.fault_drops;
+        continue;
+      }
+      if (*due > fault_->now_us()) {
+        ++stats_.fault_delays;
+        delayed_.push_back({*due, delayed_order_++, port->index_, frame});
+        continue;
+      }
     }
+    place(*port, frame);
   }
   if (monitor_) monitor_(frame, sender.index_);
+}
+
+void InProcessBus::place(InProcessPort& port, const CanFrame& frame) {
+  if (port.deliver(frame)) {
+    ++stats_.deliveries;
+  } else {
+    ++stats_.overruns;
+  }
+}
+
+void InProcessBus::release(std::uint64_t now_us) {
+  if (delayed_.empty()) return;
+  std::stable_sort(delayed_.begin(), delayed_.end(), [](const Delayed& a, const Delayed& b) {
+    return a.due_us != b.due_us ? a.due_us < b.due_us : a.order < b.order;
+  });
+  std::size_t n = 0;
+  while (n < delayed_.size() && delayed_[n].due_us <= now_us) ++n;
+  for (std::size_t i = 0; i < n; ++i) {
+    InProcessPort& port = *ports_[delayed_[i].receiver];
+    if (port.connected_) place(port, delayed_[i].frame);
+  }
+  delayed_.erase(delayed_.begin(), delayed_.begin() + static_cast<std::ptrdiff_t>(n));
 }
 
 }  // namespace vertebra::hal

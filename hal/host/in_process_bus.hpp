@@ -7,6 +7,11 @@
 // dropped for that endpoint and counted (receive_overruns), like a CAN controller's FIFO overrun. The bus
 // counts frames per message type and the worst-case bits they occupy on a real bus (protocol/bus_load.hpp),
 // so a run can report the load it would put on a 500 kbit/s or 1 Mbit/s bus.
+//
+// Fault injection (tests, `vertebra learn --frame-loss/--jitter`): with a DeliveryFault set, every copy of a
+// frame is first offered to it: it may drop the copy (counted in fault_drops) or delay it to a later time of the
+// fault's clock; delayed copies wait in the bus and are placed in their queues, in the order they fall due, by
+// release(now) or by the next transmit. Without one, delivery is as above.
 #pragma once
 
 #include <array>
@@ -14,6 +19,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "hal/can_port.hpp"
@@ -29,6 +35,8 @@ struct BusStats {
   std::uint64_t deliveries = 0;              // copies placed into receive queues
   std::uint64_t overruns = 0;                // copies dropped at full receive queues (all endpoints)
   std::uint64_t rejected = 0;                // malformed frames send() refused
+  std::uint64_t fault_drops = 0;             // copies a DeliveryFault dropped
+  std::uint64_t fault_delays = 0;            // copies a DeliveryFault delivered later than sent
 
   std::uint64_t frames_of(protocol::MessageType type) const {
     return frames_by_type[static_cast<std::size_t>(type)];
@@ -38,6 +46,16 @@ struct BusStats {
 };
 
 class InProcessBus;
+
+// What happens to one copy of a frame on its way to one endpoint (see the top). Not owned by the bus.
+class DeliveryFault {
+ public:
+  virtual ~DeliveryFault() = default;
+  // The fault's clock, in us (the lockstep runner's simulated clock).
+  virtual std::uint64_t now_us() const = 0;
+  // nullopt: the copy is lost; otherwise the time (>= now_us()) at which it reaches the receiver's queue.
+  virtual std::optional<std::uint64_t> due_us(const CanFrame& frame, std::size_t sender, std::size_t receiver) = 0;
+};
 
 // One endpoint. Satisfies hal::CanPort. Owned by its bus; neither copyable nor movable.
 class InProcessPort {
@@ -103,11 +121,28 @@ class InProcessBus {
   void reset_stats() { stats_ = BusStats{}; }
   void set_monitor(Monitor monitor) { monitor_ = std::move(monitor); }
 
+  // Fault injection (see the top); nullptr removes it (copies still waiting are then delivered by release()).
+  void set_delivery_fault(DeliveryFault* fault) { fault_ = fault; }
+  // Places every delayed copy due at or before `now_us` into its queue, in due order (then send order).
+  void release(std::uint64_t now_us);
+  std::size_t delayed() const { return delayed_.size(); }
+
  private:
   friend class InProcessPort;
   void transmit(const InProcessPort& sender, const CanFrame& frame);
+  void place(InProcessPort& port, const CanFrame& frame);
+
+  struct Delayed {
+    std::uint64_t due_us = 0;
+    std::uint64_t order = 0;
+    std::size_t receiver = 0;
+    CanFrame frame;
+  };
 
   std::vector<std::unique_ptr<InProcessPort>> ports_;
+  DeliveryFault* fault_ = nullptr;
+  std::vector<Delayed> delayed_;
+  std::uint64_t delayed_order_ = 0;
   BusStats stats_;
   Monitor monitor_;
 };

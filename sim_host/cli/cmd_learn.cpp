@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/fault_flags.hpp"
 #include "sim_host/cli/learn_report.hpp"
 #include "sim_host/cli/live_view.hpp"
 #include "sim_host/cli/run_flags.hpp"
@@ -30,6 +31,7 @@ struct LearnCommand {
   long view_frames = 0;
   std::string view_screenshot;
   std::vector<std::string> kills;
+  FaultFlags faults;
   std::string images;
   bool fresh_images = false;
 };
@@ -89,6 +91,7 @@ void run_learn_command(const LearnCommand& cmd) {
   // known to be usable, so a refused run leaves --out as it was.
   options.before_writing = [&cmd]() -> Result<void> { return prepare_run_dir(cmd.run.out, cmd.run.overwrite); };
   for (const std::string& k : cmd.kills) options.kills.push_back(parse_kill(k, profile->modules));
+  options.faults = fault_options(cmd.faults, profile->modules);
   if (cmd.view_frames > 0 && !cmd.view) throw CommandError("--view-frames needs --view");
   if (!cmd.view_screenshot.empty() && cmd.view_frames == 0) throw CommandError("--view-screenshot needs --view-frames N");
   if (cmd.view && !viewer_built()) {
@@ -141,6 +144,7 @@ void add_learn_command(CLI::App& app) {
       ->check(CLI::Range(1L, 100000000L))
       ->type_name("N");
   cmd->add_option("--kill", state->kills, "Stop a module's node at a simulated time, MODULE@SECONDS (repeatable)");
+  add_fault_flags(*cmd, state->faults);
   cmd->add_option("--images", state->images,
                   "Directory of the modules' learner images: each restores DIR/module_<i>.image if present and "
                   "saves it (service kSaveRules, written atomically) after the last cycle; exit status 3 if a "

@@ -47,9 +47,11 @@ constexpr std::size_t kNodeQueue = 512;
 
 struct Module {
   std::unique_ptr<hal::FileStorage> store;  // the learner image's file, with LearnOptions::images
+  Port* joint_port = nullptr;
+  Port* port = nullptr;
   std::unique_ptr<Joint> joint;
   std::unique_ptr<Node> node;
-  double dies_at = -1.0;  // simulated time from which the node no longer runs (< 0: never)
+  bool running = true;  // false while stopped (--kill, until a revive: run_faults.hpp)
   std::string restore_error;  // why the image in the folder could not be used ("" when it could, or was none)
   std::string moved_aside;    // where that image went (LearnOptions::fresh_images)
 };
@@ -76,6 +78,9 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
                    std::to_string(profile.modules) + " and the time must be a non-negative number of seconds"};
     }
   }
+  if (auto f = check_faults(options.faults, options.kills, profile.modules, config.robot.control.period); !f) {
+    return f.error();
+  }
   Result<Plant> created = create_plant(config.robot, profile, options.seed);
   if (!created) return created.error();
   Plant plant = std::move(created.value());
@@ -85,6 +90,9 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   hal::ManualClock clock;
   Port& plant_port = bus.attach(kNodeQueue);
   PlantNode<Port> plant_node(plant, plant_port);
+  PlantFaults plant_faults(options.faults.sticks, options.faults.sensor_noise_sd, options.seed);
+  BusFaults bus_faults(options.faults.frame_loss, options.faults.jitter_s, options.seed, clock);
+  if (plant_faults.any()) plant_node.set_faults(&plant_faults);
   if (!options.images.empty()) {
     // Checked now, so that images that could not be saved fail the run before it starts.
     if (auto w = check_writable_dir(options.images, "--images"); !w) return w.error();
@@ -97,8 +105,11 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
     if (!options.images.empty()) {
       m.store = std::make_unique<hal::FileStorage>(image_path(options.images, id), app::kMaxImageSize<app::Cap>);
     }
-    m.joint = std::make_unique<Joint>(bus.attach(16), id);
-    m.node = std::make_unique<Node>(bus.attach(kNodeQueue), *m.joint, clock, m.store.get());
+    m.joint_port = &bus.attach(16);
+    m.joint = std::make_unique<Joint>(*m.joint_port, id);
+    m.port = &bus.attach(kNodeQueue);
+    bus_faults.cover(m.port->index());
+    m.node = std::make_unique<Node>(*m.port, *m.joint, clock, m.store.get());
     app::NodeInitError e = m.node->init(profile, id, module_seed(options.seed, id));
     if (e == app::NodeInitError::kOk && m.node->keeps_unusable_image()) {
       // An image the module could not use is never overwritten: refuse, or move it aside and start afresh.
@@ -118,10 +129,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
       return Error{"module " + std::to_string(id) + " refused its profile (error " +
                    std::to_string(static_cast<int>(e)) + ": " + app::to_string(e) + ")"};
     }
-    for (const ModuleKill& k : options.kills) {
-      if (k.module == id) m.dies_at = k.time_s;
-    }
   }
+  if (bus_faults.any()) bus.set_delivery_fault(&bus_faults);
   if (!refused.empty()) {
     return Error{"--images " + options.images + ": these learner images cannot be used, and are kept:" + refused +
                  "\nNothing was run or written. Use another --images folder, or pass --fresh-images to move them "
@@ -159,11 +168,29 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   if (options.observer != nullptr) options.observer->started(plant, options.mission);
   for (std::uint32_t k = 0; k < cycles; ++k) {
     clock.set_us(to_us(plant.time()));
+    for (std::size_t j = 0; j < modules.size(); ++j) {
+      Module& m = modules[j];
+      const bool runs = node_runs(static_cast<int>(j + 1), plant.time(), options.kills, options.faults.revives);
+      if (runs && !m.running) {
+        // Revived: it boots afresh, its receive queues empty (what queued while it was stopped is gone).
+        hal::CanFrame stale;
+        while (m.port->receive(stale) || m.joint_port->receive(stale)) {
+        }
+        const auto id = static_cast<std::uint8_t>(j + 1);
+        m.joint = std::make_unique<Joint>(*m.joint_port, id);
+        m.node = std::make_unique<Node>(*m.port, *m.joint, clock, m.store.get());
+        if (m.node->init(profile, id, module_seed(options.seed, id)) != app::NodeInitError::kOk) {
+          return Error{"module " + std::to_string(id) + " refused its profile when it was revived"};
+        }
+      }
+      m.running = runs;
+    }
     plant_node.begin_cycle(k, k == 0, true);
     const std::uint64_t start = clock.now_us();
     for (;;) {
+      bus.release(clock.now_us());
       for (Module& m : modules) {
-        if (m.dies_at < 0.0 || plant.time() < m.dies_at) m.node->poll();
+        if (m.running) m.node->poll();
       }
       if (plant_node.absorb()) break;
       if (clock.now_us() - start >= timeout_us) break;
@@ -203,7 +230,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   int restored = 0;
   for (std::size_t j = 0; j < modules.size(); ++j) {
     Module& m = modules[j];
-    const bool alive = m.dies_at < 0.0 || plant.time() < m.dies_at;
+    const bool alive = m.running;
     auto wait = [&](protocol::CanFrame& frame) {
       if (alive) m.node->poll();
       return client.receive(frame);
@@ -225,7 +252,13 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
                     {"missing_rewards", nc.missing_rewards},
                     {"missing_samples", nc.missing_samples},
                     {"malformed_frames", nc.malformed_frames},
-                    {"unknown_frames", nc.unknown_frames}};
+                    {"unknown_frames", nc.unknown_frames},
+                    {"peers_lost", nc.peers_lost},
+                    {"peers_back", nc.peers_back},
+                    {"rewirings", nc.rewirings},
+                    {"role_changes", nc.role_changes},
+                    {"feeder_module", n.feeder() + 1},
+                    {"plays_head", n.role() == 0}};
     if (m.store) {
       nlohmann::json image = restore_summary(m);
       // Saved the way a service tool saves: the kSaveRules request over the bus.
@@ -264,6 +297,9 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   if (!reported) return reported.error();
   Result<void> decided = decisions->finish();
   if (!decided) return decided.error();
+  if (!options.kills.empty() || options.faults.any()) {
+    recorder.value()->summary()["faults"] = faults_summary(options.faults, options.kills, bus_faults, plant_faults);
+  }
   if (!options.images.empty()) {
     recorder.value()->summary()["images"] = {{"dir", options.images},     {"restored", restored},
                                              {"moved_aside", moved_aside}, {"saved", images_saved},

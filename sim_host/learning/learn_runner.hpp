@@ -12,6 +12,7 @@
 
 #include "firmware/app/robot_profile.hpp"
 #include "sim_host/goal.hpp"
+#include "sim_host/learning/run_faults.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
@@ -49,6 +50,7 @@ struct LearnOptions {
   double plant_timeout_s = 0.05;   // how long the plant waits for a module's MOTOR (simulated time)
   double poll_step_s = 0.001;      // simulated time between polls while waiting
   std::vector<ModuleKill> kills;   // failure injection
+  FaultOptions faults;             // more of it: revives, stuck motors, frame loss, jitter, noise (run_faults.hpp)
   bool progress = false;           // --progress on stderr (run_progress.hpp)
   // Directory of the modules' learner images (firmware/app/learner_image.hpp), "" for none. Each node restores
   // DIR/module_<i>.image at start when it is there, and is asked over the bus to save it after the last cycle.

@@ -25,6 +25,7 @@
 #include "protocol/ids.hpp"
 #include "protocol/messages.hpp"
 #include "protocol/units.hpp"
+#include "sim_host/learning/plant_faults.hpp"
 #include "sim_host/plant.hpp"
 
 namespace vertebra::sim::learning {
@@ -81,6 +82,8 @@ class PlantNode {
   const std::vector<FailureEvent>& failures() const { return failures_; }
   const PlantNodeCounters& counters() const { return counters_; }
   std::uint32_t cycle() const { return cycle_; }
+  // Faults of the body (plant_faults.hpp: stuck motors, sensor noise); not owned; nullptr (the default): none.
+  void set_faults(PlantFaults* faults) { faults_ = faults; }
 
   void begin_cycle(std::uint32_t k, bool episode_start, bool learning) {
     cycle_ = k;
@@ -97,7 +100,7 @@ class PlantNode {
     // reads it (the head).
     const std::int16_t bearing = protocol::angle_to_raw(plant_.goal_bearing()).raw;
     for (int j = 0; j < modules_; ++j) {
-      const JointAngles a = plant_.angles(j);
+      const JointAngles a = faults_ != nullptr ? faults_->sensed(j, plant_.angles(j)) : plant_.angles(j);
       protocol::Sensor s;
       s.node = static_cast<std::uint8_t>(j + 1);
       s.cycle = protocol::cycle_low(k);
@@ -142,7 +145,13 @@ class PlantNode {
         std::fprintf(stderr, "plant: module %d sent no MOTOR for cycle %u (t=%.2f s): treated as failed, joint limp\n",
                      j + 1, cycle_, plant_.time());
       }
-      if (v.motor_in) {
+      JointAngles held;
+      if (faults_ != nullptr && faults_->stuck(plant_, j, plant_.time(), held)) {
+        // A stuck motor holds its angle whatever MOTOR says (and even when its module is silent).
+        plant_.set_limp(j, false);
+        plant_.set_targets(j, held.h, held.v);
+        if (v.motor_in) ++out.motors;
+      } else if (v.motor_in) {
         ++out.motors;
         if (v.motor.limp) {
           plant_.set_limp(j, true);
@@ -253,6 +262,7 @@ class PlantNode {
 
   Plant& plant_;
   Port& port_;
+  PlantFaults* faults_ = nullptr;
   int modules_ = 0;
   std::vector<ModuleView> views_;
   std::vector<FailureEvent> failures_;

@@ -1,0 +1,108 @@
+#include "sim_host/cli/fault_flags.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "sim_host/cli/app.hpp"
+
+namespace vertebra::sim::cli {
+namespace {
+
+struct At {
+  int module = 0;
+  double time_s = 0.0;
+  bool has_value = false;
+  double value = 0.0;
+};
+
+bool parse_number(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' && errno != ERANGE;
+}
+
+// MODULE@SECONDS[=VALUE] (the value only where `value_allowed`).
+At parse_at(const std::string& flag, const std::string& text, int modules, bool value_allowed, const char* form) {
+  At a;
+  const auto at = text.find('@');
+  bool syntax = at != std::string::npos && at > 0;
+  std::string module;
+  std::string time;
+  if (syntax) {
+    module = text.substr(0, at);
+    time = text.substr(at + 1);
+    const auto eq = time.find('=');
+    if (eq != std::string::npos) {
+      syntax = value_allowed && parse_number(time.substr(eq + 1), a.value);
+      a.has_value = true;
+      time = time.substr(0, eq);
+    }
+    syntax = syntax && module.find_first_not_of("0123456789") == std::string::npos && parse_number(time, a.time_s);
+  }
+  if (!syntax) throw CommandError(flag + ": '" + text + "' is not " + form);
+  errno = 0;
+  const unsigned long m = std::strtoul(module.c_str(), nullptr, 10);
+  a.module = errno == ERANGE || m > 1000000ul ? 1000000 : static_cast<int>(m);
+  if (a.module < 1 || a.module > modules) {
+    throw CommandError(flag + " " + text + ": module " + std::to_string(a.module) + " is not one of the robot's (1.." +
+                       std::to_string(modules) + ")");
+  }
+  if (!std::isfinite(a.time_s) || a.time_s < 0.0) {
+    throw CommandError(flag + " " + text + ": the time must be a finite number of seconds >= 0");
+  }
+  if (a.has_value && !std::isfinite(a.value)) {
+    throw CommandError(flag + " " + text + ": the angle must be a finite number of radians");
+  }
+  return a;
+}
+
+}  // namespace
+
+void add_fault_flags(CLI::App& cmd, FaultFlags& flags) {
+  cmd.add_option("--revive", flags.revives,
+                 "Start a stopped module's node again at a simulated time, as after a power cycle: MODULE@SECONDS, "
+                 "after a --kill of that module (repeatable)");
+  cmd.add_option("--stick", flags.sticks,
+                 "A module's motor sticks from a simulated time on: its joint holds ANGLE (rad, horizontal) or the "
+                 "angles it had then, whatever MOTOR says; the node keeps running. MODULE@SECONDS[=ANGLE] "
+                 "(repeatable)");
+  cmd.add_option("--frame-loss", flags.frame_loss,
+                 "Every frame delivered to a module node is lost with this probability (seeded by --seed)")
+      ->type_name("P");
+  cmd.add_option("--jitter", flags.jitter_s,
+                 "Every frame delivered to a module node is delayed by a uniform random time in [0, S] seconds, "
+                 "S below the control period (seeded by --seed)")
+      ->type_name("S");
+  cmd.add_option("--sensor-noise", flags.sensor_noise_sd,
+                 "Gaussian noise of this SD (rad) on every joint angle the SENSOR frames carry (seeded by --seed)")
+      ->type_name("SD");
+}
+
+learning::ModuleRevive parse_revive(const std::string& text, int modules) {
+  const At a = parse_at("--revive", text, modules, false, "MODULE@SECONDS (e.g. 3@420)");
+  return {a.module, a.time_s};
+}
+
+learning::MotorStick parse_stick(const std::string& text, int modules) {
+  const At a = parse_at("--stick", text, modules, true, "MODULE@SECONDS or MODULE@SECONDS=ANGLE (e.g. 3@300=0.5)");
+  learning::MotorStick s;
+  s.module = a.module;
+  s.time_s = a.time_s;
+  if (a.has_value) s.angle = a.value;
+  return s;
+}
+
+learning::FaultOptions fault_options(const FaultFlags& flags, int modules) {
+  learning::FaultOptions f;
+  for (const std::string& r : flags.revives) f.revives.push_back(parse_revive(r, modules));
+  for (const std::string& s : flags.sticks) f.sticks.push_back(parse_stick(s, modules));
+  f.frame_loss = flags.frame_loss;
+  f.jitter_s = flags.jitter_s;
+  f.sensor_noise_sd = flags.sensor_noise_sd;
+  return f;
+}
+
+}  // namespace vertebra::sim::cli

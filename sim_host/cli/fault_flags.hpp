@@ -1,0 +1,32 @@
+// `vertebra learn`'s fault flags (docs/robustness.md): --revive M@T, --stick M@T[=ANGLE], --frame-loss P,
+// --jitter S, --sensor-noise SD. The parsers check the syntax and the module range and name what is wrong;
+// learning::check_faults checks the rest against the run (a revive after a kill, jitter within the period).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "sim_host/learning/run_faults.hpp"
+
+namespace vertebra::sim::cli {
+
+struct FaultFlags {
+  std::vector<std::string> revives;
+  std::vector<std::string> sticks;
+  double frame_loss = 0.0;
+  double jitter_s = 0.0;
+  double sensor_noise_sd = 0.0;
+};
+
+void add_fault_flags(CLI::App& cmd, FaultFlags& flags);
+
+// MODULE@SECONDS, as --kill takes it; `flag` names the flag in the error.
+learning::ModuleRevive parse_revive(const std::string& text, int modules);
+// MODULE@SECONDS or MODULE@SECONDS=ANGLE (rad).
+learning::MotorStick parse_stick(const std::string& text, int modules);
+
+learning::FaultOptions fault_options(const FaultFlags& flags, int modules);
+
+}  // namespace vertebra::sim::cli
