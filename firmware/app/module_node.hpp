@@ -154,7 +154,12 @@ class ModuleNode {
     const std::uint8_t role = liveness_.role(neuron_);
     if (feeder == feeder_ && role == role_) return;
     ++counters_.rewirings;
-    if (role != role_) ++counters_.role_changes;
+    if (role != role_) {
+      ++counters_.role_changes;
+      // The learner keeps the rules of the role it plays: the head's (its bearing and own-phase rules) while it
+      // stands in for a dead head, its own again once the head is back. Its window stays.
+      if (!learner_.set_own_neuron(role == 0 ? role : neuron_)) ++counters_.role_refusals;
+    }
     feeder_ = feeder;
     role_ = role;
     feeder_reading_valid_ = false;
@@ -317,7 +322,7 @@ class ModuleNode {
       const InputSpec& in = profile_.inputs[k];
       switch (in.source) {
         case InputSource::kNone: break;
-        case InputSource::kFeederOutput: levels[k] = delayed_output(feeder_); break;
+        case InputSource::kFeederOutput: levels[k] = wave_phase_input(delayed_output(feeder_)); break;
         case InputSource::kOwnOutput: levels[k] = delayed_output(neuron_); break;
         case InputSource::kOwnAngleH: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.horizontal); break;
         case InputSource::kOwnAngleV: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.vertical); break;
@@ -329,6 +334,20 @@ class ModuleNode {
       }
     }
     return levels;
+  }
+
+  // The phase input from a feeder that is not the module just before this one (a dead one was skipped): with a
+  // step alphabet, the feeder's phase moved back one step per skipped module, the phase the wave would have
+  // reached the module before this one with. The travelling wave then keeps its phase at every live joint, and
+  // the dead joint lies where its own phase would have been. Other alphabets take the feeder's output as it is.
+  std::uint8_t wave_phase_input(std::uint8_t phase) const {
+    if (phase == core::kAbsent || profile_.alphabet_kind != AlphabetKind::kStep || profile_.phases == 0 ||
+        feeder_ >= neuron_) {
+      return phase;
+    }
+    const int p = profile_.phases;
+    const int skipped = neuron_ - feeder_ - 1;
+    return static_cast<std::uint8_t>(((phase - skipped) % p + p) % p);
   }
 
   // What neuron `j` commanded in cycle k-1 (from its SAMPLE, or this node's own): its output index, or with a

@@ -33,6 +33,7 @@ struct NodeCounters {
   std::uint32_t peers_back = 0;
   std::uint32_t rewirings = 0;     // changes of the feeder or of the role
   std::uint32_t role_changes = 0;  // of which this node took the head's role, or gave it back
+  std::uint32_t role_refusals = 0; // role changes whose rules the learner could not take (it kept its own)
 };
 
 }  // namespace vertebra::app

@@ -101,6 +101,34 @@ class Learner {
 
   bool configured() const { return configured_; }
 
+  // Makes this module's learner keep the rules of neuron `neuron` instead of its own (a module that takes over
+  // another's role, the head's: docs/robustness.md). The window and its samples stay; rules that cannot apply to
+  // `neuron` are removed, the roots are kept, and the search starts its round again, so the new neuron's rules
+  // are found from the window as it is. False (nothing changed) when the learner is not a module's, not
+  // configured, or `neuron` is outside the network, has another alphabet size, or would need more base rules
+  // than the table holds.
+  [[nodiscard]] bool set_own_neuron(std::uint8_t neuron) {
+    if (!configured_ || !scope_.module() || neuron >= scope_.neurons()) return false;
+    if (neuron == scope_.own()) return true;
+    const std::uint8_t before = scope_.own();
+    // The roots (y=0) .. stay, with their statistics: the same alphabet is needed.
+    if (scope_.shape(neuron).outputs != scope_.shape(before).outputs) return false;
+    scope_.set_own(neuron);
+    if (scope_.base_rule_bound(params_.d0) > Cap::kRules) {
+      scope_.set_own(before);
+      return false;
+    }
+    for (std::uint16_t i = 0; i < table_.size();) {
+      if (!scope_.keeps(table_[i])) {
+        table_.remove(i);
+        continue;
+      }
+      ++i;
+    }
+    search_.restart(1);
+    return true;
+  }
+
   // Changes the parameters of a running learner (a service write) without forgetting the window or the rules:
   // the law test, exploration and search depths apply from the next slice; the window size cannot change
   // (params.window must equal the current one, or 0 for the capacity). Invalid parameters change nothing.

@@ -49,6 +49,20 @@ class LearnerScope {
     }
   }
 
+  // Makes neuron `own` (a neuron of the network set) the one whose rules are kept; the shapes stay.
+  constexpr void set_own(std::uint8_t own) {
+    own_ = own;
+    max_outputs_ = 0;
+    max_levels_.fill(0);
+    for (std::uint8_t j = 0; j < neurons_; ++j) {
+      if (module() && j != own_) continue;
+      for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+        if (shape_[j].levels[k] > max_levels_[k]) max_levels_[k] = shape_[j].levels[k];
+      }
+      if (shape_[j].outputs > max_outputs_) max_outputs_ = shape_[j].outputs;
+    }
+  }
+
   // A module's learner (one neuron's rules), as opposed to rulemine's learner of all neurons.
   constexpr bool module() const { return own_ != kAllNeurons; }
   constexpr std::uint8_t own() const { return own_; }
