@@ -201,6 +201,10 @@ class ModuleNode {
   void on_sync(const protocol::CanFrame& frame) {
     protocol::Sync sync;
     if (!decoded(protocol::decode(frame, sync))) return;
+    open_cycle(sync);
+  }
+
+  void open_cycle(const protocol::Sync& sync) {
     if (current_.open && sync.cycle == current_.cycle) return;  // a repeated SYNC: nothing new
     if (!current_.open || sync.episode_start || sync.cycle != current_.cycle + 1) {
       // An episode start, the first SYNC heard, or a jump in the cycle count (the plant restarted, or cycles were
@@ -235,6 +239,16 @@ class ModuleNode {
   void on_reward(const protocol::CanFrame& frame) {
     protocol::Reward reward;
     if (!decoded(protocol::decode(frame, reward))) return;
+    if (current_.open && reward.cycle == current_.cycle) {
+      // REWARD(k) follows SYNC(k+1) on the bus, so SYNC(k+1) was lost: cycle k+1 opens now, as it would have
+      // (same flags as the last SYNC), and this reward closes cycle k.
+      protocol::Sync implied;
+      implied.cycle = current_.cycle + 1;
+      implied.episode_start = false;
+      implied.learning_enabled = sync_learning_;
+      open_cycle(implied);
+      ++counters_.implied_syncs;
+    }
     if (!previous_.open || reward.cycle != previous_.cycle) {
       ++counters_.late_frames;
       return;
@@ -306,13 +320,15 @@ class ModuleNode {
     if (!(reward_ready && sensors_ready) && !timed_out) return;
     if (!reward_ready) {
       ++counters_.missing_rewards;
-      previous_.open = false;  // its samples are dropped: without the reward they say nothing
+      // Its samples wait for the rest of their reward horizon (dropped when it is 1: reward_horizon.hpp).
+      previous_.open = false;
+      if (learning()) horizon_.unrewarded(previous_);
     }
     if (!sensors_ready) ++counters_.missing_sensors;
     act();
   }
 
-  core::Levels<Cap> inputs() const {
+  core::Levels<Cap> inputs() {
     core::Levels<Cap> levels = core::absent_levels<Cap>();
     const bool own_ok = own_sensor_in();
     const hal::JointReading& feeder = feeder_ == neuron_ ? own_reading_ : feeder_reading_;
@@ -322,7 +338,7 @@ class ModuleNode {
       const InputSpec& in = profile_.inputs[k];
       switch (in.source) {
         case InputSource::kNone: break;
-        case InputSource::kFeederOutput: levels[k] = wave_phase_input(delayed_output(feeder_)); break;
+        case InputSource::kFeederOutput: levels[k] = feeder_phase_input(); break;
         case InputSource::kOwnOutput: levels[k] = delayed_output(neuron_); break;
         case InputSource::kOwnAngleH: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.horizontal); break;
         case InputSource::kOwnAngleV: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.vertical); break;
@@ -348,6 +364,18 @@ class ModuleNode {
     const int p = profile_.phases;
     const int skipped = neuron_ - feeder_ - 1;
     return static_cast<std::uint8_t>(((phase - skipped) % p + p) % p);
+  }
+
+  // The feeder's phase input; with a step alphabet, when the feeder's SAMPLE of cycle k-1 was not heard (a lost
+  // frame, a feeder that just went silent) but this module's own phase of k-1 is known, the phase the wave
+  // brings: its own last phase + 1 (a follower's phase is its feeder's of the cycle before). Counted.
+  std::uint8_t feeder_phase_input() {
+    const std::uint8_t heard = wave_phase_input(delayed_output(feeder_));
+    if (heard != core::kAbsent || profile_.alphabet_kind != AlphabetKind::kStep || profile_.phases == 0) return heard;
+    const std::uint8_t own = delayed_output(neuron_);
+    if (own == core::kAbsent) return heard;
+    ++counters_.estimated_phases;
+    return static_cast<std::uint8_t>((own + 1u) % profile_.phases);
   }
 
   // What neuron `j` commanded in cycle k-1 (from its SAMPLE, or this node's own): its output index, or with a

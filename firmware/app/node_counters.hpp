@@ -34,6 +34,11 @@ struct NodeCounters {
   std::uint32_t rewirings = 0;     // changes of the feeder or of the role
   std::uint32_t role_changes = 0;  // of which this node took the head's role, or gave it back
   std::uint32_t role_refusals = 0; // role changes whose rules the learner could not take (it kept its own)
+  // Frame loss: cycles opened by REWARD(k) because SYNC(k+1) was not heard; phase inputs estimated because the
+  // feeder's SAMPLE was not heard (module_node.hpp).
+  std::uint32_t implied_syncs = 0;
+  std::uint32_t estimated_phases = 0;
+  std::uint32_t gapped_horizons = 0;  // cycles credited with fewer than H rewards (a REWARD in their horizon lost)
 };
 
 }  // namespace vertebra::app

@@ -31,20 +31,39 @@ class RewardHorizon {
   // Forgets every waiting cycle (learning off, or a new start).
   void clear() { count_ = 0; }
 
+  // Cycle `unrewarded` closed without its REWARD (lost, or late): it waits for the rest of its horizon's rewards
+  // and joins with their mean; with H = 1, or when none of them comes, it is dropped.
+  void unrewarded(const StagedCycle& c) {
+    if (count_ >= kMaxRewardHorizon) return;
+    Pending& p = pending_[count_++];
+    p.cycle = c.cycle;
+    p.present = c.present;
+    p.samples = c.samples;
+    p.reward_sum = 0;
+    p.rewards = 0;
+  }
+
   // Cycle `closed` got its reward. Feeds it to the cycles waiting for it, then adds every cycle whose horizon is
   // complete to the learner, oldest first, each module's sample in neuron order (so every module's window is the
   // same), or only neuron `own`'s with Experience::kOwn (the pooling ablation).
   template <class Learner>
   void reward(const StagedCycle& closed, std::int16_t reward, const RobotProfile& profile, std::uint8_t own,
               Learner& learner, NodeCounters& counters) {
-    // Feed the waiting cycles; keep those whose rewards are contiguous up to this one.
+    // Feed the waiting cycles. One whose horizon ended before this reward (the rewards at its end were lost)
+    // joins the window now with the mean of those it got.
     std::uint8_t kept = 0;
     for (std::uint8_t i = 0; i < count_; ++i) {
       Pending& p = pending_[i];
-      if (p.cycle + p.rewards != closed.cycle) {
-        ++counters.broken_horizons;
+      if (closed.cycle - p.cycle >= profile.reward_horizon || closed.cycle < p.cycle) {
+        if (p.rewards == 0) {
+          ++counters.broken_horizons;  // not one reward of its horizon came
+        } else {
+          ++counters.gapped_horizons;
+          add_to_window(p, profile, own, learner, counters);
+        }
         continue;
       }
+      if (p.cycle + p.rewards != closed.cycle) ++counters.gapped_horizons;
       p.reward_sum += reward;
       ++p.rewards;
       if (kept != i) pending_[kept] = p;
@@ -64,7 +83,7 @@ class RewardHorizon {
     kept = 0;
     for (std::uint8_t i = 0; i < count_; ++i) {
       const Pending& p = pending_[i];
-      if (p.rewards >= profile.reward_horizon) {
+      if (closed.cycle - p.cycle + 1u >= profile.reward_horizon && p.rewards > 0) {
         add_to_window(p, profile, own, learner, counters);
         continue;
       }

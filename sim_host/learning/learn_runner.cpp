@@ -257,6 +257,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
                     {"peers_back", nc.peers_back},
                     {"rewirings", nc.rewirings},
                     {"role_changes", nc.role_changes},
+                    {"implied_syncs", nc.implied_syncs},
+                    {"estimated_phases", nc.estimated_phases},
                     {"feeder_module", n.feeder() + 1},
                     {"plays_head", n.role() == 0}};
     if (m.store) {
