@@ -4,8 +4,10 @@
 // REWARD closes it. With a reward horizon H of 1 (the paper's reward: the speed over the period after the
 // decision) the samples join the window at once. With H > 1 they wait for the rewards of the next H-1 cycles and
 // join with the mean of the H rewards: a decision's effect on the speed outlasts its own period (the followers
-// pass the head's output down the body one period per module), and the mean credits it. A gap in the rewards (a
-// missing REWARD, an episode start) drops the cycles whose horizon it breaks.
+// pass the head's output down the body one period per module), and the mean credits it. A missing REWARD (a lost
+// frame) leaves a gap: every cycle whose horizon holds it joins, once its horizon is over, with the mean of the
+// rewards that came (counted in gapped_horizons), the cycle whose own REWARD was lost included; a cycle none of
+// whose rewards came (with H = 1, any cycle whose REWARD was lost) is dropped. An episode start drops them all.
 #pragma once
 
 #include <array>
@@ -58,12 +60,10 @@ class RewardHorizon {
         if (p.rewards == 0) {
           ++counters.broken_horizons;  // not one reward of its horizon came
         } else {
-          ++counters.gapped_horizons;
           add_to_window(p, profile, own, learner, counters);
         }
         continue;
       }
-      if (p.cycle + p.rewards != closed.cycle) ++counters.gapped_horizons;
       p.reward_sum += reward;
       ++p.rewards;
       if (kept != i) pending_[kept] = p;
@@ -107,6 +107,7 @@ class RewardHorizon {
   static void add_to_window(const Pending& p, const RobotProfile& profile, std::uint8_t own, Learner& learner,
                             NodeCounters& counters) {
     const std::int32_t n = p.rewards;
+    if (n < profile.reward_horizon) ++counters.gapped_horizons;
     // Round half away from zero, so the mean of H equal rewards is that reward.
     const std::int32_t mean = p.reward_sum >= 0 ? (p.reward_sum + n / 2) / n : -((-p.reward_sum + n / 2) / n);
     for (std::uint8_t j = 0; j < profile.modules; ++j) {

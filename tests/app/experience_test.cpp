@@ -252,7 +252,9 @@ TEST(NodeExperience, ARewardHorizonCreditsTheMeanOfTheNextRewards) {
   ASSERT_EQ(h.node().learner().window_size(), 10u);
   EXPECT_EQ(h.node().learner().window_sample(5).reward, 250);
   EXPECT_EQ(h.node().learner().window_sample(6).output, 1);
-  // Cycle 5 gets no REWARD(4): the node acts at the timeout. REWARD(5) cannot complete cycles 2 and 3.
+  // Cycle 5 gets no REWARD(4) (lost): the node acts at the timeout. REWARD(5) ends cycle 2's horizon (2..4), which
+  // joins with the two rewards it got, and completes cycle 3's (3..5) with two of its three; cycle 4, whose own
+  // reward was lost, waits for REWARD(6).
   h.sync(5);
   h.sensor(3, 5, 0.0f);
   h.poll();
@@ -261,8 +263,36 @@ TEST(NodeExperience, ARewardHorizonCreditsTheMeanOfTheNextRewards) {
   EXPECT_EQ(h.node().counters().missing_rewards, 1u);
   h.take();
   h.cycle(3, 6, 0.0f, 7);
-  EXPECT_EQ(h.node().counters().broken_horizons, 2u);  // cycles 2 and 3 waited for REWARD(4)
-  EXPECT_EQ(h.node().learner().window_size(), 10u);
+  EXPECT_EQ(h.node().counters().broken_horizons, 0u);
+  EXPECT_EQ(h.node().counters().gapped_horizons, 2u);
+  ASSERT_EQ(h.node().learner().window_size(), 20u);
+  EXPECT_EQ(h.node().learner().window_sample(10).reward, 276) << "cycle 2: (601 - 50) / 2, rounded";
+  EXPECT_EQ(h.node().learner().window_sample(15).reward, -22) << "cycle 3: (-50 + 7) / 2, rounded";
+  h.cycle(3, 7, 0.0f, 9);  // REWARD(6): cycle 4 has 7 and 9 of its horizon (4..6); cycle 5 has 7 and 9, waits
+  ASSERT_EQ(h.node().learner().window_size(), 25u);
+  EXPECT_EQ(h.node().learner().window_sample(20).reward, 8) << "cycle 4: (7 + 9) / 2";
+  EXPECT_EQ(h.node().counters().gapped_horizons, 3u);
+}
+
+// With H = 1 a cycle whose REWARD was lost has nothing to be credited with: it is dropped.
+TEST(NodeExperience, ALostRewardDropsItsCycleWhenTheHorizonIsOne) {
+  RobotProfile profile = test_snake();
+  ASSERT_EQ(profile.reward_horizon, 1);
+  Harness h(3);
+  h.start(profile, 3);
+  h.cycle(3, 0, 0.0f, 0, true);
+  h.cycle(3, 1, 0.0f, 100);
+  ASSERT_EQ(h.node().learner().window_size(), 1u);
+  h.sync(2);
+  h.sensor(3, 2, 0.0f);
+  h.poll();
+  h.advance_us(profile.cycle_timeout_us);
+  h.poll();  // REWARD(1) lost: cycle 1 closes unrewarded
+  h.take();
+  h.cycle(3, 3, 0.0f, 50);  // REWARD(2)
+  EXPECT_EQ(h.node().learner().window_size(), 2u) << "cycles 0 and 2";
+  EXPECT_EQ(h.node().counters().broken_horizons, 1u);
+  EXPECT_EQ(h.node().counters().gapped_horizons, 0u);
 }
 
 }  // namespace
