@@ -91,6 +91,7 @@ class ModuleNode {
     if (!port_.set_filters(&all, 1)) return NodeInitError::kFilters;
     if (!persistence_.restore(learner_, profile_, neuron_, counters_)) return NodeInitError::kBadLearner;
     rng_.reseed(seed);
+    liveness_.reset(profile_.modules, neuron_);
     reset_cycles();
     learning_ = true;
     state_ = protocol::NodeState::kRunning;
@@ -144,7 +145,7 @@ class ModuleNode {
     feeder_reading_valid_ = false;
     horizon_.clear();
     // After a restart or a jump nothing heard before says who is alive now: every peer is, until silent.
-    liveness_.reset(profile_.modules, neuron_);
+    liveness_.restart();
     rewire();
   }
 

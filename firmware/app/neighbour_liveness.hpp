@@ -2,7 +2,9 @@
 //
 // A module is heard through its SAMPLE and STATUS frames (every live node sends both every cycle). A peer is
 // taken for dead once kDeadAfterCycles whole control cycles have passed without a frame from it, and for alive
-// again as soon as one is heard. The view changes only when a cycle opens (on_cycle(), at SYNC), so within one
+// again as soon as one is heard. A peer never heard since the node started is presumed alive: without a first
+// frame there is nothing to tell a module that is dead from one that has not spoken yet (so a module dead from
+// power-on is not wired around). The view changes only when a cycle opens (on_cycle(), at SYNC), so within one
 // cycle a node's wiring stays fixed, and every node that heard the same frames has the same view.
 //
 // The wiring of neuron j (0-based) in that view:
@@ -27,17 +29,26 @@ class NeighbourLiveness {
   // whose frames were lost (frame loss, a late frame) does not re-wire the robot.
   static constexpr std::uint8_t kDeadAfterCycles = 2;
 
-  // A robot of `modules` modules (at most kMaxModules), seen from neuron `own`; every module alive.
+  // A robot of `modules` modules (at most kMaxModules), seen from neuron `own`; every module alive, none heard.
   void reset(std::uint8_t modules, std::uint8_t own) {
     modules_ = modules > kMaxModules ? static_cast<std::uint8_t>(kMaxModules) : modules;
     own_ = own;
+    heard_ever_.fill(false);
+    restart();
+  }
+
+  // After a restart of the cycles (a jump in the cycle count, an episode start): every module alive again, each
+  // counted silent from now on.
+  void restart() {
     silent_.fill(0);
     alive_.fill(true);
   }
 
   // A frame from neuron j (0-based) was heard.
   void heard(std::uint8_t j) {
-    if (j < modules_) silent_[j] = 0;
+    if (j >= modules_) return;
+    silent_[j] = 0;
+    heard_ever_[j] = true;
   }
 
   // A control cycle opened. Updates who is alive; returns how many peers changed state (died or came back).
@@ -50,7 +61,7 @@ class NeighbourLiveness {
     for (std::uint8_t j = 0; j < modules_; ++j) {
       // silent_ counts the cycle openings since the last frame: 1 right after a cycle in which j was heard.
       if (silent_[j] < 0xFFu) ++silent_[j];
-      const bool alive = j == own_ || silent_[j] <= kDeadAfterCycles;
+      const bool alive = j == own_ || !heard_ever_[j] || silent_[j] <= kDeadAfterCycles;
       if (alive_[j] && !alive) ++c.lost;
       if (!alive_[j] && alive) ++c.back;
       alive_[j] = alive;
@@ -76,6 +87,7 @@ class NeighbourLiveness {
  private:
   std::array<std::uint8_t, kMaxModules> silent_{};
   std::array<bool, kMaxModules> alive_{};
+  std::array<bool, kMaxModules> heard_ever_{};
   std::uint8_t modules_ = 0;
   std::uint8_t own_ = 0;
 };

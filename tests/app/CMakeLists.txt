@@ -12,7 +12,8 @@ add_executable(app_tests
   service_test.cpp
   port_faults_test.cpp
   persistence_test.cpp
-  learner_image_test.cpp)
+  learner_image_test.cpp
+  liveness_test.cpp)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(app_tests PRIVATE vertebra_app vertebra_hal_host GTest::gtest_main)
 vertebra_strict(app_tests)

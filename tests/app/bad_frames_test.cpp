@@ -132,18 +132,18 @@ TEST(NodeBadFrames, OtherNodesTrafficIsNeitherUsedNorCounted) {
 TEST(NodeBadFrames, FramesOfAnotherCycleAreLate) {
   Harness h(3);
   open_cycles(h);  // cycle 1 open, cycle 0 waiting for its reward
-  h.reward(1, 10);  // the current cycle cannot be rewarded yet
+  // (REWARD(1) now would mean that SYNC(2) was lost: it opens cycle 2, liveness_test.cpp.)
   h.reward(5, 10);
   h.sample(2, 3, 1, snake_follower_levels(1));
   h.sample(4, 2, 1, snake_follower_levels(1));
   h.poll();
-  EXPECT_EQ(h.node().counters().late_frames, 4u);
+  EXPECT_EQ(h.node().counters().late_frames, 3u);
   EXPECT_TRUE(h.take().motors.empty());
   h.reward(0, 10);
   h.poll();
   EXPECT_EQ(h.take().motors.size(), 1u);
   EXPECT_EQ(h.node().learner().window_size(), 1u);
-  EXPECT_EQ(h.node().counters().late_frames, 4u);
+  EXPECT_EQ(h.node().counters().late_frames, 3u);
 }
 
 TEST(NodeBadFrames, ALateFeederSensorIsCounted) {
