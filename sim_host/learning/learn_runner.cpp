@@ -259,6 +259,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
                     {"role_changes", nc.role_changes},
                     {"implied_syncs", nc.implied_syncs},
                     {"estimated_phases", nc.estimated_phases},
+                    {"gapped_horizons", nc.gapped_horizons},
+                    {"role_refusals", nc.role_refusals},
                     {"feeder_module", n.feeder() + 1},
                     {"plays_head", n.role() == 0}};
     if (m.store) {

@@ -17,6 +17,12 @@ std::string at(int module, double t) {
 
 bool good_time(double t) { return std::isfinite(t) && t >= 0.0; }
 
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace
 
 Result<void> check_faults(const FaultOptions& faults, const std::vector<ModuleKill>& kills, int modules,
@@ -41,15 +47,14 @@ Result<void> check_faults(const FaultOptions& faults, const std::vector<ModuleKi
     }
   }
   if (!std::isfinite(faults.frame_loss) || faults.frame_loss < 0.0 || faults.frame_loss >= 1.0) {
-    return Error{"--frame-loss " + std::to_string(faults.frame_loss) + ": a probability in [0, 1) is needed"};
+    return Error{"--frame-loss " + num(faults.frame_loss) + ": a probability in [0, 1) is needed"};
   }
   if (!std::isfinite(faults.jitter_s) || faults.jitter_s < 0.0 || faults.jitter_s >= period) {
-    return Error{"--jitter " + std::to_string(faults.jitter_s) + ": seconds in [0, " + std::to_string(period) +
+    return Error{"--jitter " + num(faults.jitter_s) + ": seconds in [0, " + num(period) +
                  ") are needed (the delay stays within the control period)"};
   }
   if (!std::isfinite(faults.sensor_noise_sd) || faults.sensor_noise_sd < 0.0 || faults.sensor_noise_sd > 1.0) {
-    return Error{"--sensor-noise " + std::to_string(faults.sensor_noise_sd) +
-                 ": a standard deviation in [0, 1] rad is needed"};
+    return Error{"--sensor-noise " + num(faults.sensor_noise_sd) + ": a standard deviation in [0, 1] rad is needed"};
   }
   return {};
 }

@@ -12,7 +12,8 @@ add_executable(integration_tests
   learner_images_test.cpp
   decisions_test.cpp
   turn_outputs_test.cpp
-  progress_test.cpp)
+  progress_test.cpp
+  faults_test.cpp)
 target_link_libraries(integration_tests PRIVATE vertebra_learning GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE
   VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -26,7 +26,7 @@ TEST(CliLearn, Help) {
   const Outcome help = vertebra("learn --help");
   EXPECT_EQ(help.status, 0);
   for (const char* flag : {"--robot", "--segments", "--seconds", "--seed", "--out", "--kill", "--no-trajectory",
-                           "--images"}) {
+                           "--images", "--revive", "--stick", "--frame-loss", "--jitter", "--sensor-noise"}) {
     EXPECT_TRUE(mentions(help, flag)) << "learn --help lacks " << flag;
   }
 }
@@ -64,6 +64,16 @@ TEST(CliLearn, BadFlagsExitWithTwoAndNameTheFlag) {
       {base + "--heading nan", "--heading"},
       {base + "--seed 18446744073709551616", "--seed"},  // 2^64
       {base + "--kill 9@1", "9"},  // the snake has modules 1..5
+      {base + "--revive 3", "--revive: '3' is not MODULE@SECONDS"},
+      {base + "--revive 3@0.5", "--revive 3@0.5: module 3 is not stopped before then"},
+      {base + "--kill 3@0.5 --revive 6@0.7", "--revive 6@0.7: module 6 is not one of the robot's (1..5)"},
+      {base + "--stick 3@0.5=left", "--stick: '3@0.5=left' is not MODULE@SECONDS or MODULE@SECONDS=ANGLE"},
+      {base + "--stick 3@soon", "--stick"},
+      {base + "--stick 3@1=nan", "--stick 3@1=nan: the angle must be a finite number of radians"},
+      {base + "--frame-loss lots", "--frame-loss"},
+      {base + "--frame-loss 1.5", "--frame-loss 1.5: a probability in [0, 1) is needed"},
+      {base + "--jitter 0.5", "--jitter 0.5: seconds in [0, 0.1)"},
+      {base + "--sensor-noise -0.1", "--sensor-noise -0.1"},
       {base + "--friction sticky", "--friction"},
       {base + "--bogus", "--bogus"},
       {base + "--images /proc/vertebra/images", "--images"},  // /proc takes no new directory
