@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -520,8 +521,19 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
     }
   };
 
+  // The SAMPLEs of nodes 2, 3 and 4 by cycle: node 4's phase input shows whom it follows (docs/robustness.md).
+  std::map<std::uint16_t, protocol::Sample> samples[3];
+  const auto note = [&](const CanFrame& f) {
+    note_motor(f);
+    protocol::Sample s;
+    if (protocol::classify(f.id).type == protocol::MessageType::kSample && protocol::decode(f, s).ok() &&
+        s.node >= 2 && s.node <= 4) {
+      samples[s.node - 2][s.cycle] = s;
+    }
+  };
+
   // Kill node 3 once cycle kKillAtCycle has begun.
-  ASSERT_TRUE(reach_cycle(watch.value(), kKillAtCycle, note_motor))
+  ASSERT_TRUE(reach_cycle(watch.value(), kKillAtCycle, note))
       << "the run never reached cycle " << kKillAtCycle << where_is_everyone(status);
   ASSERT_EQ(::kill(victim, SIGKILL), 0);
 
@@ -530,7 +542,7 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   bool finished = false;
   while (!finished && std::chrono::steady_clock::now() < give_up) {
     CanFrame f;
-    while (watch.value().receive(f)) note_motor(f);
+    while (watch.value().receive(f)) note(f);
     finished = hil.wait(5ms);
   }
   ASSERT_TRUE(finished) << "hil did not finish" << where_is_everyone(status) << "stderr of hil:\n" << hil.err();
@@ -562,6 +574,28 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   ASSERT_TRUE(last_motor.has_value()) << "no MOTOR from node 3 heard";
   EXPECT_EQ(watch.value().counters().receive_overruns, 0u) << "the test's socket lost frames";
   EXPECT_EQ(cycle, *last_motor + 1) << "node 3's last MOTOR was for cycle " << *last_motor;
+  // Node 4 re-wired over SocketCAN as in process: its phase input was node 3's last phase before the kill, and,
+  // from two cycles after node 3's last frames on, node 2's last phase one step back (snake6: 6 phases, the
+  // step alphabet's deviations 0, +1, -1, +2, -2; a follower commands its input + its deviation).
+  const auto phase = [](const protocol::Sample& s) {
+    const int d = s.output % 2 == 1 ? (s.output + 1) / 2 : -(s.output / 2);
+    return ((s.inputs[0] + d) % 6 + 6) % 6;
+  };
+  int before = 0;
+  int after = 0;
+  for (const auto& [c, s4] : samples[2]) {
+    const auto feeder = [&](int i) { return samples[i].find(static_cast<std::uint16_t>(c - 1)); };
+    if (c >= 5 && c + 1u < kKillAtCycle && feeder(1) != samples[1].end()) {
+      EXPECT_EQ(s4.inputs[0], phase(feeder(1)->second)) << "cycle " << c << ": node 4 follows node 3";
+      ++before;
+    }
+    if (c >= *last_motor + 4u && feeder(0) != samples[0].end()) {
+      EXPECT_EQ(s4.inputs[0], (phase(feeder(0)->second) + 5) % 6) << "cycle " << c << ": node 4 follows node 2";
+      ++after;
+    }
+  }
+  EXPECT_GE(before, 10);
+  EXPECT_GE(after, 20);
   EXPECT_TRUE(s["module_stats"][2]["failed"].get<bool>());
   // That cycle waited out the timeout; later ones do not wait for the failed module. A node killed between its
   // MOTOR and its SAMPLE and STATUS of one cycle is not failed in that cycle (its MOTOR came), which waits out

@@ -150,7 +150,9 @@ TEST(Faults, AStuckMotorHoldsItsAngleWhileItsNodeRuns) {
   const auto a2 = column(out2 + "/log.csv", "j2_h");
   const auto t2 = column(out2 + "/log.csv", "t");
   for (std::size_t i = 0; i < t2.size(); ++i) {
-    if (t2[i] > 6.0) EXPECT_NEAR(a2[i], held, 0.1) << "t = " << t2[i];
+    if (t2[i] > 6.0) {
+      EXPECT_NEAR(a2[i], held, 0.1) << "t = " << t2[i];
+    }
   }
 }
 
