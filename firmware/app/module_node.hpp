@@ -159,7 +159,7 @@ class ModuleNode {
       ++counters_.role_changes;
       // The learner keeps the rules of the role it plays: the head's (its bearing and own-phase rules) while it
       // stands in for a dead head, its own again once the head is back. Its window stays.
-      if (!learner_.set_own_neuron(role == 0 ? role : neuron_)) ++counters_.role_refusals;
+      if (!learner_.set_own_neuron(role)) ++counters_.role_refusals;
     }
     feeder_ = feeder;
     role_ = role;

@@ -577,9 +577,9 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   // Node 4 re-wired over SocketCAN as in process: its phase input was node 3's last phase before the kill, and,
   // from two cycles after node 3's last frames on, node 2's last phase one step back (snake6: 6 phases, the
   // step alphabet's deviations 0, +1, -1, +2, -2; a follower commands its input + its deviation).
-  const auto phase = [](const protocol::Sample& s) {
-    const int d = s.output % 2 == 1 ? (s.output + 1) / 2 : -(s.output / 2);
-    return ((s.inputs[0] + d) % 6 + 6) % 6;
+  const auto phase = [](const protocol::Sample& sample) {
+    const int d = sample.output % 2 == 1 ? (sample.output + 1) / 2 : -(sample.output / 2);
+    return ((sample.inputs[0] + d) % 6 + 6) % 6;
   };
   int before = 0;
   int after = 0;
