@@ -50,6 +50,11 @@ class InProcessBus;
 // What happens to one copy of a frame on its way to one endpoint (see the top). Not owned by the bus.
 class DeliveryFault {
  public:
+  DeliveryFault() = default;
+  DeliveryFault(const DeliveryFault&) = delete;
+  DeliveryFault& operator=(const DeliveryFault&) = delete;
+  DeliveryFault(DeliveryFault&&) = delete;
+  DeliveryFault& operator=(DeliveryFault&&) = delete;
   virtual ~DeliveryFault() = default;
   // The fault's clock, in us (the lockstep runner's simulated clock).
   virtual std::uint64_t now_us() const = 0;
