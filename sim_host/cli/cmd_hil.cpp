@@ -10,6 +10,7 @@
 
 #include "hal/host/socketcan_port.hpp"
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/fault_flags.hpp"
 #include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/learning/image_files.hpp"
@@ -37,6 +38,7 @@ struct HilCommand {
   std::string images;
   bool fresh_images = false;
   std::string status_dir;
+  PlantFaultFlags faults;
 };
 
 // --robot and exactly the overrides given here, so every child loads the same robot.
@@ -120,6 +122,9 @@ void run_hil_command(const HilCommand& cmd) {
   if (cmd.no_trajectory) sim.argv.emplace_back("--no-trajectory");
   if (cmd.progress) sim.argv.emplace_back("--progress");
   if (!cmd.images.empty()) sim.argv.emplace_back("--save-images");
+  static_cast<void>(plant_fault_options(cmd.faults, profile->modules, loaded.robot.control.period));  // refused here
+  const std::vector<std::string> faults = plant_fault_args(cmd.faults);
+  sim.argv.insert(sim.argv.end(), faults.begin(), faults.end());
 
   hil::SupervisorOptions options;
   options.grace_s = cmd.grace_s;
@@ -193,6 +198,7 @@ void add_hil_command(CLI::App& app) {
                   "Every process keeps its cycle and state in DIR/{hil,sim,node<j>}.status, one line rewritten as "
                   "they change: where each one is if the run seems stuck (docs/hil.md)")
       ->type_name("DIR");
+  add_plant_fault_flags(*cmd, state->faults);
   cmd->callback([state] { run_hil_command(*state); });
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/fault_flags.hpp"
 #include "sim_host/cli/learn_report.hpp"
 #include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
@@ -29,6 +30,7 @@ struct SimCommand {
   bool progress = false;
   bool save_images = false;
   std::string status_file;
+  PlantFaultFlags faults;
 };
 
 int run_sim_command(const SimCommand& cmd) {
@@ -51,6 +53,11 @@ int run_sim_command(const SimCommand& cmd) {
   options.command_line = command_line();
   prepare_out(cmd.run);
   options.status_file = cmd.status_file;
+  {
+    const learning::FaultOptions f = plant_fault_options(cmd.faults, profile->modules, loaded.robot.control.period);
+    options.sticks = f.sticks;
+    options.sensor_noise_sd = f.sensor_noise_sd;
+  }
   const auto start = std::chrono::steady_clock::now();
   auto summary = hil::run_sim(loaded, *profile, options, stop);
   if (!summary) throw CommandError(summary.error().message);
@@ -101,6 +108,7 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("--status-file", state->status_file,
                   "Keep the simulator's cycle and state in FILE, one line rewritten as they change (docs/hil.md)")
       ->type_name("FILE");
+  add_plant_fault_flags(*cmd, state->faults);
   cmd->callback([state] {
     const int status = run_sim_command(*state);
     if (status != 0) throw ExitStatus{status};

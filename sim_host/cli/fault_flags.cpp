@@ -2,9 +2,11 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "sim_host/cli/app.hpp"
+#include "sim_host/learning/learn_runner.hpp"
 
 namespace vertebra::sim::cli {
 namespace {
@@ -79,6 +81,34 @@ void add_fault_flags(CLI::App& cmd, FaultFlags& flags) {
   cmd.add_option("--sensor-noise", flags.sensor_noise_sd,
                  "Gaussian noise of this SD (rad) on every joint angle the SENSOR frames carry (seeded by --seed)")
       ->type_name("SD");
+}
+
+void add_plant_fault_flags(CLI::App& cmd, PlantFaultFlags& flags) {
+  cmd.add_option("--stick", flags.sticks,
+                 "A module's motor sticks from a simulated time on: its joint holds ANGLE (rad, horizontal) or the "
+                 "angles it had then, whatever MOTOR says. MODULE@SECONDS[=ANGLE] (repeatable)");
+  cmd.add_option("--sensor-noise", flags.sensor_noise_sd,
+                 "Gaussian noise of this SD (rad) on every joint angle the SENSOR frames carry (seeded by --seed)")
+      ->type_name("SD");
+}
+
+learning::FaultOptions plant_fault_options(const PlantFaultFlags& flags, int modules, double period) {
+  learning::FaultOptions f;
+  for (const std::string& s : flags.sticks) f.sticks.push_back(parse_stick(s, modules));
+  f.sensor_noise_sd = flags.sensor_noise_sd;
+  if (auto ok = learning::check_faults(f, {}, modules, period); !ok) throw CommandError(ok.error().message);
+  return f;
+}
+
+std::vector<std::string> plant_fault_args(const PlantFaultFlags& flags) {
+  std::vector<std::string> args;
+  for (const std::string& s : flags.sticks) args.insert(args.end(), {"--stick", s});
+  if (flags.sensor_noise_sd != 0.0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", flags.sensor_noise_sd);
+    args.insert(args.end(), {"--sensor-noise", buf});
+  }
+  return args;
 }
 
 learning::ModuleRevive parse_revive(const std::string& text, int modules) {

@@ -22,6 +22,18 @@ struct FaultFlags {
 
 void add_fault_flags(CLI::App& cmd, FaultFlags& flags);
 
+// The faults the plant node injects (its stuck motors and sensor noise), for `vertebra sim` and `hil`, which have
+// no in-process bus to lose frames on and no node of their own to stop.
+struct PlantFaultFlags {
+  std::vector<std::string> sticks;
+  double sensor_noise_sd = 0.0;
+};
+void add_plant_fault_flags(CLI::App& cmd, PlantFaultFlags& flags);
+// Parsed and checked against the robot (the error names the flag); `period` is the control period.
+learning::FaultOptions plant_fault_options(const PlantFaultFlags& flags, int modules, double period);
+// The same flags again, for a child `vertebra sim` (hil).
+std::vector<std::string> plant_fault_args(const PlantFaultFlags& flags);
+
 // MODULE@SECONDS, as --kill takes it; `flag` names the flag in the error.
 learning::ModuleRevive parse_revive(const std::string& text, int modules);
 // MODULE@SECONDS or MODULE@SECONDS=ANGLE (rad).

@@ -165,6 +165,8 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   StatusBoard board(profile.modules);
   Monitored monitored(port, tally, board);
   learning::PlantNode<Monitored> plant_node(plant, monitored);
+  learning::PlantFaults plant_faults(options.sticks, options.sensor_noise_sd, options.seed);
+  if (plant_faults.any()) plant_node.set_faults(&plant_faults);
 
   const double period = config.robot.control.period;
   const auto cycles = static_cast<std::uint32_t>(std::llround(options.seconds / period));
@@ -283,6 +285,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
                           {"plant_send_dropped", pc.send_dropped},
                           {"plant_bus_errors", pc.bus_errors}};
   summary["interrupted"] = interrupted;
+  if (plant_faults.any()) summary["faults"] = plant_faults.summary();
   if (options.save_images) summary["images"] = {{"saved", images_saved}, {"save_failures", save_failures}};
   Result<void> closed = recorder.value()->finish();
   if (!closed) return closed.error();

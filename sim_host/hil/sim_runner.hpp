@@ -14,12 +14,14 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "firmware/app/robot_profile.hpp"
 #include "sim_host/goal.hpp"
 #include "sim_host/hil/io_wait.hpp"
+#include "sim_host/learning/plant_faults.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 
@@ -42,6 +44,9 @@ struct SimOptions {
   std::string command_line;        // recorded in summary.json
   // Where the simulator keeps its cycle and state for a person or a test to read (status_file.hpp); "" for none.
   std::string status_file;
+  // Faults of the body the plant node injects (plant_faults.hpp): stuck motors and sensor noise; none by default.
+  std::vector<learning::MotorStick> sticks;
+  double sensor_noise_sd = 0.0;
 };
 
 // Runs and writes DIR/{log.csv,learning.csv,summary.json,trajectory.bin,rules/}. Returns the summary, whose

@@ -22,6 +22,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -677,6 +678,41 @@ TEST(Hil, StuckProcessIsNamedWithItsCycleAndState) {
   }
   EXPECT_EQ(std::count(after.begin(), after.end(), '\n'), 7) << after;  // hil, sim and 5 nodes
   EXPECT_EQ(after.find("stuck:"), std::string::npos) << after;
+}
+
+// The body's faults over SocketCAN (docs/robustness.md): the simulator's plant node sticks a motor and adds noise
+// to the angles its SENSOR frames carry, as in process, and reports both; the node of the stuck joint runs on.
+TEST(Hil, AStuckMotorAndSensorNoiseAreInjectedByTheSimulator) {
+  const std::string dir = work_dir("plant_faults");
+  const std::string out = dir + "/run";
+  ASSERT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "4", "--seed", "2", "--out", out,
+                 "--stick", "3@1=0.4", "--sensor-noise", "0.02"},
+                dir, "hil"),
+            0)
+      << read_file(dir + "/hil.out") << read_file(dir + "/hil.err");
+  const nlohmann::json s = read_json(out + "/summary.json");
+  ASSERT_TRUE(s.is_object()) << "no summary.json";
+  EXPECT_EQ(s["faults"]["stuck_cycles"], 30);
+  EXPECT_EQ(s["faults"]["sensor_noise"]["readings"], 40 * 5 * 2);
+  EXPECT_NEAR(s["faults"]["sensor_noise"]["measured_sd_rad"].get<double>(), 0.02, 0.003);
+  EXPECT_TRUE(s["module_failures"].empty()) << s["module_failures"];
+  // log.csv: joint 3 stays at 0.4 rad from 1.5 s on.
+  std::istringstream log(read_file(out + "/log.csv"));
+  std::string line;
+  std::getline(log, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto col = static_cast<std::size_t>(std::find(header.begin(), header.end(), "j3_h") - header.begin());
+  ASSERT_LT(col, header.size());
+  int rows = 0;
+  while (std::getline(log, line)) {
+    std::vector<std::string> cells;
+    for (std::istringstream r(line); std::getline(r, line, ',');) cells.push_back(line);
+    if (std::stod(cells[0]) < 1.5) continue;
+    EXPECT_NEAR(std::stod(cells[col]), 0.4, 0.1) << "t = " << cells[0];
+    ++rows;
+  }
+  EXPECT_EQ(rows, 26);
 }
 
 TEST(Hil, MissingInterfaceIsAClearError) {
