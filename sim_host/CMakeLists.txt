@@ -79,13 +79,14 @@ add_library(vertebra_lockstep STATIC
   lockstep/rule_text.cpp
   lockstep/image_files.cpp
   lockstep/learn_runner.cpp
+  lockstep/run_faults.cpp
   lockstep/run_report.cpp
   lockstep/credit_probe.cpp
 )
 target_include_directories(vertebra_lockstep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vertebra_lockstep PUBLIC vertebra_sim vertebra_app vertebra_hal_host)
 vertebra_strict(vertebra_lockstep)
-target_sources(vertebra_cli PRIVATE cli/cmd_learn.cpp)
+target_sources(vertebra_cli PRIVATE cli/cmd_learn.cpp cli/fault_flags.cpp)
 target_link_libraries(vertebra_cli PUBLIC vertebra_lockstep)
 
 # Baseline controllers on the same body (sim_host/baselines, docs/comparison.md): `vertebra baseline`.

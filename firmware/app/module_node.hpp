@@ -18,13 +18,15 @@
 //
 // This header holds the frames, the cycle and the acting; the rest has its own: reward_horizon.hpp (when staged
 // samples join the window), status_pages.hpp (the STATUS frames), node_services.hpp (parameters and the rule
-// transfer), node_persistence.hpp (the saved learner image).
+// transfer), node_persistence.hpp (the saved learner image), neighbour_liveness.hpp (which peers are alive, and the
+// wiring that follows: a dead feeder is skipped, and the first live module plays the head).
 #pragma once
 
 #include <array>
 #include <cstdint>
 
 #include "firmware/app/learner_image.hpp"
+#include "firmware/app/neighbour_liveness.hpp"
 #include "firmware/app/node_counters.hpp"
 #include "firmware/app/node_persistence.hpp"
 #include "firmware/app/node_services.hpp"
@@ -81,6 +83,7 @@ class ModuleNode {
     id_ = module_id;
     neuron_ = static_cast<std::uint8_t>(module_id - 1);
     feeder_ = RobotProfile::feeder(neuron_);
+    role_ = neuron_;
     if (!learner_.configure(profile.shape(), profile.learner, neuron_).ok()) return NodeInitError::kBadLearner;
     // Every frame is let through: the node classifies in software so that unknown and malformed frames can be
     // counted (an MCU with few hardware filters would do the same).
@@ -88,6 +91,7 @@ class ModuleNode {
     if (!port_.set_filters(&all, 1)) return NodeInitError::kFilters;
     if (!persistence_.restore(learner_, profile_, neuron_, counters_)) return NodeInitError::kBadLearner;
     rng_.reseed(seed);
+    liveness_.reset(profile_.modules, neuron_);
     reset_cycles();
     learning_ = true;
     state_ = protocol::NodeState::kRunning;
@@ -113,6 +117,11 @@ class ModuleNode {
   std::uint32_t cycle() const { return current_.cycle; }
   bool decided() const { return decided_; }
   std::uint8_t last_output() const { return last_output_; }
+  // The wiring of the current cycle (neighbour_liveness.hpp): the neuron whose phase this one follows (itself
+  // when it plays the head) and the neuron whose inputs it takes (0 when it plays the head, else its own).
+  std::uint8_t feeder() const { return feeder_; }
+  std::uint8_t role() const { return role_; }
+  const NeighbourLiveness<Cap::kNeurons>& liveness() const { return liveness_; }
   // The learner's decision of the node's last act (a copy: the deciding rule's premise and its statistics then;
   // valid false before the first). Read only by host tools (the learning runner's decisions.csv); no frame
   // carries it.
@@ -135,6 +144,26 @@ class ModuleNode {
     reward_in_ = false;
     feeder_reading_valid_ = false;
     horizon_.clear();
+    // After a restart or a jump nothing heard before says who is alive now: every peer is, until silent.
+    liveness_.restart();
+    rewire();
+  }
+
+  // The wiring that follows from who is alive: counted when it changes.
+  void rewire() {
+    const std::uint8_t feeder = liveness_.feeder(neuron_);
+    const std::uint8_t role = liveness_.role(neuron_);
+    if (feeder == feeder_ && role == role_) return;
+    ++counters_.rewirings;
+    if (role != role_) {
+      ++counters_.role_changes;
+      // The learner keeps the rules of the role it plays: the head's (its bearing and own-phase rules) while it
+      // stands in for a dead head, its own again once the head is back. Its window stays.
+      if (!learner_.set_own_neuron(role)) ++counters_.role_refusals;
+    }
+    feeder_ = feeder;
+    role_ = role;
+    feeder_reading_valid_ = false;
   }
 
   // --- Frames -------------------------------------------------------------------------------------------------
@@ -152,9 +181,14 @@ class ModuleNode {
       case protocol::MessageType::kServiceRequest:
         if (c.node == id_) on_service(frame);
         break;
+      case protocol::MessageType::kStatus:
+        // A peer's heartbeat: it is alive (its content is the plant's and the service tools' business).
+        if (c.node >= protocol::kFirstModuleId && c.node <= profile_.modules) {
+          liveness_.heard(static_cast<std::uint8_t>(c.node - 1));
+        }
+        break;
       case protocol::MessageType::kMotor:
       case protocol::MessageType::kServiceResponse:
-      case protocol::MessageType::kStatus:
       case protocol::MessageType::kUnknown: break;  // other nodes' traffic
     }
   }
@@ -168,6 +202,10 @@ class ModuleNode {
   void on_sync(const protocol::CanFrame& frame) {
     protocol::Sync sync;
     if (!decoded(protocol::decode(frame, sync))) return;
+    open_cycle(sync);
+  }
+
+  void open_cycle(const protocol::Sync& sync) {
     if (current_.open && sync.cycle == current_.cycle) return;  // a repeated SYNC: nothing new
     if (!current_.open || sync.episode_start || sync.cycle != current_.cycle + 1) {
       // An episode start, the first SYNC heard, or a jump in the cycle count (the plant restarted, or cycles were
@@ -193,11 +231,25 @@ class ModuleNode {
     sync_time_us_ = clock_.now_us();
     feeder_reading_valid_ = false;
     ++counters_.cycles;
+    const auto change = liveness_.on_cycle();
+    counters_.peers_lost += change.lost;
+    counters_.peers_back += change.back;
+    rewire();
   }
 
   void on_reward(const protocol::CanFrame& frame) {
     protocol::Reward reward;
     if (!decoded(protocol::decode(frame, reward))) return;
+    if (current_.open && reward.cycle == current_.cycle) {
+      // REWARD(k) follows SYNC(k+1) on the bus, so SYNC(k+1) was lost: cycle k+1 opens now, as it would have
+      // (same flags as the last SYNC), and this reward closes cycle k.
+      protocol::Sync implied;
+      implied.cycle = current_.cycle + 1;
+      implied.episode_start = false;
+      implied.learning_enabled = sync_learning_;
+      open_cycle(implied);
+      ++counters_.implied_syncs;
+    }
     if (!previous_.open || reward.cycle != previous_.cycle) {
       ++counters_.late_frames;
       return;
@@ -221,8 +273,9 @@ class ModuleNode {
       return;
     }
     const auto j = static_cast<std::uint8_t>(s.node - 1);
+    liveness_.heard(j);
     core::Sample<Cap> sample;
-    sample.neuron = j;
+    sample.neuron = liveness_.role(j);  // the first live module's samples are the head's
     sample.output = s.output;
     for (std::size_t k = 0; k < Cap::kInputs; ++k) {
       sample.levels[k] = s.inputs[k] == protocol::kAbsentLevel ? core::kAbsent : s.inputs[k];
@@ -233,7 +286,7 @@ class ModuleNode {
 
   void on_sensor(const protocol::CanFrame& frame, std::uint8_t node) {
     // This module's own SENSOR is the JointIo's business; the node reads the feeder's when its wiring needs it.
-    if (node == id_ || node != feeder_ + 1 || !profile_.needs_feeder_sensor(neuron_)) return;
+    if (node == id_ || node != feeder_ + 1 || !profile_.needs_feeder_sensor(role_)) return;
     protocol::Sensor s;
     if (!decoded(protocol::decode(frame, s))) return;
     if (!current_.open || !protocol::is_cycle(s.cycle, current_.cycle)) {
@@ -263,28 +316,30 @@ class ModuleNode {
   void try_act() {
     if (!current_.open || decided_) return;
     const bool reward_ready = reward_in_ || episode_start_ || !previous_.open;
-    const bool sensors_ready = own_sensor_in() && (!profile_.needs_feeder_sensor(neuron_) || feeder_reading_valid_);
+    const bool sensors_ready = own_sensor_in() && (!profile_.needs_feeder_sensor(role_) || feeder_reading_valid_);
     const bool timed_out = hal::elapsed_us(sync_time_us_, clock_.now_us()) >= profile_.cycle_timeout_us;
     if (!(reward_ready && sensors_ready) && !timed_out) return;
     if (!reward_ready) {
       ++counters_.missing_rewards;
-      previous_.open = false;  // its samples are dropped: without the reward they say nothing
+      // Its samples wait for the rest of their reward horizon (dropped when it is 1: reward_horizon.hpp).
+      previous_.open = false;
+      if (learning()) horizon_.unrewarded(previous_);
     }
     if (!sensors_ready) ++counters_.missing_sensors;
     act();
   }
 
-  core::Levels<Cap> inputs() const {
+  core::Levels<Cap> inputs() {
     core::Levels<Cap> levels = core::absent_levels<Cap>();
     const bool own_ok = own_sensor_in();
     const hal::JointReading& feeder = feeder_ == neuron_ ? own_reading_ : feeder_reading_;
     const bool feeder_ok = feeder_ == neuron_ ? own_ok : feeder_reading_valid_;
     for (std::size_t k = 0; k < Cap::kInputs; ++k) {
-      if (!profile_.input_present(neuron_, k)) continue;
+      if (!profile_.input_present(role_, k)) continue;
       const InputSpec& in = profile_.inputs[k];
       switch (in.source) {
         case InputSource::kNone: break;
-        case InputSource::kFeederOutput: levels[k] = delayed_output(feeder_); break;
+        case InputSource::kFeederOutput: levels[k] = feeder_phase_input(); break;
         case InputSource::kOwnOutput: levels[k] = delayed_output(neuron_); break;
         case InputSource::kOwnAngleH: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.horizontal); break;
         case InputSource::kOwnAngleV: if (own_ok) levels[k] = in.quantizer.quantize(own_reading_.vertical); break;
@@ -298,6 +353,32 @@ class ModuleNode {
     return levels;
   }
 
+  // The phase input from a feeder that is not the module just before this one (a dead one was skipped): with a
+  // step alphabet, the feeder's phase moved back one step per skipped module, the phase the wave would have
+  // reached the module before this one with. The travelling wave then keeps its phase at every live joint, and
+  // the dead joint lies where its own phase would have been. Other alphabets take the feeder's output as it is.
+  std::uint8_t wave_phase_input(std::uint8_t phase) const {
+    if (phase == core::kAbsent || profile_.alphabet_kind != AlphabetKind::kStep || profile_.phases == 0 ||
+        feeder_ >= neuron_) {
+      return phase;
+    }
+    const int p = profile_.phases;
+    const int skipped = neuron_ - feeder_ - 1;
+    return static_cast<std::uint8_t>(((phase - skipped) % p + p) % p);
+  }
+
+  // The feeder's phase input; with a step alphabet, when the feeder's SAMPLE of cycle k-1 was not heard (a lost
+  // frame, a feeder that just went silent) but this module's own phase of k-1 is known, the phase the wave
+  // brings: its own last phase + 1 (a follower's phase is its feeder's of the cycle before). Counted.
+  std::uint8_t feeder_phase_input() {
+    const std::uint8_t heard = wave_phase_input(delayed_output(feeder_));
+    if (heard != core::kAbsent || profile_.alphabet_kind != AlphabetKind::kStep || profile_.phases == 0) return heard;
+    const std::uint8_t own = delayed_output(neuron_);
+    if (own == core::kAbsent) return heard;
+    ++counters_.estimated_phases;
+    return static_cast<std::uint8_t>((own + 1u) % profile_.phases);
+  }
+
   // What neuron `j` commanded in cycle k-1 (from its SAMPLE, or this node's own): its output index, or with a
   // step alphabet the phase it stepped to (RobotProfile::target_index); absent if unheard.
   std::uint8_t delayed_output(std::uint8_t j) const {
@@ -305,7 +386,7 @@ class ModuleNode {
     const bool consecutive = !episode_start_ && previous_.cycle + 1 == current_.cycle;
     if (!consecutive || !previous_.present[j]) return core::kAbsent;
     const core::Sample<Cap>& s = previous_.samples[j];
-    return profile_.target_index(j, s.output, s.levels);
+    return profile_.target_index(s.neuron, s.output, s.levels);  // s.neuron: the role it played
   }
 
   void act() {
@@ -313,10 +394,10 @@ class ModuleNode {
       counters_.learn_units += learner_.learn_slice();
     }
     const core::Levels<Cap> levels = inputs();
-    const core::Decision<Cap> d = learner_.decide(neuron_, levels, rng_);
+    const core::Decision<Cap> d = learner_.decide(role_, levels, rng_);
     const std::uint8_t y = d.valid ? d.output : std::uint8_t{0};
     const hal::JointStatus js =
-        joint_.set_targets(profile_.alphabet[profile_.target_index(neuron_, y, levels)], current_.cycle);
+        joint_.set_targets(profile_.alphabet[profile_.target_index(role_, y, levels)], current_.cycle);
     if (js == hal::JointStatus::kSendFailed) ++counters_.send_failures;
 
     protocol::Sample out;
@@ -332,7 +413,7 @@ class ModuleNode {
     send(out);
 
     core::Sample<Cap> mine;
-    mine.neuron = neuron_;
+    mine.neuron = role_;
     mine.output = y;
     mine.levels = levels;
     current_.samples[neuron_] = mine;
@@ -432,6 +513,8 @@ class ModuleNode {
   std::uint8_t id_ = 0;
   std::uint8_t neuron_ = 0;
   std::uint8_t feeder_ = 0;
+  std::uint8_t role_ = 0;
+  NeighbourLiveness<Cap::kNeurons> liveness_{};
   bool learning_ = true;       // the service parameter
   bool sync_learning_ = true;  // the plant's SYNC flag
 

@@ -27,6 +27,18 @@ struct NodeCounters {
   std::uint32_t service_errors = 0;    // service responses with an error status
   std::uint32_t storage_errors = 0;    // saves, erases and start-up restores of the learner image that failed
   std::uint32_t learn_units = 0;       // learner work units spent (wraps)
+  // Liveness (neighbour_liveness.hpp): peers taken for dead after two silent cycles, peers heard again, and the
+  // cycles at which this node's wiring (its feeder, or whether it plays the head) changed because of them.
+  std::uint32_t peers_lost = 0;
+  std::uint32_t peers_back = 0;
+  std::uint32_t rewirings = 0;     // changes of the feeder or of the role
+  std::uint32_t role_changes = 0;  // of which this node took the head's role, or gave it back
+  std::uint32_t role_refusals = 0; // role changes whose rules the learner could not take (it kept its own)
+  // Frame loss: cycles opened by REWARD(k) because SYNC(k+1) was not heard; phase inputs estimated because the
+  // feeder's SAMPLE was not heard (module_node.hpp).
+  std::uint32_t implied_syncs = 0;
+  std::uint32_t estimated_phases = 0;
+  std::uint32_t gapped_horizons = 0;  // cycles credited with fewer than H rewards (a REWARD in their horizon lost)
 };
 
 }  // namespace vertebra::app

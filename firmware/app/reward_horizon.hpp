@@ -4,8 +4,10 @@
 // REWARD closes it. With a reward horizon H of 1 (the paper's reward: the speed over the period after the
 // decision) the samples join the window at once. With H > 1 they wait for the rewards of the next H-1 cycles and
 // join with the mean of the H rewards: a decision's effect on the speed outlasts its own period (the followers
-// pass the head's output down the body one period per module), and the mean credits it. A gap in the rewards (a
-// missing REWARD, an episode start) drops the cycles whose horizon it breaks.
+// pass the head's output down the body one period per module), and the mean credits it. A missing REWARD (a lost
+// frame) leaves a gap: every cycle whose horizon holds it joins, once its horizon is over, with the mean of the
+// rewards that came (counted in gapped_horizons), the cycle whose own REWARD was lost included; a cycle none of
+// whose rewards came (with H = 1, any cycle whose REWARD was lost) is dropped. An episode start drops them all.
 #pragma once
 
 #include <array>
@@ -31,18 +33,35 @@ class RewardHorizon {
   // Forgets every waiting cycle (learning off, or a new start).
   void clear() { count_ = 0; }
 
+  // Cycle `unrewarded` closed without its REWARD (lost, or late): it waits for the rest of its horizon's rewards
+  // and joins with their mean; with H = 1, or when none of them comes, it is dropped.
+  void unrewarded(const StagedCycle& c) {
+    if (count_ >= kMaxRewardHorizon) return;
+    Pending& p = pending_[count_++];
+    p.cycle = c.cycle;
+    p.present = c.present;
+    p.samples = c.samples;
+    p.reward_sum = 0;
+    p.rewards = 0;
+  }
+
   // Cycle `closed` got its reward. Feeds it to the cycles waiting for it, then adds every cycle whose horizon is
   // complete to the learner, oldest first, each module's sample in neuron order (so every module's window is the
   // same), or only neuron `own`'s with Experience::kOwn (the pooling ablation).
   template <class Learner>
   void reward(const StagedCycle& closed, std::int16_t reward, const RobotProfile& profile, std::uint8_t own,
               Learner& learner, NodeCounters& counters) {
-    // Feed the waiting cycles; keep those whose rewards are contiguous up to this one.
+    // Feed the waiting cycles. One whose horizon ended before this reward (the rewards at its end were lost)
+    // joins the window now with the mean of those it got.
     std::uint8_t kept = 0;
     for (std::uint8_t i = 0; i < count_; ++i) {
       Pending& p = pending_[i];
-      if (p.cycle + p.rewards != closed.cycle) {
-        ++counters.broken_horizons;
+      if (closed.cycle - p.cycle >= profile.reward_horizon || closed.cycle < p.cycle) {
+        if (p.rewards == 0) {
+          ++counters.broken_horizons;  // not one reward of its horizon came
+        } else {
+          add_to_window(p, profile, own, learner, counters);
+        }
         continue;
       }
       p.reward_sum += reward;
@@ -64,7 +83,7 @@ class RewardHorizon {
     kept = 0;
     for (std::uint8_t i = 0; i < count_; ++i) {
       const Pending& p = pending_[i];
-      if (p.rewards >= profile.reward_horizon) {
+      if (closed.cycle - p.cycle + 1u >= profile.reward_horizon && p.rewards > 0) {
         add_to_window(p, profile, own, learner, counters);
         continue;
       }
@@ -88,6 +107,7 @@ class RewardHorizon {
   static void add_to_window(const Pending& p, const RobotProfile& profile, std::uint8_t own, Learner& learner,
                             NodeCounters& counters) {
     const std::int32_t n = p.rewards;
+    if (n < profile.reward_horizon) ++counters.gapped_horizons;
     // Round half away from zero, so the mean of H equal rewards is that reward.
     const std::int32_t mean = p.reward_sum >= 0 ? (p.reward_sum + n / 2) / n : -((-p.reward_sum + n / 2) / n);
     for (std::uint8_t j = 0; j < profile.modules; ++j) {

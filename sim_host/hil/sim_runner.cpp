@@ -152,6 +152,8 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   BusTally tally;
   Monitored monitored(port, tally);
   lockstep::PlantNode<Monitored> plant_node(plant, monitored);
+  lockstep::PlantFaults plant_faults(options.sticks, options.sensor_noise_sd, options.seed);
+  if (plant_faults.any()) plant_node.set_faults(&plant_faults);
 
   const auto timeout = seconds_to_ns(options.timeout_s);
   const auto wall_start = Clock::now();
@@ -219,6 +221,9 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   Result<void> reported = files->report(facts, plant_node.failures(), cycle_stats, plan, readout);
   if (!reported) return reported.error();
   nlohmann::json& summary = files->summary();
+  for (nlohmann::json& module : summary["module_stats"]) {
+    for (const char* key : lockstep::kNodeOnlyCounters) module[key] = nullptr;
+  }
   const hal::CanPortCounters pc = port.counters();
   const double simulated_s = static_cast<double>(cycles_run) * period;
   summary["socketcan"] = {{"iface", options.iface},
@@ -233,6 +238,7 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
                           {"plant_send_dropped", pc.send_dropped},
                           {"plant_bus_errors", pc.bus_errors}};
   summary["interrupted"] = interrupted;
+  if (plant_faults.any()) summary["faults"] = plant_faults.summary();
   Result<nlohmann::json> written = files->finish();
   if (!written) return written.error();
   status.set(cycles_run, interrupted ? "interrupted" : "done");

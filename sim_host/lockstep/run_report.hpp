@@ -71,6 +71,14 @@ nlohmann::json bus_summary(const hal::BusStats& stats, double seconds);
 // rotate, one every `error_page_every` cycles, so their counters may be up to three rotations old.
 nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard);
 
+// The node counters that no STATUS page carries yet (the error pages are full): the liveness view's and those of
+// lost frames (docs/robustness.md). The in-process runner reads them off its nodes; over SocketCAN they are null,
+// so that both modes' module_stats have the same keys.
+inline constexpr const char* kNodeOnlyCounters[] = {"peers_lost",    "peers_back",       "rewirings",
+                                                    "role_changes",  "role_refusals",    "implied_syncs",
+                                                    "estimated_phases", "gapped_horizons", "feeder_module",
+                                                    "plays_head"};
+
 // What a runner did with a module's learner image file before the first cycle: the one part of the report that
 // does not come from the frames. A node restores its image inside init(), before it is on the bus, and no
 // status page or parameter says whether that succeeded or why not (the counts alone could be read before cycle
