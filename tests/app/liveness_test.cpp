@@ -18,9 +18,14 @@ namespace {
 
 constexpr std::uint8_t kPhases = 6;
 
-// The shipped snake wiring with the step alphabet, 5 modules: x1 = the feeder's last phase (followers), x2 = the
-// head's own, x4 = the goal bearing in 3 sectors (head).
-RobotProfile step_snake() { return snake_step_profile(5); }
+// The snake wiring with the step alphabet, 5 modules: x1 = the feeder's last phase (followers), x2 = the head's
+// own, x4 = the goal bearing in 3 sectors, read by the head alone (bearing_scope "head"; no turn outputs), so that
+// a stand-in head is seen to take the bearing with the head's role.
+RobotProfile step_snake() {
+  RobotProfile p = snake_step_profile(5, 6, 5, 1.0f, 0, 3, false);
+  set_bearing_scope(p, InputScope::kHead);
+  return p;
+}
 
 Levels follower_levels(std::uint8_t x1) { return {x1, kAbsent, kAbsent, kAbsent}; }
 Levels head_levels(std::uint8_t x2, std::uint8_t x4) { return {kAbsent, x2, kAbsent, x4}; }

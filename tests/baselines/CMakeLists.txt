@@ -1,7 +1,7 @@
 # Baseline suite (sim_host/baselines, docs/comparison.md): the methods' parts without a robot, each baseline
 # learning something in a short fixed-seed run, the `vertebra baseline` command line, and the benchmarks' table
 # code reading runs' files (tools/bench_figures.py). About 20 s in Debug.
-add_executable(baselines_tests test_components.cpp test_learns.cpp test_cli.cpp)
+add_executable(baselines_tests components_test.cpp learns_test.cpp cli_test.cpp)
 target_link_libraries(baselines_tests PRIVATE vertebra_baselines GTest::gtest_main)
 target_compile_definitions(baselines_tests PRIVATE
   VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

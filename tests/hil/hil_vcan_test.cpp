@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware/app/robot_profile.hpp"
 #include "hal/host/socketcan_port.hpp"
 #include "protocol/codec.hpp"
 #include "protocol/ids.hpp"
@@ -35,6 +36,7 @@
 #include "protocol/service.hpp"
 #include "protocol/units.hpp"
 #include "sim_host/hil/status_file.hpp"
+#include "sim_host/lockstep/run_report.hpp"
 #include "tests/hil/hil_support.hpp"
 
 namespace vertebra::hil_test {
@@ -174,6 +176,13 @@ TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
     const nlohmann::json l_image = lm["image"];
     hm.erase("image");
     lm.erase("image");
+    // The counters no STATUS page carries: read off the nodes in process, null over SocketCAN.
+    for (const char* key : sim::lockstep::kNodeOnlyCounters) {
+      EXPECT_TRUE(hm[key].is_null()) << key;
+      EXPECT_FALSE(lm[key].is_null()) << key;
+      hm.erase(key);
+      lm.erase(key);
+    }
     EXPECT_EQ(hm, lm) << "module " << j + 1;
     EXPECT_EQ(hm["decisions"], 200) << "module " << j + 1;
     EXPECT_EQ(keys_of(h_image), (std::set<std::string>{"saved_rules", "saved_samples"})) << h_image.dump();
@@ -609,9 +618,13 @@ TEST(Hil, KilledNodeIsDetectedAfterTheTimeoutAndTheRunFinishes) {
   // Node 4 re-wired over SocketCAN as in process: its phase input was node 3's last phase before the kill, and,
   // from two cycles after node 3's last frames on, node 2's last phase one step back (snake6: 6 phases, the
   // step alphabet's deviations 0, +1, -1, +2, -2; a follower commands its input + its deviation).
-  const auto phase = [](const protocol::Sample& sample) {
-    const int d = sample.output % 2 == 1 ? (sample.output + 1) / 2 : -(sample.output / 2);
-    return ((sample.inputs[0] + d) % 6 + 6) % 6;
+  // The phase a follower stepped to, as the firmware computes it (a turn output's step depends on the phase):
+  // configs/snake6.toml's profile is snake_step_profile(5) (ProfileConfig.DefaultsAreTheFirmwaresProfiles).
+  const app::RobotProfile profile = app::snake_step_profile(5);
+  const auto phase = [&profile](const protocol::Sample& sample) {
+    core::Levels<app::Cap> levels = core::absent_levels<app::Cap>();
+    for (std::size_t k = 0; k < levels.size() && k < sample.inputs.size(); ++k) levels[k] = sample.inputs[k];
+    return static_cast<int>(profile.target_index(1, sample.output, levels));
   };
   int before = 0;
   int after = 0;

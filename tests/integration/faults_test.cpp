@@ -62,8 +62,9 @@ TEST(Faults, AMiddleModuleDiesItsFollowerRewiresAndTakesItBackWhenRevived) {
   // Module 5 still follows module 4 throughout; module 2 never re-wires.
   EXPECT_EQ(module(s, 5)["rewirings"], 0);
   EXPECT_EQ(module(s, 2)["rewirings"], 0);
-  // The revived module decides again: 10 s of cycles since it booted afresh.
-  EXPECT_EQ(module(s, 3)["decisions"], 100);
+  // The revived module decides again: `decisions` counts the SAMPLE frames the plant heard from it, 10 s of
+  // cycles before the kill and 10 s since it booted afresh (without the revival, 100).
+  EXPECT_EQ(module(s, 3)["decisions"], 200);
   ASSERT_TRUE(s.contains("faults"));
   EXPECT_EQ(s["faults"]["kills"][0]["module"], 3);
   EXPECT_EQ(s["faults"]["revives"][0]["time_s"], 20.0);

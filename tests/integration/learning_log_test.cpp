@@ -1,7 +1,7 @@
 // The learning metrics on synthetic speed series (speed_series.hpp), against values worked out by hand: final
 // speed = mean over the last 60 s (the whole run when shorter); time_to_80pct = the end of the first 10 s window
 // whose mean speed reaches 80% of the final speed; null when the final speed is not positive or no 10 s window
-// exists. And the learning.csv / summary keys LearningLog writes. tests/sim/test_streaming_progress.cpp checks
+// exists. And the learning.csv / summary keys LearningLog writes. tests/sim/streaming_progress_test.cpp checks
 // the streaming figures against the loops over a stored series, bit for bit.
 #include <gtest/gtest.h>
 

@@ -139,6 +139,7 @@ TEST(RunReport, EveryModuleEntryHasTheSameKeysWhateverTheRunsLength) {
     for (const nlohmann::json& m : s["module_stats"]) {
       std::set<std::string> expected = kCounterKeys;
       expected.insert({"module", "rule_table_size", "laws"});
+      for (const char* key : kNodeOnlyCounters) expected.insert(key);  // the in-process run's, from the nodes
       EXPECT_EQ(keys_of(m), expected) << m.dump();
       EXPECT_EQ(m["decisions"].get<long>(), std::lround(seconds * 10)) << m.dump();
       EXPECT_TRUE(m["unknown_frames"].is_number()) << m.dump();

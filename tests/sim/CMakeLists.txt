@@ -1,16 +1,16 @@
 # Simulator tests: config parsing and errors, model construction, servo, gaits, recorder, sweep, CLI.
 add_executable(sim_tests
-  test_config.cpp
-  test_model.cpp
-  test_servo.cpp
-  test_gaits.cpp
-  test_recorder.cpp
-  test_sweep.cpp
-  test_cli.cpp
-  test_progress.cpp
-  test_run_progress.cpp
-  test_streaming_progress.cpp
-  test_turn_credit.cpp
+  config_test.cpp
+  model_test.cpp
+  servo_test.cpp
+  gaits_test.cpp
+  recorder_test.cpp
+  sweep_test.cpp
+  cli_test.cpp
+  progress_test.cpp
+  run_progress_test.cpp
+  streaming_progress_test.cpp
+  turn_credit_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE vertebra_cli GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE
