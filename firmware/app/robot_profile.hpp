@@ -120,7 +120,7 @@ constexpr int step_deviation(std::uint8_t d) { return d % 2 == 1 ? (d + 1) / 2 :
 // steer, where the plain deviations need one rule per phase and side.
 enum class Turn : std::uint8_t { kLeft = 0, kRight = 1 };
 
-// Whose samples a module learns from: every module's (kPooled, the seed's pooled experience, from which the
+// Whose samples a module learns from: every module's (kPooled, the paper's pooled experience, from which the
 // rules common to all modules come) or its own alone (kOwn: the ablation that measures what pooling is worth,
 // docs/comparison.md). A module hears its peers' SAMPLE frames either way: the feeder's carries its phase input.
 enum class Experience : std::uint8_t { kPooled = 0, kOwn };
