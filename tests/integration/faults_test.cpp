@@ -18,21 +18,6 @@
 namespace vertebra::sim::lockstep::test {
 namespace {
 
-nlohmann::json learn_with(const std::string& robot, double seconds, std::uint64_t seed, const std::string& out,
-                          std::vector<ModuleKill> kills, FaultOptions faults) {
-  const LoadedConfig config = shipped(robot);
-  LearnOptions options;
-  options.seconds = seconds;
-  options.seed = seed;
-  options.out = out;
-  options.trajectory = false;
-  options.kills = std::move(kills);
-  options.faults = std::move(faults);
-  auto summary = run_learn(config, profile_of(config), options);
-  EXPECT_TRUE(summary.ok()) << (summary.ok() ? "" : summary.error().message);
-  return summary.ok() ? summary.value() : nlohmann::json::object();
-}
-
 const nlohmann::json& module(const nlohmann::json& summary, int id) { return summary["module_stats"][id - 1]; }
 
 // The column `name` of a CSV file's rows, as numbers.
@@ -51,7 +36,7 @@ TEST(Faults, AMiddleModuleDiesItsFollowerRewiresAndTakesItBackWhenRevived) {
   const std::string out = scratch_dir() + "/run";
   FaultOptions f;
   f.revives.push_back({3, 20.0});
-  const nlohmann::json s = learn_with("snake6", 30.0, 4, out, {{3, 10.0}}, f);
+  const nlohmann::json s = learn("snake6", 30.0, 4, out, {{3, 10.0}}, "", {}, f);
   ASSERT_FALSE(s.empty());
   // Module 4 lost module 3, wired to module 2, and back to module 3: two re-wirings, its role its own.
   EXPECT_EQ(module(s, 4)["peers_lost"], 1);
@@ -75,7 +60,7 @@ TEST(Faults, AMiddleModuleDiesItsFollowerRewiresAndTakesItBackWhenRevived) {
 
 TEST(Faults, WithoutARevivalTheFollowerStaysOnTheLivePredecessor) {
   const std::string out = scratch_dir() + "/run";
-  const nlohmann::json s = learn_with("snake6", 15.0, 4, out, {{3, 5.0}}, {});
+  const nlohmann::json s = learn("snake6", 15.0, 4, out, {{3, 5.0}}, "", {}, {});
   ASSERT_FALSE(s.empty());
   EXPECT_EQ(module(s, 4)["feeder_module"], 2);
   EXPECT_EQ(module(s, 4)["rewirings"], 1);
@@ -100,7 +85,7 @@ TEST(Faults, ADeadHeadHandsTheHeadsRoleToTheNextModule) {
   const std::string out = scratch_dir() + "/run";
   FaultOptions f;
   f.revives.push_back({1, 20.0});
-  const nlohmann::json s = learn_with("snake6", 30.0, 4, out, {{1, 10.0}}, f);
+  const nlohmann::json s = learn("snake6", 30.0, 4, out, {{1, 10.0}}, "", {}, f);
   ASSERT_FALSE(s.empty());
   EXPECT_EQ(module(s, 2)["role_changes"], 2);  // took the role, gave it back
   EXPECT_EQ(module(s, 2)["plays_head"], false);
@@ -115,7 +100,7 @@ TEST(Faults, ADeadHeadHandsTheHeadsRoleToTheNextModule) {
   }
   EXPECT_GT(moves, 5.0);
   // Without a revival it keeps the role.
-  const nlohmann::json k = learn_with("snake6", 15.0, 4, scratch_dir("kept") + "/run", {{1, 5.0}}, {});
+  const nlohmann::json k = learn("snake6", 15.0, 4, scratch_dir("kept") + "/run", {{1, 5.0}}, "", {}, {});
   EXPECT_EQ(module(k, 2)["plays_head"], true);
   EXPECT_EQ(module(k, 2)["role_changes"], 1);
 }
@@ -124,7 +109,7 @@ TEST(Faults, AStuckMotorHoldsItsAngleWhileItsNodeRuns) {
   const std::string out = scratch_dir() + "/run";
   FaultOptions f;
   f.sticks.push_back({3, 5.0, 0.4});
-  const nlohmann::json s = learn_with("snake6", 15.0, 2, out, {}, f);
+  const nlohmann::json s = learn("snake6", 15.0, 2, out, {}, "", {}, f);
   ASSERT_FALSE(s.empty());
   const auto t = column(out + "/log.csv", "t");
   const auto angle3 = column(out + "/log.csv", "j3_h");
@@ -146,7 +131,7 @@ TEST(Faults, AStuckMotorHoldsItsAngleWhileItsNodeRuns) {
   const std::string out2 = scratch_dir("here") + "/run";
   FaultOptions g;
   g.sticks.push_back({2, 5.0, std::nullopt});
-  const nlohmann::json h = learn_with("snake6", 10.0, 2, out2, {}, g);
+  const nlohmann::json h = learn("snake6", 10.0, 2, out2, {}, "", {}, g);
   const double held = h["faults"]["motor_sticks"][0]["held_rad"][0];
   const auto a2 = column(out2 + "/log.csv", "j2_h");
   const auto t2 = column(out2 + "/log.csv", "t");
@@ -281,7 +266,7 @@ TEST(Faults, ALossyJitteryRunFinishesAndReportsWhatWasInjected) {
   f.frame_loss = 0.05;
   f.jitter_s = 0.01;
   f.sensor_noise_sd = 0.02;
-  const nlohmann::json s = learn_with("snake6", 20.0, 3, out, {}, f);
+  const nlohmann::json s = learn("snake6", 20.0, 3, out, {}, "", {}, f);
   ASSERT_FALSE(s.empty());
   const nlohmann::json& bus = s["faults"]["bus"];
   EXPECT_NEAR(bus["dropped_share"].get<double>(), 0.05, 0.01);
@@ -298,7 +283,7 @@ TEST(Faults, ALossyJitteryRunFinishesAndReportsWhatWasInjected) {
   EXPECT_GT(missing, 0);
   // The same seed gives the same run.
   const std::string again = scratch_dir("again") + "/run";
-  learn_with("snake6", 20.0, 3, again, {}, f);
+  learn("snake6", 20.0, 3, again, {}, "", {}, f);
   EXPECT_EQ(read_file(out + "/learning.csv"), read_file(again + "/learning.csv"));
 }
 

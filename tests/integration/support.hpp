@@ -71,7 +71,7 @@ inline app::RobotProfile profile_of(const LoadedConfig& config) {
 // A learning run of the shipped robot `name` into `out`; the summary, or an empty object after a failure.
 inline nlohmann::json learn(const std::string& name, double seconds, std::uint64_t seed, const std::string& out,
                             std::vector<ModuleKill> kills = {}, const std::string& images = "",
-                            const Mission& mission = {}) {
+                            const Mission& mission = {}, FaultOptions faults = {}) {
   const LoadedConfig config = shipped(name);
   LearnOptions options;
   options.seconds = seconds;
@@ -81,6 +81,7 @@ inline nlohmann::json learn(const std::string& name, double seconds, std::uint64
   options.kills = std::move(kills);
   options.images = images;
   options.mission = mission;
+  options.faults = std::move(faults);
   auto summary = run_learn(config, profile_of(config), options);
   EXPECT_TRUE(summary.ok()) << (summary.ok() ? "" : summary.error().message);
   return summary.ok() ? summary.value() : nlohmann::json::object();
