@@ -1,5 +1,5 @@
 # Protocol suite: identifiers, units, every codec (round trips, boundaries, each decode error), the rule
-# record transfer, bus-load arithmetic, a seeded fuzz test, and the DBC check.
+# record transfer, the SLCAN line codec, bus-load arithmetic, a seeded fuzz test, and the DBC check.
 add_executable(protocol_tests
   ids_test.cpp
   units_test.cpp
@@ -7,6 +7,7 @@ add_executable(protocol_tests
   codec_status_test.cpp
   service_test.cpp
   rule_record_test.cpp
+  slcan_test.cpp
   bus_load_test.cpp
   fuzz_test.cpp
   dbc_test.cpp)
