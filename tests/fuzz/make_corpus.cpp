@@ -2,7 +2,10 @@
 // codecs and the node themselves, so that every seed is a well-formed input the fuzzer mutates from:
 //   fuzz_codecs: one frame of every message type; fuzz_rule_record: a rule served as its five segments;
 //   fuzz_learner_image: a learned image as stored (mode 0) and its body behind a made header (mode 1);
-//   fuzz_node: cycles, a save, a restart, a flipped flash bit, an erase, a power cut mid-save.
+//   fuzz_node: cycles, a save, a restart, a flipped flash bit, an erase, a power cut mid-save;
+//   fuzz_slcan: SLCAN streams, their frame lines written by the codec: what the kernel sends when the interface
+//   goes up (commands, then frames), lower-case and CRLF lines, extended and remote frames, replies, an
+//   over-long line and each kind of bad line.
 // The text targets' seeds (robot files, sample CSVs) are copies of the shipped files. Run by hand:
 //   build/fuzz/tests/fuzz/fuzz_make_corpus tests/fuzz/corpus
 #include <cstdint>
@@ -21,6 +24,7 @@
 #include "hal/host/simulated_joint_io.hpp"
 #include "protocol/codec.hpp"
 #include "protocol/rule_record.hpp"
+#include "protocol/slcan.hpp"
 
 namespace {
 
@@ -215,6 +219,41 @@ void node() {
   write("fuzz_node", "raw_sync_timeout", raw);
 }
 
+void slcan() {
+  using namespace protocol;
+  const auto text = [](const std::string& s) { return Bytes(s.begin(), s.end()); };
+  const auto line = [](const CanFrame& f) {
+    char out[protocol::slcan::kMaxLineBytes];
+    const std::size_t n = protocol::slcan::encode(f, out, sizeof out);
+    if (n == 0) std::exit(1);
+    return std::string(out, n);
+  };
+  std::string up = "C\rS6\rF\rO\r";
+  for (std::uint32_t cycle : {41u, 42u}) {
+    CanFrame f;
+    if (!encode(Sync{cycle, false, true}, f).ok()) std::exit(1);
+    up += line(f);
+    if (!encode(Sensor{2, cycle_low(cycle), 1500, -200, kNoBearing}, f).ok()) std::exit(1);
+    up += line(f);
+    if (!encode(Reward{cycle - 1, -1234}, f).ok()) std::exit(1);
+    up += line(f);
+  }
+  up += "C\r";
+  write("fuzz_slcan", "interface_up_down", text(up));
+  CanFrame longest;
+  longest.id = kMaxStandardId;
+  longest.length = kMaxDataLength;
+  for (std::uint8_t i = 0; i < kMaxDataLength; ++i) longest.data[i] = static_cast<std::uint8_t>(0x1F * i + 3);
+  std::string lower = line(longest);
+  for (char& c : lower) {
+    if (c >= 'A' && c <= 'F') c = static_cast<char>(c - 'A' + 'a');
+  }
+  write("fuzz_slcan", "lower_case_crlf", text(lower + "\n" + "t0000\r\n" + line(longest) + "\n"));
+  write("fuzz_slcan", "other_frames_and_replies", text("T12ABCDEF2AA55\rr1230\rR1FFFFFFF8\r\r\a\rV\rN\rZ1\rs031C\r"));
+  write("fuzz_slcan", "overflow_then_frame", text(std::string(40, '0') + "\r" + line(longest)));
+  write("fuzz_slcan", "bad_lines", text("t12G2DEAD\rt1232DEA\rt1239\rt8000\rS9\rq\rt1230\a"));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -227,5 +266,6 @@ int main(int argc, char** argv) {
   rule_record();
   learner_image();
   node();
+  slcan();
   return 0;
 }
