@@ -8,12 +8,13 @@
 //
 // The lines (every one ends with '\r'; the identifier and data are hexadecimal, two digits a byte, the DLC one
 // decimal digit):
-//   tIIIL<data>\r        standard data frame: 3 identifier digits, DLC 0..8, 2·DLC data digits  ("t1232DEAD\r")
+//   tIIIL<data>\r        standard data frame: 3 identifier digits, DLC 0..8, 2 x DLC data digits  ("t1232DEAD\r")
 //   TIIIIIIIIL<data>\r   extended data frame: 8 identifier digits (29 bits)
 //   rIIIL\r  RIIIIIIIIL\r  remote frames (standard, extended): a DLC but no data
 //   O\r  L\r  C\r        open the channel, open it listen-only, close it
 //   Sn\r                 bit rate n = 0..8: 10k 20k 50k 100k 125k 250k 500k 800k 1M bit/s (kBitrates)
-//   sXXYY\r              bit timing registers BTR0 BTR1 (SJA1000), 4 hex digits
+//   sXXYY\r              bit timing registers BTR0 BTR1 (SJA1000), 4 hex digits (other adapters' longer forms,
+//                        such as USBtin's 6 digits, are kBadArgument)
 //   V\r  v\r  N\r  F\r   version, detailed version, serial number, status flags (the adapter answers with a line)
 //   Zn\r                 received frames without (0) or with (1) a timestamp
 //   A P X W M m U Q      the other Lawicel commands (polling, auto-poll, filter mode, acceptance code and mask,
@@ -37,7 +38,7 @@
 //   or kRemoteFrame (for the node to count) and never as kFrame. Timestamps after the data (an adapter's output
 //   with Z1) are not accepted: such a line has the wrong length for its DLC.
 // - Errors name what is wrong with the line (EventKind from kBadHexDigit on); a frame line is checked in this
-//   order: long enough to hold the DLC (kWrongLength), the DLC a digit 0..8 (kBadDlc), the length 2·DLC data
+//   order: long enough to hold the DLC (kWrongLength), the DLC a digit 0..8 (kBadDlc), the length 2 x DLC data
 //   digits (kWrongLength), every identifier and data digit hex (kBadHexDigit), the identifier in range
 //   (kIdOutOfRange). A line that outgrows the buffer is reported once, as kOverflow, on the first byte that does
 //   not fit; every byte after it up to the next '\r' or '\a' is discarded (that terminator returns kNone).
@@ -93,8 +94,8 @@ enum class CommandKind : std::uint8_t {
 
 struct Command {
   CommandKind kind = CommandKind::kOpen;
-  char letter = 'O';            // the line's first character
-  std::uint32_t argument = 0;   // kBitrate, kBitTiming, kTimestamps; 0 for the others
+  char letter = 'O';           // the line's first character
+  std::uint32_t argument = 0;  // kBitrate, kBitTiming, kTimestamps; 0 for the others
 };
 
 enum class EventKind : std::uint8_t {
@@ -108,7 +109,7 @@ enum class EventKind : std::uint8_t {
                    // data; Event::extended is true for 'R'
   // Errors (is_error): the line is dropped.
   kBadHexDigit,   // not 0-9, A-F or a-f where an identifier digit, a data digit or a hex argument goes
-  kWrongLength,   // a frame line too short to hold its DLC, or not exactly 2·DLC data digits after it
+  kWrongLength,   // a frame line too short to hold its DLC, or not exactly 2 x DLC data digits after it
   kBadDlc,        // the DLC character is not '0'..'8' (a DLC above 8, or no digit)
   kIdOutOfRange,  // identifier above 0x7FF ('t', 'r') or above 0x1FFFFFFF ('T', 'R')
   kBadArgument,   // a known command with a missing, extra or out-of-range argument ("S9", "O1", "s12")

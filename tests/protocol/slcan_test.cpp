@@ -1,18 +1,17 @@
 // The SLCAN line codec: byte-exact lines, round trips, every error at a stated input, overflow recovery, the
 // line ends other tools use, the adapter commands, and seeded random streams.
-#include "protocol/slcan.hpp"
-
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <ostream>
-#include <algorithm>
 #include <random>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "protocol/slcan.hpp"
 #include "tests/protocol/frame_helpers.hpp"
 
 namespace vertebra::protocol::slcan {
@@ -77,8 +76,7 @@ TEST(Slcan, Constants) {
 TEST(Slcan, EncodeIsByteExactUpperCase) {
   EXPECT_EQ(encoded(make_frame(0x123, {0xDE, 0xAD})), "t1232DEAD\r");
   EXPECT_EQ(encoded(make_frame(0x000, {})), "t0000\r");
-  EXPECT_EQ(encoded(make_frame(0x7FF, {0x01, 0x23, 0x45, 0x67, 0x89, 0xAB, 0xCD, 0xEF})),
-            "t7FF80123456789ABCDEF\r");
+  EXPECT_EQ(encoded(make_frame(0x7FF, {0x01, 0x23, 0x45, 0x67, 0x89, 0xAB, 0xCD, 0xEF})), "t7FF80123456789ABCDEF\r");
   EXPECT_EQ(encoded(make_frame(0x0AB, {0xab, 0x0c})), "t0AB2AB0C\r");
   EXPECT_EQ(encoded(make_frame(0x07E, {0x00})), "t07E100\r");
 }
@@ -155,15 +153,15 @@ struct BadLine {
 
 // Each error at an input that has that one fault (the order of the checks is slcan.hpp's).
 constexpr BadLine kBadLines[] = {
-    {"t12G2DEAD", EventKind::kBadHexDigit},   // identifier digit
-    {"t1232DEAX", EventKind::kBadHexDigit},   // data digit
-    {"t1232 EAD", EventKind::kBadHexDigit},   // a space is no digit
-    {"T1234567G0", EventKind::kBadHexDigit},  // extended identifier digit
-    {"s12G4", EventKind::kBadHexDigit},       // bit timing argument
-    {"t1232DEA", EventKind::kWrongLength},    // one data digit short
-    {"t1232DEADBE", EventKind::kWrongLength}, // one data byte too many
-    {"t1230AA", EventKind::kWrongLength},     // data after DLC 0
-    {"t123", EventKind::kWrongLength},        // no DLC
+    {"t12G2DEAD", EventKind::kBadHexDigit},    // identifier digit
+    {"t1232DEAX", EventKind::kBadHexDigit},    // data digit
+    {"t1232 EAD", EventKind::kBadHexDigit},    // a space is no digit
+    {"T1234567G0", EventKind::kBadHexDigit},   // extended identifier digit
+    {"s12G4", EventKind::kBadHexDigit},        // bit timing argument
+    {"t1232DEA", EventKind::kWrongLength},     // one data digit short
+    {"t1232DEADBE", EventKind::kWrongLength},  // one data byte too many
+    {"t1230AA", EventKind::kWrongLength},      // data after DLC 0
+    {"t123", EventKind::kWrongLength},         // no DLC
     {"t", EventKind::kWrongLength},
     {"T123456781", EventKind::kWrongLength},  // extended, its data byte missing
     {"r1231AA", EventKind::kWrongLength},     // a remote frame carries no data
@@ -171,23 +169,23 @@ constexpr BadLine kBadLines[] = {
     {"t123A", EventKind::kBadDlc},            // a hex DLC
     {"t123-", EventKind::kBadDlc},
     {"T123456789", EventKind::kBadDlc},
-    {"t8000", EventKind::kIdOutOfRange},      // 0x800: an 11-bit bus
+    {"t8000", EventKind::kIdOutOfRange},  // 0x800: an 11-bit bus
     {"tFFF1AA", EventKind::kIdOutOfRange},
     {"r8000", EventKind::kIdOutOfRange},
-    {"T200000000", EventKind::kIdOutOfRange}, // above 29 bits
-    {"S9", EventKind::kBadArgument},          // no such bit rate
+    {"T200000000", EventKind::kIdOutOfRange},  // above 29 bits
+    {"S9", EventKind::kBadArgument},           // no such bit rate
     {"S", EventKind::kBadArgument},
     {"S66", EventKind::kBadArgument},
     {"O1", EventKind::kBadArgument},
     {"C ", EventKind::kBadArgument},
     {"Z2", EventKind::kBadArgument},
-    {"s12", EventKind::kBadArgument},         // BTR0 BTR1 are 4 digits
+    {"s12", EventKind::kBadArgument},  // BTR0 BTR1 are 4 digits
     {"s031C00", EventKind::kBadArgument},
     {"q", EventKind::kUnknownType},
     {"z", EventKind::kUnknownType},
     {"#t1230", EventKind::kUnknownType},
     {" t1230", EventKind::kUnknownType},
-    {"e1a", EventKind::kUnknownType},         // the kernel's error line: not an adapter's input
+    {"e1a", EventKind::kUnknownType},  // the kernel's error line: not an adapter's input
 };
 
 TEST(Slcan, EveryErrorAtAStatedInput) {
@@ -347,14 +345,22 @@ TEST(Slcan, TheOtherCommands) {
     std::uint32_t argument;
   };
   const Case cases[] = {
-      {"L", CommandKind::kListenOnly, 0},     {"s031C", CommandKind::kBitTiming, 0x031C},
-      {"sabcd", CommandKind::kBitTiming, 0xABCD}, {"V", CommandKind::kVersion, 0},
-      {"v", CommandKind::kVersion, 0},        {"N", CommandKind::kSerialNumber, 0},
-      {"F", CommandKind::kStatusFlags, 0},    {"Z0", CommandKind::kTimestamps, 0},
-      {"Z1", CommandKind::kTimestamps, 1},    {"M00000000", CommandKind::kOther, 0},
-      {"mFFFFFFFF", CommandKind::kOther, 0},  {"X1", CommandKind::kOther, 0},
-      {"W0", CommandKind::kOther, 0},         {"A", CommandKind::kOther, 0},
-      {"P", CommandKind::kOther, 0},          {"U1", CommandKind::kOther, 0},
+      {"L", CommandKind::kListenOnly, 0},
+      {"s031C", CommandKind::kBitTiming, 0x031C},
+      {"sabcd", CommandKind::kBitTiming, 0xABCD},
+      {"V", CommandKind::kVersion, 0},
+      {"v", CommandKind::kVersion, 0},
+      {"N", CommandKind::kSerialNumber, 0},
+      {"F", CommandKind::kStatusFlags, 0},
+      {"Z0", CommandKind::kTimestamps, 0},
+      {"Z1", CommandKind::kTimestamps, 1},
+      {"M00000000", CommandKind::kOther, 0},
+      {"mFFFFFFFF", CommandKind::kOther, 0},
+      {"X1", CommandKind::kOther, 0},
+      {"W0", CommandKind::kOther, 0},
+      {"A", CommandKind::kOther, 0},
+      {"P", CommandKind::kOther, 0},
+      {"U1", CommandKind::kOther, 0},
       {"Q0", CommandKind::kOther, 0},
   };
   for (const Case& c : cases) {
@@ -480,13 +486,12 @@ TEST(Slcan, SeededRandomFramesRoundTrip) {
   ASSERT_EQ(heard.size(), sent.size());
   for (std::size_t i = 0; i < sent.size(); ++i) ASSERT_TRUE(same_frame(heard[i], sent[i])) << i;
   EXPECT_EQ(decoder.counters().frames, sent.size());
-  EXPECT_EQ(decoder.counters().wrong_lengths + decoder.counters().bad_hex_digits + decoder.counters().overflows,
-            0u);
+  EXPECT_EQ(decoder.counters().wrong_lengths + decoder.counters().bad_hex_digits + decoder.counters().overflows, 0u);
 }
 
 // A mixed stream: encoded frames, commands, replies, noise, over-long runs, in random order.
 std::string random_stream(std::mt19937& rng, int pieces) {
-  static const char* const kLines[] = {"O\r",  "C\r",  "S6\r",    "\r",         "\a",          "\n",
+  static const char* const kLines[] = {"O\r",     "C\r",          "S6\r", "\r",      "\a",  "\n",
                                        "r1230\r", "T12ABCDEF0\r", "S9\r", "t12G0\r", "x\r", "V\r"};
   std::string out;
   for (int p = 0; p < pieces; ++p) {
@@ -570,9 +575,8 @@ TEST(Slcan, SeededRandomStreamsGiveOnlyWellFormedFrames) {
       ASSERT_TRUE(same_frame(again.frame, e.frame));
     }
     const DecoderCounters& c = decoder.counters();
-    EXPECT_EQ(c.frames + c.commands + c.empty_lines + c.bells + c.extended_frames + c.remote_frames +
-                  c.bad_hex_digits + c.wrong_lengths + c.bad_dlcs + c.ids_out_of_range + c.bad_arguments +
-                  c.unknown_types + c.overflows,
+    EXPECT_EQ(c.frames + c.commands + c.empty_lines + c.bells + c.extended_frames + c.remote_frames + c.bad_hex_digits +
+                  c.wrong_lengths + c.bad_dlcs + c.ids_out_of_range + c.bad_arguments + c.unknown_types + c.overflows,
               events);
   }
 }
