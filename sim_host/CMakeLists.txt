@@ -112,6 +112,7 @@ target_link_libraries(vertebra_cli PUBLIC vertebra_baselines)
 add_library(vertebra_hil STATIC
   hil/io_wait.cpp
   hil/node_runner.cpp
+  hil/provisioning_file.cpp
   hil/sim_runner.cpp
   hil/status_file.cpp
   hil/supervisor.cpp

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cstdint>
 
 #include "firmware/core/capacity.hpp"
@@ -328,6 +329,55 @@ struct RobotProfile {
  private:
   static constexpr bool angle_ok(float a) { return a == a && a >= -3.1415f && a <= 3.1415f; }
 };
+
+// Field-wise equality of profiles, floats compared by their bits (so -0 differs from +0 and a NaN equals only
+// the same NaN): what "the same profile" means for a copy that must make a module learn exactly as the original
+// does, such as a decoded provisioning record (provisioning_record.hpp). Every array entry counts, used or not.
+constexpr bool same_bits(float a, float b) {
+  return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
+}
+
+constexpr bool same_quantizer(const core::Quantizer<Cap::kLevels>& a, const core::Quantizer<Cap::kLevels>& b) {
+  // kind() and levels() also tell an overflowed thresholds quantizer (levels 0) from every other state.
+  if (a.kind() != b.kind() || a.levels() != b.levels() || !same_bits(a.lo(), b.lo()) || !same_bits(a.hi(), b.hi())) {
+    return false;
+  }
+  for (std::size_t i = 0; i + 1 < Cap::kLevels; ++i) {
+    if (!same_bits(a.threshold(i), b.threshold(i))) return false;
+  }
+  return true;
+}
+
+constexpr bool same_learner_params(const core::LearnerParams& a, const core::LearnerParams& b) {
+  return same_bits(a.alpha, b.alpha) && a.min_support == b.min_support && a.d0 == b.d0 && a.d_max == b.d_max &&
+         a.test == b.test && same_bits(a.exploration, b.exploration) &&
+         a.min_decision_length == b.min_decision_length && a.min_decision_inputs == b.min_decision_inputs &&
+         a.decision == b.decision && same_bits(a.optimism, b.optimism) && a.slice_budget == b.slice_budget &&
+         a.sample_work_in_budget == b.sample_work_in_budget && a.window == b.window &&
+         a.fixed_threshold == b.fixed_threshold && a.threshold == b.threshold;
+}
+
+constexpr bool same_profile(const RobotProfile& a, const RobotProfile& b) {
+  if (a.modules != b.modules || a.outputs != b.outputs || a.alphabet_kind != b.alphabet_kind || a.phases != b.phases ||
+      a.turn_outputs != b.turn_outputs || a.turn_deviation != b.turn_deviation || a.left_sign != b.left_sign) {
+    return false;
+  }
+  for (std::size_t y = 0; y < Cap::kOutputs; ++y) {
+    if (!same_bits(a.alphabet[y].horizontal, b.alphabet[y].horizontal) ||
+        !same_bits(a.alphabet[y].vertical, b.alphabet[y].vertical)) {
+      return false;
+    }
+  }
+  for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+    if (a.inputs[k].source != b.inputs[k].source || a.inputs[k].scope != b.inputs[k].scope ||
+        !same_quantizer(a.inputs[k].quantizer, b.inputs[k].quantizer)) {
+      return false;
+    }
+  }
+  return same_learner_params(a.learner, b.learner) && a.cycle_timeout_us == b.cycle_timeout_us &&
+         a.reward_horizon == b.reward_horizon && a.error_page_every == b.error_page_every &&
+         a.experience == b.experience;
+}
 
 // The learner settings both robots start from (docs/learning.md has the measurements behind them):
 // - decisions are optimistic (DecisionRule::kOptimistic, optimism 1) over the laws and the base rules, with

@@ -12,9 +12,9 @@
 #include "hal/host/simulated_joint_io.hpp"
 #include "hal/host/socketcan_port.hpp"
 #include "protocol/ids.hpp"
+#include "sim_host/hil/provisioning_file.hpp"
 #include "sim_host/hil/status_file.hpp"
 #include "sim_host/lockstep/image_files.hpp"
-#include "sim_host/lockstep/learn_runner.hpp"
 
 namespace vertebra::sim::hil {
 namespace {
@@ -39,10 +39,9 @@ std::array<char, 96> status_detail(const app::NodeCounters& c) {
 
 Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& options, StopSignals& stop) {
   if (!stop.ok()) return Error{"node: " + stop.error()};
-  if (options.module < 1 || options.module > robot.modules) {
-    return Error{"--id " + std::to_string(options.module) + ": the robot has modules 1.." +
-                 std::to_string(robot.modules)};
-  }
+  // The profile, id and seed the node starts with: what a module image's provisioning record holds.
+  auto provisioning = node_provisioning(robot, options.module, options.run_seed, options.cycle_timeout_us);
+  if (!provisioning) return provisioning.error();
   StatusFile status;
   if (!options.status_file.empty()) {
     auto opened_status = StatusFile::open(options.status_file, "node " + std::to_string(options.module));
@@ -54,9 +53,8 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
   auto joint_port = Port::open(options.iface);
   if (!joint_port) return Error{joint_port.error()};
 
-  app::RobotProfile profile = robot;
-  profile.cycle_timeout_us = options.cycle_timeout_us;
-  const auto id = static_cast<std::uint8_t>(options.module);
+  const app::RobotProfile& profile = provisioning->profile;
+  const std::uint8_t id = provisioning->module;
   std::optional<Joint> joint;
   try {
     joint.emplace(joint_port.value(), id);
@@ -67,7 +65,7 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
   std::optional<hal::FileStorage> store;
   if (!options.image.empty()) store.emplace(options.image, app::kMaxImageSize<app::Cap>);
   Node node(node_port.value(), *joint, clock, store ? &*store : nullptr);
-  const std::uint64_t seed = lockstep::module_seed(options.run_seed, options.module);
+  const std::uint64_t seed = provisioning->node_seed;
   app::NodeInitError e = node.init(profile, id, seed);
   std::string moved_aside;
   if (e == app::NodeInitError::kOk && node.keeps_unusable_image()) {
