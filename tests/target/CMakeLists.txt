@@ -188,7 +188,7 @@ endif()
 # --- The module node on the target: app::ModuleNode behind a loopback CAN port, a scripted plant -------------------
 if(TARGET vertebra_core AND TARGET vertebra_app)
   vertebra_target_test(vertebra_target_node
-    SOURCES node/node.cpp
+    SOURCES node/node.cpp node/provisioning.cpp
     LIBRARIES vertebra_app vertebra_core vertebra_protocol)
   target_link_libraries(vertebra_target_node PRIVATE vertebra_board_mps2_an386)
 
