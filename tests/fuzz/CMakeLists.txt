@@ -20,6 +20,7 @@ endfunction()
 vertebra_fuzzer(fuzz_codecs vertebra_protocol)
 vertebra_fuzzer(fuzz_rule_record vertebra_protocol)
 vertebra_fuzzer(fuzz_learner_image vertebra_app vertebra_hal_host)
+vertebra_fuzzer(fuzz_provisioning vertebra_app)
 vertebra_fuzzer(fuzz_node vertebra_app vertebra_hal_host)
 # The simulator library (the loader, and Plant, which profile_config.cpp names) and the profile's own source,
 # rather than the whole learning runner.

@@ -2,6 +2,7 @@
 // codecs and the node themselves, so that every seed is a well-formed input the fuzzer mutates from:
 //   fuzz_codecs: one frame of every message type; fuzz_rule_record: a rule served as its five segments;
 //   fuzz_learner_image: a learned image as stored (mode 0) and its body behind a made header (mode 1);
+//   fuzz_provisioning: records of the step profiles as a page holds them (mode 0), their bodies (mode 1);
 //   fuzz_node: cycles, a save, a restart, a flipped flash bit, an erase, a power cut mid-save.
 // The text targets' seeds (robot files, sample CSVs) are copies of the shipped files. Run by hand:
 //   build/fuzz/tests/fuzz/fuzz_make_corpus tests/fuzz/corpus
@@ -14,6 +15,7 @@
 
 #include "firmware/app/learner_image.hpp"
 #include "firmware/app/module_node.hpp"
+#include "firmware/app/provisioning_record.hpp"
 #include "firmware/app/robot_profile.hpp"
 #include "hal/host/clocks.hpp"
 #include "hal/host/in_process_bus.hpp"
@@ -177,6 +179,44 @@ void learner_image() {
   write("fuzz_learner_image", "empty_image", Bytes{0, 'V', 'T', 'B', 'I'});
 }
 
+// The shipped step profiles' records, one in a page of erased flash, one with every optional feature set, an
+// erased page, and two bodies for the harness to frame.
+void provisioning() {
+  auto record = [](const app::Provisioning& p) {
+    Bytes b(app::kMaxProvisioningBytes);
+    b.resize(app::encode_provisioning(p, b.data(), b.size()));
+    if (b.empty()) std::exit(1);
+    return b;
+  };
+  auto as_mode = [](std::uint8_t mode, const Bytes& b) {
+    Bytes seed = {mode};
+    seed.insert(seed.end(), b.begin(), b.end());
+    return seed;
+  };
+  const Bytes snake = record({2, 0x0123456789ABCDEFull, app::snake_step_profile(6)});
+  const Bytes multiped = record({6, 7, app::multiped_step_profile(6)});
+  app::Provisioning odd{1, 1, app::snake_step_profile(7, 6, 5, 0.9f, 4, 7, true)};
+  const float thresholds[] = {-0.5f, -0.1f, 0.2f, 0.6f};
+  odd.profile.inputs[2].quantizer = core::Quantizer<app::Cap::kLevels>::thresholds(thresholds, 4);
+  odd.profile.learner.test = core::TestKind::kFisher;
+  odd.profile.learner.fixed_threshold = true;
+  odd.profile.learner.sample_work_in_budget = false;
+  odd.profile.experience = app::Experience::kOwn;
+  const Bytes every = record(odd);
+  write("fuzz_provisioning", "snake_step6", as_mode(0, snake));
+  Bytes page = snake;
+  page.resize(2048, 0xFF);
+  write("fuzz_provisioning", "snake_step6_in_page", as_mode(0, page));
+  write("fuzz_provisioning", "multiped_step6", as_mode(0, multiped));
+  write("fuzz_provisioning", "every_feature", as_mode(0, every));
+  write("fuzz_provisioning", "erased_page", as_mode(0, Bytes(2048, 0xFF)));
+  const auto body = [](const Bytes& b) {
+    return Bytes(b.begin() + app::kProvisioningHeaderBytes, b.end() - app::kProvisioningTrailerBytes);
+  };
+  write("fuzz_provisioning", "framed_multiped_step6", as_mode(1, body(multiped)));
+  write("fuzz_provisioning", "framed_every_feature", as_mode(1, body(every)));
+}
+
 void node() {
   Bytes seed;
   for (std::uint8_t k = 0; k < 60; ++k) {
@@ -226,6 +266,7 @@ int main(int argc, char** argv) {
   codecs();
   rule_record();
   learner_image();
+  provisioning();
   node();
   return 0;
 }
