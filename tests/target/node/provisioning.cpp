@@ -1,11 +1,15 @@
 // The provisioning record (firmware/app/provisioning_record.hpp) on the target: the bytes the Cortex-M4F
 // encodes are the ones the compiler computes at compile time, the node's profile and the shipped step profiles
-// decode back bit for bit (a NaN's payload and a -0 included), and no single-bit flip gets through.
+// decode back bit for bit (a NaN's payload and a -0 included), no single-bit flip gets through, and decoding
+// takes little of a module's 2 KiB stack.
 #include <array>
 #include <bit>
 #include <cstdint>
 
 #include "firmware/app/provisioning_record.hpp"
+#include "firmware/boards/mps2_an386/board.hpp"
+#include "firmware/boards/mps2_an386/console.hpp"
+#include "firmware/boards/mps2_an386/stack_paint.hpp"
 #include "firmware/boards/mps2_an386/synthetic/scripted_plant.hpp"
 #include "hal/crc32.hpp"
 #include "tests/target/harness/target_test.hpp"
@@ -84,4 +88,26 @@ VTEST(Provisioning, NoSingleBitFlipGetsThrough) {
     }
   }
   VCHECK_EQ(accepted, 0u);
+}
+
+// The image decodes its config page before it starts its node, so the decode's stack comes before init()'s,
+// not on top of it. Measured beyond the test's own frames (the high water of a paint and a read alone).
+VTEST(Provisioning, DecodingTakesLittleStack) {
+  static Bytes bytes{};  // the page: not on the stack measured
+  static app::Provisioning out{};
+  const app::Provisioning p{synthetic::kNodeModule, synthetic::kNodeSeed, synthetic::node_profile()};
+  VREQUIRE_EQ(app::encode_provisioning(p, bytes.data(), bytes.size()), app::kProvisioningBytes);
+  vertebra::board::paint_stack();
+  const std::size_t frames = vertebra::board::stack_high_water_bytes();
+  vertebra::board::paint_stack();
+  const app::ProvisioningError e = app::decode_provisioning(bytes.data(), bytes.size(), out);
+  const std::size_t used = vertebra::board::stack_high_water_bytes();
+  VCHECK_EQ(e, app::ProvisioningError::kOk);
+  VREQUIRE(used >= frames);
+  vertebra::board::console::write("main stack used by decode_provisioning(): ");
+  vertebra::board::console::write_unsigned(static_cast<std::uint32_t>(used - frames));
+  vertebra::board::console::write(" bytes beyond the test's ");
+  vertebra::board::console::write_unsigned(static_cast<std::uint32_t>(frames));
+  vertebra::board::console::write("\n");
+  VCHECK_LT(used - frames, 1024u);
 }
