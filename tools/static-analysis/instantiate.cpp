@@ -1,12 +1,13 @@
 // A translation unit for the analysers only (tools/static-analysis/run): the firmware's header-only templates
 // instantiated whole, with the storage a module uses (two sectors of NOR flash) and minimal port, joint and
 // clock types, so that clang-tidy and cppcheck see every member of the module node and its parts, the learner and
-// its parts, the learner image and the storage under the firmware's own flags (no exceptions, no RTTI, no OS
-// header), not just the members some test happens to call. Not built by CMake.
+// its parts, the learner image, the provisioning record and the storage under the firmware's own flags (no
+// exceptions, no RTTI, no OS header), not just the members some test happens to call. Not built by CMake.
 #include <cstdint>
 
 #include "firmware/app/learner_image.hpp"
 #include "firmware/app/module_node.hpp"
+#include "firmware/app/provisioning_record.hpp"
 #include "firmware/app/robot_profile.hpp"
 #include "firmware/core/learner.hpp"
 #include "hal/can_port.hpp"
