@@ -113,6 +113,7 @@ add_library(vertebra_hil STATIC
   hil/io_wait.cpp
   hil/node_runner.cpp
   hil/provisioning_file.cpp
+  hil/qemu_node.cpp
   hil/sim_runner.cpp
   hil/status_file.cpp
   hil/supervisor.cpp
@@ -120,8 +121,11 @@ add_library(vertebra_hil STATIC
 target_include_directories(vertebra_hil PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vertebra_hil PUBLIC vertebra_lockstep)
 vertebra_strict(vertebra_hil)
-target_sources(vertebra_cli PRIVATE cli/learn_report.cpp cli/cmd_node.cpp cli/cmd_sim.cpp cli/cmd_hil.cpp cli/cmd_credit.cpp)
+target_sources(vertebra_cli PRIVATE cli/learn_report.cpp cli/cmd_node.cpp cli/cmd_sim.cpp cli/cmd_hil.cpp cli/cmd_qemu_node.cpp
+                                cli/cmd_credit.cpp)
 target_link_libraries(vertebra_cli PUBLIC vertebra_hil)
+# The defaults of `vertebra hil --nodes qemu`: the node image of the cortex-m4 build and tools/vcan-run.
+target_compile_definitions(vertebra_cli PRIVATE VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Pictures of runs (sim_host/viz, docs/viewer.md): plots always (libpng); the 3-D viewer and the video renderer
 # when their libraries are there (viz/CMakeLists.txt, VERTEBRA_VIEWER).

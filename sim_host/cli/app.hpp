@@ -37,6 +37,7 @@ void add_learn_command(CLI::App& app);
 void add_node_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_hil_command(CLI::App& app);
+void add_qemu_node_command(CLI::App& app);
 void add_credit_command(CLI::App& app);
 void add_baseline_command(CLI::App& app);
 void add_plot_command(CLI::App& app);

@@ -1,6 +1,9 @@
 // vertebra hil: the whole robot over SocketCAN: starts the simulator (`vertebra sim`) and one `vertebra node` per
 // module as child processes of this executable on the interface, waits for the simulator, stops the nodes and
 // fails, naming the process, if any of them failed.
+// With --nodes qemu the modules are the cross-compiled bus node image under QEMU instead (`vertebra qemu-node`,
+// one per module, each told who it is by a provisioning record), and the bus is made for the run by
+// tools/vcan-run, which attaches each module's UART as an slcan interface of vcan0 and runs the simulator there.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -9,6 +12,7 @@
 #include <vector>
 
 #include "hal/host/socketcan_port.hpp"
+#include "protocol/ids.hpp"
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/fault_flags.hpp"
 #include "sim_host/cli/numbers.hpp"
@@ -18,6 +22,7 @@
 #include "sim_host/hil/supervisor.hpp"
 #include "sim_host/lockstep/learn_runner.hpp"
 #include "sim_host/lockstep/profile_config.hpp"
+#include "sim_host/hil/provisioning_file.hpp"
 
 namespace vertebra::sim::cli {
 namespace {
@@ -39,7 +44,88 @@ struct HilCommand {
   bool fresh_images = false;
   std::string status_dir;
   PlantFaultFlags faults;
+  std::string nodes = "host";
+  std::string node_image = std::string(VERTEBRA_SOURCE_DIR) +
+                           "/build/cortex-m4/firmware/boards/mps2_an386/bus_node_image/vertebra_bus_node_image.elf";
+  std::string qemu = "qemu-system-arm";
+  std::string vcan_run = std::string(VERTEBRA_SOURCE_DIR) + "/tools/vcan-run";
+  bool icount = false;
 };
+
+// The path of this executable, for children that start where /proc/self/exe means another program (inside
+// user-mode Linux, through tools/vcan-run).
+std::string self_path() {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::read_symlink(kSelf, ec);
+  if (ec) throw CommandError(std::string("cannot find this executable's path (") + kSelf + "): " + ec.message());
+  return p.string();
+}
+
+// The frames module `module` reads, as cangw filters (vcan-run --slcan TTY=FILTERS): what the acceptance filters
+// of its CAN controller would pass. The firmware reads SYNC and REWARD, its own SENSOR (its joint's), every
+// peer's SAMPLE and STATUS (experience and liveness) and service requests to it; the feeder's SENSOR only where
+// the wiring reads another module's angles, and then every SENSOR (after a death the feeder changes). It
+// throws away other modules' MOTOR frames, other SENSORs and service responses (module_node.hpp, handle()):
+// leaving them off its UART spares it about half the bytes, and nothing it does changes.
+std::string acceptance_filters(const app::RobotProfile& profile, int module) {
+  bool reads_angles = false;
+  for (std::uint8_t n = 0; n < profile.modules; ++n) reads_angles = reads_angles || profile.needs_feeder_sensor(n);
+  const auto id = static_cast<std::uint8_t>(module);
+  const auto exact = [](std::uint32_t can_id) {
+    char text[24];
+    std::snprintf(text, sizeof text, "%03X:%03X", static_cast<unsigned>(can_id),
+                  static_cast<unsigned>(protocol::kMaxStandardId));
+    return std::string(text);
+  };
+  const auto function = [](protocol::MessageType type) {
+    char text[24];
+    std::snprintf(text, sizeof text, "%03X:%03X", static_cast<unsigned>(protocol::make_id(type, 1) & ~protocol::kNodeMask),
+                  static_cast<unsigned>(protocol::kMaxStandardId & ~protocol::kNodeMask));
+    return std::string(text);
+  };
+  std::string f = exact(protocol::make_id(protocol::MessageType::kSync, protocol::kPlantNodeId)) + "," +
+                  exact(protocol::make_id(protocol::MessageType::kReward, protocol::kPlantNodeId)) + "," +
+                  (reads_angles ? function(protocol::MessageType::kSensor)
+                                : exact(protocol::make_id(protocol::MessageType::kSensor, id))) +
+                  "," + function(protocol::MessageType::kSample) + "," + function(protocol::MessageType::kStatus) + "," +
+                  exact(protocol::make_id(protocol::MessageType::kServiceRequest, id));
+  return f;
+}
+
+// --nodes qemu: one `vertebra qemu-node` per module, each with its provisioning record in OUT/qemu/; their
+// pseudo-terminals become the simulator's --slcan lines.
+std::vector<hil::ChildSpec> qemu_nodes(const HilCommand& cmd, const app::RobotProfile& profile,
+                                       std::vector<std::string>& ttys) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(cmd.node_image, ec)) {
+    throw CommandError("--node-image " + cmd.node_image + ": no such file. Build it: cmake --preset cortex-m4 && "
+                       "cmake --build build/cortex-m4 --target vertebra_bus_node_image");
+  }
+  if (!fs::is_regular_file(cmd.vcan_run, ec)) throw CommandError("--vcan-run " + cmd.vcan_run + ": no such file");
+  const fs::path dir = fs::path(cmd.run.out) / "qemu";
+  fs::create_directories(dir, ec);
+  if (ec) throw CommandError(dir.string() + ": cannot create the directory: " + ec.message());
+  const std::string self = self_path();
+  const auto timeout_us = static_cast<std::uint32_t>(cmd.node_cycle_timeout_ms * 1000.0 + 0.5);
+  std::vector<hil::ChildSpec> nodes;
+  for (int j = 1; j <= profile.modules; ++j) {
+    const std::string base = (dir / ("module_" + std::to_string(j))).string();
+    auto provisioning = hil::node_provisioning(profile, j, cmd.run.seed, timeout_us);
+    if (!provisioning) throw CommandError(provisioning.error().message);
+    if (auto w = hil::write_provisioning_file(base + ".provisioning", *provisioning); !w) {
+      throw CommandError(w.error().message);
+    }
+    fs::remove(base + ".tty", ec);
+    hil::ChildSpec node{"node " + std::to_string(j),
+                        {self, "qemu-node", "--image", cmd.node_image, "--provisioning", base + ".provisioning",
+                         "--tty-link", base + ".tty", "--log", base + ".log", "--qemu", cmd.qemu}};
+    if (cmd.icount) node.argv.emplace_back("--icount");
+    nodes.push_back(std::move(node));
+    ttys.push_back(base + ".tty");
+  }
+  return nodes;
+}
 
 // --robot and exactly the overrides given here, so every child loads the same robot.
 std::vector<std::string> robot_args(const RobotFlags& f) {
@@ -60,10 +146,21 @@ void run_hil_command(const HilCommand& cmd) {
   const LoadedConfig loaded = load_robot(cmd.robot);
   auto profile = lockstep::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
-  {
+  const bool qemu = cmd.nodes == "qemu";
+  if (!qemu) {
+    if (cmd.iface.empty()) throw CommandError("--iface is required (the SocketCAN interface, e.g. vcan0)");
     auto probe = hal::SocketCanPort::open(cmd.iface);
     if (!probe) throw CommandError(probe.error());
+  } else {
+    if (!cmd.iface.empty() && cmd.iface != "vcan0") {
+      throw CommandError("--iface " + cmd.iface + ": with --nodes qemu the bus is the vcan0 that tools/vcan-run makes");
+    }
+    if (!cmd.images.empty() || !cmd.status_dir.empty()) {
+      throw CommandError("--images and --status-dir are for host nodes: with --nodes qemu a module's storage lasts "
+                         "as long as its emulator, and its state is its console log (OUT/qemu/module_<j>.log)");
+    }
   }
+  const std::string iface = qemu ? std::string("vcan0") : cmd.iface;
   const std::vector<std::string> robot = robot_args(cmd.robot);
   const std::string seed = std::to_string(cmd.run.seed);
   if (!cmd.images.empty()) {
@@ -96,8 +193,12 @@ void run_hil_command(const HilCommand& cmd) {
     if (ec) throw CommandError("--status-dir " + cmd.status_dir + ": cannot create the directory: " + ec.message());
   }
 
+  (void)mission_from_flags(cmd.mission, loaded.robot.kind);  // refused here, before any process starts
+  prepare_out(cmd.run);  // the simulator then finds --out clear
   std::vector<hil::ChildSpec> nodes;
-  for (int j = 1; j <= profile->modules; ++j) {
+  std::vector<std::string> ttys;
+  if (qemu) nodes = qemu_nodes(cmd, *profile, ttys);
+  for (int j = 1; !qemu && j <= profile->modules; ++j) {
     hil::ChildSpec node{"node " + std::to_string(j),
                         {kSelf, "node", "--iface", cmd.iface, "--id", std::to_string(j), "--seed", seed,
                          "--cycle-timeout-ms", exact_arg(cmd.node_cycle_timeout_ms), "--quiet"}};
@@ -110,13 +211,22 @@ void run_hil_command(const HilCommand& cmd) {
     }
     nodes.push_back(std::move(node));
   }
-  hil::ChildSpec sim{"sim",
-                     {kSelf, "sim", "--iface", cmd.iface, "--seconds", exact_arg(cmd.run.seconds), "--seed", seed, "--out",
-                      cmd.run.out, "--timeout-ms", exact_arg(cmd.timeout_ms)}};
+  hil::ChildSpec sim{"sim", {}};
+  if (qemu) {
+    // The bus for the run: vcan-run waits for nothing, so every link must exist first (qemu-node makes its link
+    // before QEMU has booted the image; sim's wait_for_nodes then pings until every module answers).
+    sim.argv = {cmd.vcan_run, "--timeout", "0"};
+    for (std::size_t j = 0; j < ttys.size(); ++j) {
+      sim.argv.insert(sim.argv.end(), {"--slcan", ttys[j] + "=" + acceptance_filters(*profile, static_cast<int>(j) + 1)});
+    }
+    sim.argv.insert(sim.argv.end(), {"--", self_path()});
+  } else {
+    sim.argv = {kSelf};
+  }
+  sim.argv.insert(sim.argv.end(), {"sim", "--iface", iface, "--seconds", exact_arg(cmd.run.seconds), "--seed", seed,
+                                   "--out", cmd.run.out, "--timeout-ms", exact_arg(cmd.timeout_ms)});
   sim.argv.insert(sim.argv.end(), robot.begin(), robot.end());
-  (void)mission_from_flags(cmd.mission, loaded.robot.kind);  // refused here, before any process starts
   const std::vector<std::string> mission = mission_args(cmd.mission);
-  prepare_out(cmd.run);  // the simulator then finds --out clear
   sim.argv.insert(sim.argv.end(), mission.begin(), mission.end());
   if (cmd.realtime) sim.argv.emplace_back("--realtime");
   if (cmd.no_trajectory) sim.argv.emplace_back("--no-trajectory");
@@ -164,7 +274,24 @@ void add_hil_command(CLI::App& app) {
   auto state = std::make_shared<HilCommand>();
   CLI::App* cmd = app.add_subcommand("hil", "Host-in-the-loop: the simulator and one node process per module on a "
                                             "SocketCAN interface");
-  cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0")->required()->type_name("IFACE");
+  cmd->add_option("--iface", state->iface, "SocketCAN interface, e.g. vcan0 (required with host nodes)")
+      ->type_name("IFACE");
+  cmd->add_option("--nodes", state->nodes,
+                  "host: one `vertebra node` process per module; qemu: the bus node image under QEMU per module, "
+                  "attached over its UART (SLCAN) to a bus tools/vcan-run makes (docs/hil.md)")
+      ->check(CLI::IsMember({"host", "qemu"}))
+      ->capture_default_str()
+      ->type_name("KIND");
+  cmd->add_option("--node-image", state->node_image, "--nodes qemu: the bus node image")
+      ->capture_default_str()
+      ->type_name("ELF");
+  cmd->add_option("--qemu", state->qemu, "--nodes qemu: the emulator")->capture_default_str()->type_name("PROGRAM");
+  cmd->add_option("--vcan-run", state->vcan_run, "--nodes qemu: the script that makes the bus")
+      ->capture_default_str()
+      ->type_name("PATH");
+  cmd->add_flag("--icount", state->icount,
+                "--nodes qemu: QEMU counts instructions (-icount shift=0), so the images' reports of busy ticks per "
+                "cycle are instruction counts / 40 (slower)");
   add_robot_flags(*cmd, state->robot);
   add_run_flags(*cmd, state->run, 20.0, "Simulated seconds of learning");
   add_mission_flags(*cmd, state->mission);

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   vertebra::sim::cli::add_node_command(app);
   vertebra::sim::cli::add_sim_command(app);
   vertebra::sim::cli::add_hil_command(app);
+  vertebra::sim::cli::add_qemu_node_command(app);
   vertebra::sim::cli::add_credit_command(app);
   vertebra::sim::cli::add_baseline_command(app);
   vertebra::sim::cli::add_view_command(app);

@@ -1,8 +1,9 @@
-# HAL suite: the in-process bus, the simulated joint's frames, clocks, storage, and the interfaces
-# compiled as firmware code.
+# HAL suite: the in-process bus, the simulated joint's frames, the serial (SLCAN) CAN bus and the joint on it,
+# clocks, storage, and the interfaces compiled as firmware code.
 add_executable(hal_tests
   in_process_bus_test.cpp
   simulated_joint_io_test.cpp
+  serial_can_bus_test.cpp
   clocks_test.cpp
   storage_test.cpp
   two_sector_storage_test.cpp)

@@ -29,3 +29,18 @@ gtest_discover_tests(hil_candump_decode_test TEST_PREFIX "hil." PROPERTIES LABEL
 vertebra_hil_gtest(process_test io_wait_test.cpp status_file_test.cpp)
 target_link_libraries(hil_process_test PRIVATE vertebra_hil)
 gtest_discover_tests(hil_process_test TEST_PREFIX "hil." PROPERTIES LABELS hil)
+
+# The bus node image under QEMU on the bus (label qemu; test preset host-qemu, tools/test's qemu step): needs the
+# image of the cortex-m4 build. The outer test runs on the host and starts tools/vcan-run itself; the inner one
+# is what it runs inside, as the plant of one QEMU node.
+set(VERTEBRA_BUS_NODE_IMAGE
+    ${PROJECT_SOURCE_DIR}/build/cortex-m4/firmware/boards/mps2_an386/bus_node_image/vertebra_bus_node_image.elf
+    CACHE FILEPATH "The bus node image the qemu tests run (the cortex-m4 preset builds it)")
+vertebra_hil_gtest(qemu_inner hil_qemu_inner.cpp)
+vertebra_hil_gtest(qemu_test hil_qemu_test.cpp)
+target_link_libraries(hil_qemu_test PRIVATE vertebra_hil)
+target_compile_definitions(hil_qemu_test PRIVATE VERTEBRA_BUS_NODE_IMAGE="${VERTEBRA_BUS_NODE_IMAGE}"
+                                                 VERTEBRA_QEMU_INNER="$<TARGET_FILE:hil_qemu_inner>")
+add_dependencies(hil_qemu_test hil_qemu_inner)
+add_test(NAME hil.qemu COMMAND $<TARGET_FILE:hil_qemu_test>)
+set_tests_properties(hil.qemu PROPERTIES LABELS "qemu;vcan;hil" TIMEOUT 1500)

@@ -45,6 +45,13 @@ target_include_directories(vertebra_board_mps2_an386 PUBLIC ${PROJECT_SOURCE_DIR
 target_link_libraries(vertebra_board_mps2_an386 PUBLIC vertebra_hal vertebra_core)
 vertebra_firmware(vertebra_board_mps2_an386)
 
+# The serial CAN link (UART 0 with its receive interrupt, SysTick as the idle tick): it defines the external
+# interrupt and SysTick handlers, so only the images that talk to a bus over the UART link it.
+add_library(vertebra_board_mps2_serial_can OBJECT serial_can/uart0_serial.cpp)
+target_include_directories(vertebra_board_mps2_serial_can PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vertebra_board_mps2_serial_can PUBLIC vertebra_hal vertebra_protocol)
+vertebra_firmware(vertebra_board_mps2_serial_can)
+
 # vertebra_target_image(<executable> [MODULE | NODE] [NO_HEAP] [PRINT_SIZE])
 #   Links <executable> with the board's startup and a linker script:
 #   default  the QEMU layout (4 MiB flash, 4 MiB RAM, 256 KiB stack): test images;
@@ -84,4 +91,5 @@ if(TARGET vertebra_core)
 endif()
 if(TARGET vertebra_core AND TARGET vertebra_app)
   add_subdirectory(node_image)
+  add_subdirectory(bus_node_image)
 endif()

@@ -46,9 +46,26 @@ inline constexpr std::uintptr_t kUart0 = 0x40004000u;
 inline constexpr std::uintptr_t kUartData = 0x00u;
 inline constexpr std::uintptr_t kUartState = 0x04u;
 inline constexpr std::uintptr_t kUartControl = 0x08u;
+inline constexpr std::uintptr_t kUartInterruptStatus = 0x0Cu;  // read: INTSTATUS; write 1s: INTCLEAR
 inline constexpr std::uintptr_t kUartBaudDivisor = 0x10u;
 inline constexpr std::uint32_t kUartStateTxFull = 1u << 0;
+inline constexpr std::uint32_t kUartStateRxFull = 1u << 1;
+inline constexpr std::uint32_t kUartStateRxOverrun = 1u << 3;
 inline constexpr std::uint32_t kUartControlTxEnable = 1u << 0;
+inline constexpr std::uint32_t kUartControlRxEnable = 1u << 1;
+inline constexpr std::uint32_t kUartControlRxInterruptEnable = 1u << 3;
+inline constexpr std::uint32_t kUartInterruptRx = 1u << 1;
+// External interrupt numbers (QEMU's mps2 model, AN385/AN386): UART 0 receive 0, transmit 1.
+inline constexpr std::uint32_t kUart0RxIrq = 0u;
+
+// Nested vectored interrupt controller and the SysTick timer (Cortex-M4).
+inline constexpr std::uintptr_t kNvicIser0 = 0xE000E100u;  // set-enable, external interrupts 0..31
+inline constexpr std::uintptr_t kSysTickControl = 0xE000E010u;
+inline constexpr std::uintptr_t kSysTickReload = 0xE000E014u;
+inline constexpr std::uintptr_t kSysTickCurrent = 0xE000E018u;
+inline constexpr std::uint32_t kSysTickEnable = 1u << 0;
+inline constexpr std::uint32_t kSysTickInterrupt = 1u << 1;
+inline constexpr std::uint32_t kSysTickProcessorClock = 1u << 2;
 
 inline constexpr std::uint32_t kSystemClockHz = 25'000'000u;  // SYSCLK of the FPGA image (QEMU: 25 MHz)
 

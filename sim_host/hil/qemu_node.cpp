@@ -1,0 +1,290 @@
+#include "sim_host/hil/qemu_node.hpp"
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <thread>
+#include <unistd.h>
+
+#include "firmware/boards/mps2_an386/serial_can/provisioning_address.hpp"
+#include "protocol/slcan.hpp"
+
+namespace vertebra::sim::hil {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
+  return "ended with wait status " + std::to_string(status);
+}
+
+std::string errno_text(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
+
+// A file descriptor closed when it goes out of scope.
+class Fd {
+ public:
+  Fd() = default;
+  explicit Fd(int fd) : fd_(fd) {}
+  Fd(Fd&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+  Fd& operator=(Fd&& o) noexcept {
+    if (this != &o) {
+      reset();
+      fd_ = o.fd_;
+      o.fd_ = -1;
+    }
+    return *this;
+  }
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  ~Fd() { reset(); }
+  int get() const { return fd_; }
+  void reset() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+struct Child {
+  pid_t pid = -1;
+  Fd out;  // QEMU's standard output
+};
+
+Result<Child> start(const std::string& program, const std::vector<std::string>& args) {
+  int out[2];
+  int report[2];
+  if (::pipe2(out, O_CLOEXEC) != 0) return Error{errno_text("pipe")};
+  if (::pipe2(report, O_CLOEXEC) != 0) return Error{errno_text("pipe")};
+  std::vector<std::string> all = {program};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) return Error{errno_text("fork")};
+  if (pid == 0) {
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // an emulator must never outlive its runner
+    if (::getppid() != parent) ::_exit(127);
+    ::dup2(out[1], STDOUT_FILENO);
+    ::execvp(argv[0], argv.data());
+    const int e = errno;
+    [[maybe_unused]] const ssize_t w = ::write(report[1], &e, sizeof e);
+    ::_exit(127);
+  }
+  ::close(out[1]);
+  ::close(report[1]);
+  int child_errno = 0;
+  const ssize_t n = ::read(report[0], &child_errno, sizeof child_errno);
+  ::close(report[0]);
+  if (n == static_cast<ssize_t>(sizeof child_errno)) {
+    ::waitpid(pid, nullptr, 0);
+    ::close(out[0]);
+    return Error{"cannot execute " + program + ": " + std::strerror(child_errno) +
+                 (child_errno == ENOENT ? " (install it: tools/install-deps --cross)" : "")};
+  }
+  return Child{pid, Fd(out[0])};
+}
+
+// Stops QEMU: SIGTERM, then SIGKILL after a second.
+void stop_child(pid_t pid) {
+  ::kill(pid, SIGTERM);
+  const auto deadline = Clock::now() + std::chrono::seconds(1);
+  int status = 0;
+  while (Clock::now() < deadline) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+}
+
+// Connects to QEMU's UART socket, which it creates as it starts.
+Result<Fd> connect_uart(const std::string& path, pid_t qemu, Clock::time_point deadline) {
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  if (path.size() >= sizeof address.sun_path) return Error{path + ": too long for a socket path"};
+  std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
+  for (;;) {
+    Fd s(::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0));
+    if (s.get() < 0) return Error{errno_text("socket")};
+    if (::connect(s.get(), reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0) return s;
+    int status = 0;
+    if (::waitpid(qemu, &status, WNOHANG) == qemu) return Error{"the emulator " + describe(status) + " as it started"};
+    if (Clock::now() >= deadline) return Error{path + ": the emulator's UART socket did not open in time"};
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+// A pseudo-terminal in raw mode: the master for the relay, the slave's path for the link. The slave stays open
+// here too, so the master never reports a hang-up while nobody has the line open.
+struct Pty {
+  Fd master;
+  Fd slave;
+  std::string path;
+};
+
+Result<Pty> open_pty() {
+  Pty p;
+  p.master = Fd(::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC));
+  if (p.master.get() < 0) return Error{errno_text("posix_openpt")};
+  if (::grantpt(p.master.get()) != 0 || ::unlockpt(p.master.get()) != 0) return Error{errno_text("grantpt")};
+  char name[128];
+  if (::ptsname_r(p.master.get(), name, sizeof name) != 0) return Error{errno_text("ptsname")};
+  p.path = name;
+  p.slave = Fd(::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC));
+  if (p.slave.get() < 0) return Error{errno_text(name)};
+  termios t{};
+  if (::tcgetattr(p.slave.get(), &t) != 0) return Error{errno_text("tcgetattr")};
+  ::cfmakeraw(&t);
+  if (::tcsetattr(p.slave.get(), TCSANOW, &t) != 0) return Error{errno_text("tcsetattr")};
+  return p;
+}
+
+// Writes all of `data` to a blocking descriptor; false on an error (the other end is gone).
+bool write_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool is_line_end(char c) { return c == protocol::slcan::kReplyOk || c == protocol::slcan::kReplyError; }
+
+}  // namespace
+
+std::vector<std::string> qemu_arguments(const QemuNodeOptions& o) {
+  char address[32];
+  std::snprintf(address, sizeof address, "0x%08lx", static_cast<unsigned long>(board::kProvisioningBase));
+  std::vector<std::string> args = {
+      "-M", "mps2-an386", "-display", "none", "-monitor", "none", "-nodefaults", "-net", "none",
+      // UART 0, the module's serial CAN link: a socket this runner connects to.
+      "-chardev", "socket,id=can,path=" + o.tty_link + ".uart,server=on,wait=off", "-serial", "chardev:can",
+      // The console (semihosting) to the log.
+      "-chardev", "file,id=console,path=" + o.log, "-semihosting-config", "enable=on,target=native,chardev=console",
+      // The provisioning record in the provisioning page.
+      "-device", "loader,file=" + o.provisioning + ",addr=" + address + ",force-raw=on",
+      "-kernel", o.image};
+  if (o.icount) args.insert(args.end(), {"-icount", "shift=0"});
+  return args;
+}
+
+Result<void> run_qemu_node(const QemuNodeOptions& o, StopSignals& stop) {
+  if (!stop.ok()) return Error{"qemu-node: " + stop.error()};
+  for (const auto& [what, path] : {std::pair<const char*, const std::string&>{"--image", o.image},
+                                   std::pair<const char*, const std::string&>{"--provisioning", o.provisioning}}) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return Error{std::string(what) + " " + path + ": no such file"};
+  }
+  const std::string socket_path = o.tty_link + ".uart";
+  std::error_code ec;
+  std::filesystem::remove(socket_path, ec);
+  auto pty = open_pty();
+  if (!pty) return pty.error();
+  auto child = start(o.qemu, qemu_arguments(o));
+  if (!child) return child.error();
+  const pid_t pid = child->pid;
+  const int out = child->out.get();
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.start_timeout_s));
+  auto uart = connect_uart(socket_path, pid, deadline);
+  if (!uart) {
+    stop_child(pid);
+    return Error{uart.error().message + "; the image's console: " + o.log};
+  }
+  // The link appears whole or not at all (a symlink renamed into place), so a reader never sees a half-made one.
+  const std::string temporary = o.tty_link + ".new";
+  std::filesystem::remove(temporary, ec);
+  std::filesystem::create_symlink(pty->path, temporary, ec);
+  if (!ec) std::filesystem::rename(temporary, o.tty_link, ec);
+  if (ec) {
+    stop_child(pid);
+    return Error{"--tty-link " + o.tty_link + ": cannot make the link to " + pty->path + ": " + ec.message()};
+  }
+
+  // The relay. Bytes to the module go on as they come. Bytes from it come one at a time (the UART sends each
+  // on its own), and are passed on a whole line at a time: inside user-mode Linux every wake of the reader on
+  // the other side costs several system calls, so a line per wake, not a byte.
+  const int u = uart->get();
+  const int m = pty->master.get();
+  std::string line;
+  Result<void> outcome = {};
+  bool running = true;
+  bool ended = false;  // QEMU has ended (and was reaped)
+  while (running) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      ended = true;
+      outcome = Error{"the module's emulator " + describe(status) + "; the image's console: " + o.log};
+      break;
+    }
+    pollfd fds[4] = {{u, POLLIN, 0}, {m, POLLIN, 0}, {stop.fd(), POLLIN, 0}, {out, POLLIN, 0}};
+    if (::poll(fds, 4, 200) < 0) {
+      if (errno == EINTR) continue;
+      outcome = Error{errno_text("poll")};
+      break;
+    }
+    if ((fds[2].revents & POLLIN) != 0 && stop.requested()) break;
+    char buffer[4096];
+    if ((fds[0].revents & (POLLIN | POLLHUP | POLLERR)) != 0) {
+      const ssize_t n = ::read(u, buffer, sizeof buffer);
+      if (n <= 0) {
+        ::waitpid(pid, &status, 0);
+        ended = true;
+        outcome = Error{"the module's emulator " + describe(status) + "; the image's console: " + o.log};
+        break;
+      }
+      line.append(buffer, static_cast<std::size_t>(n));
+      std::size_t end = line.size();
+      while (end > 0 && !is_line_end(line[end - 1])) --end;
+      // Whole lines; a run without a line end as long as the longest line goes on anyway (it is not SLCAN).
+      if (end == 0 && line.size() >= protocol::slcan::kMaxLineBytes) end = line.size();
+      if (end > 0) {
+        if (!write_all(m, line.data(), end)) {
+          outcome = Error{errno_text("writing to the pseudo-terminal")};
+          running = false;
+        }
+        line.erase(0, end);
+      }
+    }
+    if ((fds[1].revents & POLLIN) != 0) {
+      const ssize_t n = ::read(m, buffer, sizeof buffer);
+      if (n > 0 && !write_all(u, buffer, static_cast<std::size_t>(n))) {
+        outcome = Error{errno_text("writing to the emulator's UART")};
+        running = false;
+      }
+    }
+    if ((fds[3].revents & (POLLIN | POLLHUP)) != 0) {
+      const ssize_t n = ::read(out, buffer, sizeof buffer);
+      if (n > 0) std::fwrite(buffer, 1, static_cast<std::size_t>(n), stderr);
+    }
+  }
+  if (!ended) stop_child(pid);
+  std::filesystem::remove(o.tty_link, ec);
+  std::filesystem::remove(socket_path, ec);
+  return outcome;
+}
+
+}  // namespace vertebra::sim::hil
