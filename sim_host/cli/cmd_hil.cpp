@@ -4,7 +4,10 @@
 // With --nodes qemu the modules are the cross-compiled bus node image under QEMU instead (`vertebra qemu-node`,
 // one per module, each told who it is by a provisioning record), and the bus is made for the run by
 // tools/vcan-run, which attaches each module's UART as an slcan interface of vcan0 and runs the simulator there.
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -92,6 +95,23 @@ std::string acceptance_filters(const app::RobotProfile& profile, int module) {
   return f;
 }
 
+// True when `program` is an executable file: a path as given, a bare name in one of PATH's directories.
+bool on_path(const std::string& program) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (program.find('/') != std::string::npos) return fs::is_regular_file(program, ec) && ::access(program.c_str(), X_OK) == 0;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const fs::path candidate = fs::path(dirs.substr(start, end - start)) / program;
+    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
 // --nodes qemu: one `vertebra qemu-node` per module, each with its provisioning record in OUT/qemu/; their
 // pseudo-terminals become the simulator's --slcan lines.
 std::vector<hil::ChildSpec> qemu_nodes(const HilCommand& cmd, const app::RobotProfile& profile,
@@ -103,6 +123,9 @@ std::vector<hil::ChildSpec> qemu_nodes(const HilCommand& cmd, const app::RobotPr
                        "cmake --build build/cortex-m4 --target vertebra_bus_node_image");
   }
   if (!fs::is_regular_file(cmd.vcan_run, ec)) throw CommandError("--vcan-run " + cmd.vcan_run + ": no such file");
+  if (!on_path(cmd.qemu)) {
+    throw CommandError("--qemu " + cmd.qemu + ": not found (install it: tools/install-deps --cross)");
+  }
   const fs::path dir = fs::path(cmd.run.out) / "qemu";
   fs::create_directories(dir, ec);
   if (ec) throw CommandError(dir.string() + ": cannot create the directory: " + ec.message());

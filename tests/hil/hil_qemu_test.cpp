@@ -5,7 +5,7 @@
 //   - a QEMU node sent malformed and unknown frames counts them in its STATUS page, as a host node does;
 //   - a QEMU node killed during a run is detected as a host node is: the simulator fails it after its timeout
 //     and finishes, and `hil` exits non-zero naming the node;
-//   - a missing node image is a clear error before anything starts.
+//   - a missing node image or emulator is a clear error before anything starts.
 // Runs on the host, not under vcan-run (the emulators run beside the bus, see docs/hil.md). Needs the image
 // (VERTEBRA_BUS_NODE_IMAGE, built by the cortex-m4 preset), qemu-system-arm, and what tools/vcan-run needs.
 #include <gtest/gtest.h>
@@ -125,7 +125,7 @@ TEST(QemuHil, AKilledQemuNodeIsDetectedAndTheRunFinishes) {
   EXPECT_TRUE(failed) << summary["module_failures"].dump();
 }
 
-TEST(QemuHil, AMissingNodeImageIsAClearError) {
+TEST(QemuHil, AMissingNodeImageOrEmulatorIsAClearError) {
   const std::string dir = work_dir("qemu_missing");
   const int hil = run({kExe, "hil", "--nodes", "qemu", "--node-image", dir + "/none.elf", "--robot", kSnake6,
                        "--seconds", "1", "--out", dir + "/out"},
@@ -133,6 +133,14 @@ TEST(QemuHil, AMissingNodeImageIsAClearError) {
   EXPECT_NE(hil, 0);
   const std::string err = read_file(dir + "/hil.err");
   EXPECT_NE(err.find("none.elf: no such file. Build it"), std::string::npos) << err;
+  // So is a missing emulator.
+  require_image();
+  ASSERT_NE(run({kExe, "hil", "--nodes", "qemu", "--node-image", kImage, "--qemu", dir + "/no-qemu", "--robot",
+                 kSnake6, "--seconds", "1", "--out", dir + "/out2"},
+                dir, "hil2"),
+            0);
+  const std::string err2 = read_file(dir + "/hil2.err");
+  EXPECT_NE(err2.find("no-qemu: not found (install it: tools/install-deps --cross)"), std::string::npos) << err2;
 }
 
 }  // namespace

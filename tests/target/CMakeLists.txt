@@ -145,6 +145,25 @@ if(TARGET vertebra_node_image)
   vertebra_budget_image_tests(node_image vertebra_node_image ${VERTEBRA_NODE_RAM_BYTES})
 endif()
 
+# The bus node image (firmware/boards/mps2_an386/bus_node_image): the module node on the serial CAN link, in the
+# node budget with no heap. It runs on the bus only (hil.qemu in the host build); here, with no provisioning
+# record in its page, it must say so and stop.
+if(TARGET vertebra_bus_node_image)
+  add_test(NAME target.heap.bus_node_image_has_no_heap_symbols
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=$<TARGET_FILE:vertebra_bus_node_image>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/heap/check_symbols.cmake)
+  add_test(NAME target.size.bus_node_image_within_budget
+    COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DIMAGE=$<TARGET_FILE:vertebra_bus_node_image>
+            -DRAM_BUDGET=${VERTEBRA_NODE_RAM_BYTES} -DFLASH_BUDGET=${VERTEBRA_MODULE_FLASH_BYTES}
+            -DSTACK_RESERVE=${VERTEBRA_MODULE_STACK_BYTES}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_size.cmake)
+  add_test(NAME target.bus_node_image_refuses_a_blank_provisioning_page COMMAND vertebra_bus_node_image)
+  set_tests_properties(target.heap.bus_node_image_has_no_heap_symbols target.size.bus_node_image_within_budget
+                       target.bus_node_image_refuses_a_blank_provisioning_page PROPERTIES TIMEOUT 120 LABELS target)
+  set_tests_properties(target.bus_node_image_refuses_a_blank_provisioning_page PROPERTIES
+                       PASS_REGULAR_EXPRESSION "no usable provisioning record at 0x00180000: no provisioning record")
+endif()
+
 # --- Instructions per control cycle ----------------------------------------------------------------------------------
 # Heap wrapped like the module image, but in the QEMU layout: its instrumentation (a profile buffer) does not
 # belong in the module budget, which the module image checks. tools/target-cycle-count runs it for the figures; the
