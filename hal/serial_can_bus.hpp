@@ -57,8 +57,7 @@ class SerialCanBus {
     SendStatus send(const CanFrame& frame) { return bus_->transmit(index_, frame); }
 
     bool receive(CanFrame& out) {
-      if (count_ == 0) bus_->pump();
-      if (count_ == 0) return false;
+      if (count_ == 0 && !bus_->refill(*this)) return false;
       out = queue_[head_];
       head_ = (head_ + 1) % kQueueDepth;
       --count_;
@@ -114,6 +113,7 @@ class SerialCanBus {
   }
   SerialCanBus(const SerialCanBus&) = delete;
   SerialCanBus& operator=(const SerialCanBus&) = delete;
+  ~SerialCanBus() = default;
 
   // Endpoint i, 0 <= i < kEndpoints (out of range: the last one; the index is a compile-time choice of the
   // board, so this only keeps a mistake defined).
@@ -135,6 +135,12 @@ class SerialCanBus {
   const protocol::slcan::DecoderCounters& decoder_counters() const { return decoder_.counters(); }
 
  private:
+  // Pumps the line for an endpoint whose queue is empty; true when a frame has come for it.
+  bool refill(const Port& p) {
+    pump();
+    return p.count_ > 0;
+  }
+
   bool any_full() const {
     for (const Port& p : ports_) {
       if (p.full()) return true;

@@ -1,8 +1,9 @@
 // A translation unit for the analysers only (tools/static-analysis/run): the firmware's header-only templates
 // instantiated whole, with the storage a module uses (two sectors of NOR flash) and minimal port, joint and
 // clock types, so that clang-tidy and cppcheck see every member of the module node and its parts, the learner and
-// its parts, the learner image, the provisioning record and the storage under the firmware's own flags (no
+// its parts, the learner image, the provisioning record, the serial CAN bus and the joint on it, and the storage under the firmware's own flags (no
 // exceptions, no RTTI, no OS header), not just the members some test happens to call. Not built by CMake.
+#include <cstddef>
 #include <cstdint>
 
 #include "firmware/app/learner_image.hpp"
@@ -10,8 +11,10 @@
 #include "firmware/app/provisioning_record.hpp"
 #include "firmware/app/robot_profile.hpp"
 #include "firmware/core/learner.hpp"
+#include "hal/bus_joint_io.hpp"
 #include "hal/can_port.hpp"
 #include "hal/emulated_flash.hpp"
+#include "hal/serial_can_bus.hpp"
 #include "hal/joint_io.hpp"
 #include "hal/two_sector_storage.hpp"
 
@@ -31,6 +34,11 @@ struct Clock {
   std::uint64_t now_us() const;
 };
 using Store = hal::TwoSectorStorage<hal::EmulatedFlash>;
+struct Serial {
+  bool read_byte(std::uint8_t& byte);
+  bool write(const char* data, std::size_t size);
+};
+using SerialBus = hal::SerialCanBus<Serial, 2, 64>;
 
 }  // namespace vertebra::analysis
 
@@ -43,6 +51,10 @@ template class core::RuleTable<app::Cap>;
 template class core::Search<app::Cap>;
 template class app::NodePersistence<analysis::Store>;
 template class app::ModuleNode<analysis::Port, analysis::Joint, analysis::Clock, analysis::Store>;
+template class hal::SerialCanBus<analysis::Serial, 2, 64>;
+template class hal::BusJointIo<analysis::SerialBus::Port>;
+template class app::ModuleNode<analysis::SerialBus::Port, hal::BusJointIo<analysis::SerialBus::Port>, analysis::Clock,
+                               analysis::Store>;
 template app::ImageResult app::save_learner_image<app::Cap, analysis::Store>(const core::Learner<app::Cap>&,
                                                                              std::uint32_t, analysis::Store&);
 template app::ImageResult app::load_learner_image<app::Cap, analysis::Store>(analysis::Store&, std::uint32_t,
