@@ -62,7 +62,28 @@ class Fd {
 
 struct Child {
   pid_t pid = -1;
-  Fd out;  // QEMU's standard output
+  Fd out;  // QEMU's standard output and error
+};
+
+// Passes QEMU's messages on to our standard error a line at a time, but for two that every run prints and that
+// say nothing about it: the board's Ethernet controller has no network (the module has none), and QEMU ending on
+// the SIGTERM this runner sent it.
+class QemuMessages {
+ public:
+  void add(const char* data, std::size_t size) {
+    pending_.append(data, size);
+    std::size_t newline;
+    while ((newline = pending_.find('\n')) != std::string::npos) {
+      const std::string line = pending_.substr(0, newline + 1);
+      pending_.erase(0, newline + 1);
+      if (line.find("nic lan9118.0 has no peer") != std::string::npos) continue;
+      if (line.find("terminating on signal 15 from pid " + std::to_string(::getpid())) != std::string::npos) continue;
+      std::fwrite(line.data(), 1, line.size(), stderr);
+    }
+  }
+
+ private:
+  std::string pending_;
 };
 
 Result<Child> start(const std::string& program, const std::vector<std::string>& args) {
@@ -85,6 +106,7 @@ Result<Child> start(const std::string& program, const std::vector<std::string>& 
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // an emulator must never outlive its runner
     if (::getppid() != parent) ::_exit(127);
     ::dup2(out[1], STDOUT_FILENO);
+    ::dup2(out[1], STDERR_FILENO);
     ::execvp(argv[0], argv.data());
     const int e = errno;
     [[maybe_unused]] const ssize_t w = ::write(report[1], &e, sizeof e);
@@ -230,6 +252,7 @@ Result<void> run_qemu_node(const QemuNodeOptions& o, StopSignals& stop) {
   const int u = uart->get();
   const int m = pty->master.get();
   std::string line;
+  QemuMessages messages;
   Result<void> outcome = {};
   bool running = true;
   bool ended = false;  // QEMU has ended (and was reaped)
@@ -278,10 +301,16 @@ Result<void> run_qemu_node(const QemuNodeOptions& o, StopSignals& stop) {
     }
     if ((fds[3].revents & (POLLIN | POLLHUP)) != 0) {
       const ssize_t n = ::read(out, buffer, sizeof buffer);
-      if (n > 0) std::fwrite(buffer, 1, static_cast<std::size_t>(n), stderr);
+      if (n > 0) messages.add(buffer, static_cast<std::size_t>(n));
     }
   }
   if (!ended) stop_child(pid);
+  for (;;) {  // what QEMU said as it ended
+    char buffer[4096];
+    const ssize_t n = ::read(out, buffer, sizeof buffer);
+    if (n <= 0) break;
+    messages.add(buffer, static_cast<std::size_t>(n));
+  }
   std::filesystem::remove(o.tty_link, ec);
   std::filesystem::remove(socket_path, ec);
   return outcome;
