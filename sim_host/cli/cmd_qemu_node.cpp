@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/numbers.hpp"
 #include "sim_host/hil/qemu_node.hpp"
 
 namespace vertebra::sim::cli {
@@ -27,6 +28,10 @@ void add_qemu_node_command(CLI::App& app) {
       ->type_name("PATH");
   cmd->add_option("--log", state->log, "The image's console output (semihosting)")->required()->type_name("FILE");
   cmd->add_option("--qemu", state->qemu, "The emulator")->capture_default_str()->type_name("PROGRAM");
+  cmd->add_option("--start-timeout", state->start_timeout_s, "Seconds QEMU may take to open its UART socket")
+      ->check(cli_checks::finite_range(0.1, 600.0))
+      ->capture_default_str()
+      ->type_name("S");
   cmd->add_flag("--icount", state->icount,
                 "Run QEMU with -icount shift=0, so that the busy ticks the image reports count instructions (x 40)");
   cmd->callback([state] {
