@@ -5,6 +5,8 @@
 //   - a QEMU node sent malformed and unknown frames counts them in its STATUS page, as a host node does;
 //   - a QEMU node killed during a run is detected as a host node is: the simulator fails it after its timeout
 //     and finishes, and `hil` exits non-zero naming the node;
+//   - a QEMU node that hangs (its emulator stopped) is failed by the simulator after its timeout and taken back
+//     when it goes on, as a host node is;
 //   - a missing node image or emulator is a clear error before anything starts.
 // Runs on the host, not under vcan-run (the emulators run beside the bus, see docs/hil.md). Needs the image
 // (VERTEBRA_BUS_NODE_IMAGE, built by the cortex-m4 preset), qemu-system-arm, and what tools/vcan-run needs.
@@ -123,6 +125,40 @@ TEST(QemuHil, AKilledQemuNodeIsDetectedAndTheRunFinishes) {
   bool failed = false;
   for (const nlohmann::json& f : summary["module_failures"]) failed = failed || f["module"].get<int>() == 3;
   EXPECT_TRUE(failed) << summary["module_failures"].dump();
+}
+
+TEST(QemuHil, AHungQemuNodeIsFailedByTheSimulatorAndTakenBackWhenItResumes) {
+  require_image();
+  const std::string dir = work_dir("qemu_hung");
+  const std::string out = dir + "/hil";
+  Process hil({kExe, "hil", "--nodes", "qemu", "--node-image", kImage, "--robot", kSnake6, "--seconds", "12",
+               "--seed", "4", "--realtime", "--timeout-ms", "500", "--out", out},
+              dir + "/hil.out", dir + "/hil.err");
+  const std::string log = out + "/qemu/module_3.log";
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (read_file(log).find("first cycle") == std::string::npos && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_NE(read_file(log).find("first cycle"), std::string::npos) << read_file(log) << read_file(dir + "/hil.err");
+  std::this_thread::sleep_for(2s);
+  // Module 3's emulator stops (as a module that hangs) for 2 s, then goes on.
+  const std::string pattern = "'qemu-system-ar[m].*" + out + "/qemu/module_3.provisioning'";
+  ASSERT_EQ(shell("pkill -STOP -f -- " + pattern), 0);
+  std::this_thread::sleep_for(2s);
+  ASSERT_EQ(shell("pkill -CONT -f -- " + pattern), 0);
+  ASSERT_TRUE(hil.wait(300s)) << "hil did not finish after a node hung";
+  EXPECT_EQ(hil.exit_code(), 0) << read_file(dir + "/hil.err");  // the node came back and stopped cleanly
+  const nlohmann::json summary = read_json(out + "/summary.json");
+  ASSERT_TRUE(summary.is_object()) << read_file(dir + "/hil.err");
+  bool failed = false;
+  bool back = false;
+  for (const nlohmann::json& f : summary["module_failures"]) {
+    if (f["module"].get<int>() != 3) continue;
+    failed = failed || !f["recovered"].get<bool>();
+    back = back || f["recovered"].get<bool>();
+  }
+  EXPECT_TRUE(failed) << summary["module_failures"].dump();
+  EXPECT_TRUE(back) << summary["module_failures"].dump();
 }
 
 TEST(QemuHil, AMissingNodeImageOrEmulatorIsAClearError) {
