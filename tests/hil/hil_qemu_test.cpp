@@ -35,6 +35,19 @@ void require_image() {
                                                 "--build build/cortex-m4 --target vertebra_bus_node_image`";
 }
 
+// Waits (up to 2 minutes) until module `module`'s console in the hil run OUT says it has had its first cycle,
+// then 2 s more, so that the run is under way; false when it never did.
+bool wait_for_first_cycle(const std::string& out, int module) {
+  const std::string log = out + "/qemu/module_" + std::to_string(module) + ".log";
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (read_file(log).find("first cycle") == std::string::npos) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(50ms);
+  }
+  std::this_thread::sleep_for(2s);
+  return true;
+}
+
 TEST(QemuHil, Snake6RunIsByteForByteTheInProcessRun) {
   require_image();
   const std::string dir = work_dir("qemu_snake6");
@@ -106,14 +119,8 @@ TEST(QemuHil, AKilledQemuNodeIsDetectedAndTheRunFinishes) {
   Process hil({kExe, "hil", "--nodes", "qemu", "--node-image", kImage, "--robot", kSnake6, "--seconds", "12",
                "--seed", "4", "--realtime", "--timeout-ms", "500", "--progress", "--out", out},
               dir + "/hil.out", dir + "/hil.err");
-  // Once the run is under way (module 3's console says it has had its first cycle), its emulator is killed.
-  const std::string log = out + "/qemu/module_3.log";
-  const auto deadline = std::chrono::steady_clock::now() + 120s;
-  while (read_file(log).find("first cycle") == std::string::npos && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(50ms);
-  }
-  ASSERT_NE(read_file(log).find("first cycle"), std::string::npos) << read_file(log) << read_file(dir + "/hil.err");
-  std::this_thread::sleep_for(2s);
+  // Once the run is under way, its emulator is killed.
+  ASSERT_TRUE(wait_for_first_cycle(out, 3)) << read_file(dir + "/hil.err");
   // The bracket keeps the pattern from matching the shell that runs pkill.
   ASSERT_EQ(shell("pkill -KILL -f -- 'qemu-system-ar[m].*" + out + "/qemu/module_3.provisioning'"), 0);
   ASSERT_TRUE(hil.wait(300s)) << "hil did not finish after a node was killed";
@@ -134,13 +141,7 @@ TEST(QemuHil, AHungQemuNodeIsFailedByTheSimulatorAndTakenBackWhenItResumes) {
   Process hil({kExe, "hil", "--nodes", "qemu", "--node-image", kImage, "--robot", kSnake6, "--seconds", "12",
                "--seed", "4", "--realtime", "--timeout-ms", "500", "--out", out},
               dir + "/hil.out", dir + "/hil.err");
-  const std::string log = out + "/qemu/module_3.log";
-  const auto deadline = std::chrono::steady_clock::now() + 120s;
-  while (read_file(log).find("first cycle") == std::string::npos && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(50ms);
-  }
-  ASSERT_NE(read_file(log).find("first cycle"), std::string::npos) << read_file(log) << read_file(dir + "/hil.err");
-  std::this_thread::sleep_for(2s);
+  ASSERT_TRUE(wait_for_first_cycle(out, 3)) << read_file(dir + "/hil.err");
   // Module 3's emulator stops (as a module that hangs) for 2 s, then goes on.
   const std::string pattern = "'qemu-system-ar[m].*" + out + "/qemu/module_3.provisioning'";
   ASSERT_EQ(shell("pkill -STOP -f -- " + pattern), 0);
