@@ -115,6 +115,7 @@ add_library(vertebra_hil STATIC
   hil/provisioning_file.cpp
   hil/qemu_node.cpp
   hil/sim_runner.cpp
+  hil/spawn.cpp
   hil/status_file.cpp
   hil/supervisor.cpp
 )

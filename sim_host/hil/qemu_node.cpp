@@ -9,7 +9,6 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <poll.h>
-#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <sys/wait.h>
@@ -19,6 +18,7 @@
 
 #include "firmware/boards/mps2_an386/serial_can/provisioning_address.hpp"
 #include "protocol/slcan.hpp"
+#include "sim_host/hil/spawn.hpp"
 
 namespace vertebra::sim::hil {
 namespace {
@@ -86,44 +86,21 @@ class QemuMessages {
   std::string pending_;
 };
 
+// QEMU with its standard output and error on a pipe of ours, SIGKILL as its parent-death signal (an emulator
+// must never outlive its runner).
 Result<Child> start(const std::string& program, const std::vector<std::string>& args) {
   int out[2];
-  int report[2];
   if (::pipe2(out, O_CLOEXEC) != 0) return Error{errno_text("pipe")};
-  if (::pipe2(report, O_CLOEXEC) != 0) return Error{errno_text("pipe")};
-  std::vector<std::string> all = {program};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) return Error{errno_text("fork")};
-  if (pid == 0) {
-    sigset_t none;
-    sigemptyset(&none);
-    ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // an emulator must never outlive its runner
-    if (::getppid() != parent) ::_exit(127);
-    ::dup2(out[1], STDOUT_FILENO);
-    ::dup2(out[1], STDERR_FILENO);
-    ::execvp(argv[0], argv.data());
-    const int e = errno;
-    [[maybe_unused]] const ssize_t w = ::write(report[1], &e, sizeof e);
-    ::_exit(127);
-  }
+  std::vector<std::string> argv = {program};
+  argv.insert(argv.end(), args.begin(), args.end());
+  int exec_errno = 0;
+  auto spawned = spawn(argv, SpawnOptions{SIGKILL, false, true, out[1]}, &exec_errno);
   ::close(out[1]);
-  ::close(report[1]);
-  int child_errno = 0;
-  const ssize_t n = ::read(report[0], &child_errno, sizeof child_errno);
-  ::close(report[0]);
-  if (n == static_cast<ssize_t>(sizeof child_errno)) {
-    ::waitpid(pid, nullptr, 0);
+  if (!spawned) {
     ::close(out[0]);
-    return Error{"cannot execute " + program + ": " + std::strerror(child_errno) +
-                 (child_errno == ENOENT ? " (install it: tools/install-deps --cross)" : "")};
+    return Error{spawned.error().message + (exec_errno == ENOENT ? " (install it: tools/install-deps --cross)" : "")};
   }
-  return Child{pid, Fd(out[0])};
+  return Child{spawned->pid, Fd(out[0])};
 }
 
 // Stops QEMU: SIGTERM, then SIGKILL after a second.

@@ -1,17 +1,16 @@
 #include "sim_host/hil/supervisor.hpp"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/signalfd.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+
+#include "sim_host/hil/spawn.hpp"
 
 namespace vertebra::sim::hil {
 namespace {
@@ -59,48 +58,16 @@ struct Running {
   int status = 0;
 };
 
-// fork + exec, with exec's failure reported back through a close-on-exec pipe.
+// A child in a process group of its own (a Ctrl-C in the terminal reaches the supervisor alone, which stops the
+// simulator first, so that it still reads the rules off the nodes, and the nodes after it), with SIGTERM as its
+// parent-death signal.
 pid_t start(const ChildSpec& spec, std::string& error) {
-  int report[2];
-  if (::pipe2(report, O_CLOEXEC) != 0) {
-    error = std::string("pipe: ") + std::strerror(errno);
+  auto spawned = spawn(spec.argv, SpawnOptions{SIGTERM, true, false, -1});
+  if (!spawned) {
+    error = spawned.error().message;
     return -1;
   }
-  std::vector<char*> argv;
-  for (const std::string& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    error = std::string("fork: ") + std::strerror(errno);
-    ::close(report[0]);
-    ::close(report[1]);
-    return -1;
-  }
-  if (pid == 0) {
-    sigset_t none;
-    sigemptyset(&none);
-    ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    // A process group of its own: a Ctrl-C in the terminal reaches the supervisor alone, which stops the
-    // simulator first (it then still reads the rules off the nodes) and the nodes after it.
-    ::setpgid(0, 0);
-    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (::getppid() != parent) ::_exit(127);  // the supervisor died before prctl took effect
-    ::execv(argv[0], argv.data());
-    const int e = errno;
-    [[maybe_unused]] const ssize_t w = ::write(report[1], &e, sizeof e);
-    ::_exit(127);
-  }
-  ::close(report[1]);
-  int child_errno = 0;
-  const ssize_t n = ::read(report[0], &child_errno, sizeof child_errno);
-  ::close(report[0]);
-  if (n == static_cast<ssize_t>(sizeof child_errno)) {
-    ::waitpid(pid, nullptr, 0);
-    error = "cannot execute " + spec.argv[0] + ": " + std::strerror(child_errno);
-    return -1;
-  }
-  return pid;
+  return spawned->pid;
 }
 
 std::string describe_status(int status) {

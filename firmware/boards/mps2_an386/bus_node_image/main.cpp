@@ -60,15 +60,17 @@ Node node(bus.port(0), joint, clock, &storage);
 struct Window {
   std::uint32_t busy_ticks = 0;
   std::uint32_t max_cycle_ticks = 0;
-  std::uint32_t bytes_in = 0;
-  std::uint32_t bytes_out = 0;
   std::uint32_t cycles = 0;
+  std::uint32_t bytes_in_before = 0;   // the link's byte counters when the window opened
+  std::uint32_t bytes_out_before = 0;
 };
 
 void report(const Window& w, std::uint32_t cycle) {
   const hal::SerialCanCounters& c = bus.counters();
   const app::NodeCounters& n = node.counters();
   const std::uint32_t cycles = w.cycles == 0u ? 1u : w.cycles;
+  const std::uint32_t bytes_in = c.bytes_in - w.bytes_in_before;
+  const std::uint32_t bytes_out = c.bytes_out - w.bytes_out_before;
   console::write("module ");
   console::write_unsigned(provisioning.module);
   console::write(" cycle ");
@@ -78,9 +80,9 @@ void report(const Window& w, std::uint32_t cycle) {
   console::write(" (max ");
   console::write_unsigned(w.max_cycle_ticks);
   console::write("), line bytes per cycle in ");
-  console::write_unsigned(w.bytes_in / cycles);
+  console::write_unsigned(bytes_in / cycles);
   console::write(" out ");
-  console::write_unsigned(w.bytes_out / cycles);
+  console::write_unsigned(bytes_out / cycles);
   console::write("; decisions ");
   console::write_unsigned(n.decisions);
   console::write(", common laws ");
@@ -149,13 +151,10 @@ int main() {
       cycle_ticks = 0;
       ++window.cycles;
       if (window.cycles == kReportEvery) {
-        const hal::SerialCanCounters& c = bus.counters();
-        window.bytes_in = c.bytes_in - window.bytes_in;
-        window.bytes_out = c.bytes_out - window.bytes_out;
         report(window, node.cycle());
         window = Window{};
-        window.bytes_in = c.bytes_in;
-        window.bytes_out = c.bytes_out;
+        window.bytes_in_before = bus.counters().bytes_in;
+        window.bytes_out_before = bus.counters().bytes_out;
       }
     }
     board::Uart0Serial::sleep();

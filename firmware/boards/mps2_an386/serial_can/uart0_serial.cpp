@@ -57,8 +57,6 @@ void drain_uart() {
   }
 }
 
-void receive_interrupt() { drain_uart(); }
-
 }  // namespace
 
 void Uart0Serial::start() {
@@ -116,7 +114,7 @@ Uart0SerialCounters Uart0Serial::counters() { return stats; }
 
 // The vector table sends every external interrupt here: UART 0's receive interrupt is handled, any other goes to
 // the board's exception report. Naked, so that a branch to the report keeps the exception's LR (EXC_RETURN).
-extern "C" void vertebra_uart0_receive_interrupt() noexcept { vertebra::board::receive_interrupt(); }
+extern "C" void vertebra_uart0_receive_interrupt() noexcept { vertebra::board::drain_uart(); }
 
 extern "C" __attribute__((naked)) void Irq_Handler() noexcept {
   __asm__ volatile(
