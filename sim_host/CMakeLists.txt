@@ -20,8 +20,8 @@ add_library(vertebra_sim STATIC
   robot_config.cpp
   world.cpp
   robot_model.cpp
-  snake.cpp
-  multiped.cpp
+  body_builder.cpp
+  body_plan.cpp
   goal.cpp
   turn_credit.cpp
   progress.cpp

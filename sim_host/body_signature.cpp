@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim_host/body_plan.hpp"
+
 namespace vertebra::sim {
 
 namespace {
@@ -38,22 +40,46 @@ BodySignature body_signature(const RobotConfig& c) {
   } else {
     s.emplace_back("mu_isotropic", c.friction.mu_isotropic);
   }
-  if (c.kind == RobotKind::kSnake) {
-    s.insert(s.end(), {{"segment_length", c.snake.segment_length},
-                       {"segment_width", c.snake.segment_width},
-                       {"segment_height", c.snake.segment_height},
-                       {"segment_mass", c.snake.segment_mass},
-                       {"gap", c.snake.gap}});
+  const BodyPlan plan = body_plan(c);
+  if (!plan.modules.empty() && uniform(plan)) {
+    // Alike modules, in either form: the shorthand's keys, so that a body rewritten as [[robot.module]] keeps
+    // its reference.
+    const ModuleConfig& m = plan.modules.front();
+    const double gap = plan.modules.size() > 1 ? plan.modules[1].gap : m.gap;
+    if (c.kind == RobotKind::kSnake) {
+      s.insert(s.end(), {{"segment_length", m.length},
+                         {"segment_width", m.width},
+                         {"segment_height", m.height},
+                         {"segment_mass", m.mass},
+                         {"gap", gap}});
+    } else {
+      s.insert(s.end(), {{"module_length", m.length},
+                         {"module_width", m.width},
+                         {"module_height", m.height},
+                         {"module_mass", m.mass},
+                         {"gap", gap},
+                         {"thigh_length", m.leg.thigh_length},
+                         {"shin_length", m.leg.shin_length},
+                         {"leg_thickness", m.leg.thickness},
+                         {"leg_mass", m.leg.mass}});
+    }
   } else {
-    s.insert(s.end(), {{"module_length", c.multiped.module_length},
-                       {"module_width", c.multiped.module_width},
-                       {"module_height", c.multiped.module_height},
-                       {"module_mass", c.multiped.module_mass},
-                       {"gap", c.multiped.gap},
-                       {"thigh_length", c.multiped.thigh_length},
-                       {"shin_length", c.multiped.shin_length},
-                       {"leg_thickness", c.multiped.leg_thickness},
-                       {"leg_mass", c.multiped.leg_mass}});
+    // Every module's box, attachment and legs, as module<i>_<key>.
+    for (std::size_t i = 0; i < plan.modules.size(); ++i) {
+      const ModuleConfig& m = plan.modules[i];
+      const std::string p = "module" + std::to_string(i + 1) + "_";
+      s.insert(s.end(), {{p + "length", m.length}, {p + "width", m.width}, {p + "height", m.height}, {p + "mass", m.mass}});
+      if (i > 0) {
+        s.insert(s.end(), {{p + "gap", m.gap}, {p + "universal", m.joint == Attachment::kUniversal ? 1.0 : 0.0}});
+      }
+      s.emplace_back(p + "legs", m.legs ? 1.0 : 0.0);
+      if (m.legs) {
+        s.insert(s.end(), {{p + "thigh_length", m.leg.thigh_length},
+                           {p + "shin_length", m.leg.shin_length},
+                           {p + "leg_thickness", m.leg.thickness},
+                           {p + "leg_mass", m.leg.mass}});
+      }
+    }
   }
   s.insert(s.end(), {{"limit_horizontal", c.limits.horizontal},
                      {"limit_vertical", c.limits.vertical},

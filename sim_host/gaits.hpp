@@ -11,7 +11,7 @@
 //   h_i(t) = As sin(2 pi f t - i beta)            (swing, h > 0 foot forwards)
 //   v_i(t) = Al sin(2 pi f t - i beta + phi_l)     (lift,  v > 0 foot up)
 // phi_l = pi/2 lifts the foot while it swings forwards and presses it down while it swings back (the stance push).
-// The right leg follows in counterphase (multiped.hpp).
+// The right leg follows in counterphase (body_builder.hpp).
 #pragma once
 
 #include <array>

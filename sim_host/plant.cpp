@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim_host/multiped.hpp"
+#include "sim_host/body_builder.hpp"
 #include "sim_host/servo.hpp"
-#include "sim_host/snake.hpp"
 #include "sim_host/turn_credit.hpp"
 #include "sim_host/world.hpp"
 
@@ -80,8 +79,7 @@ Result<Plant> Plant::create(const RobotConfig& config, std::uint64_t seed) {
   impl->config = config;
   impl->seed = seed;
   impl->world = std::make_unique<World>(config.world, config.friction, seed);
-  impl->model = config.kind == RobotKind::kSnake ? build_snake(*impl->world, config)
-                                                 : build_multiped(*impl->world, config);
+  impl->model = build_body(*impl->world, config);
   impl->targets.assign(static_cast<std::size_t>(impl->model.command_count), JointAngles{});
   impl->limp.assign(static_cast<std::size_t>(impl->model.command_count), 0);
   impl->heading();

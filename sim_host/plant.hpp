@@ -2,9 +2,9 @@
 // physics for a control period and returns the reward. Controllers (scripted gaits, the learning runner) never
 // touch ODE.
 //
-// Joints are numbered from 0 here (log.csv and CAN node ids count from 1). A snake has N-1 joints (joint i between
-// segments i and i+1, from the head); a multiped has N, joint i being module i's left leg; the right leg follows
-// in counterphase (multiped.hpp). Angle signs: robot_model.hpp.
+// Joints are numbered from 0 here (log.csv and CAN node ids count from 1), one per neuron (body_plan.hpp): a
+// snake has N-1 joints (joint i between segments i and i+1, from the head); a multiped has N, joint i being
+// module i's left leg; the right leg follows in counterphase (body_builder.hpp). Angle signs: robot_model.hpp.
 //
 // A Plant must not be moved while a step hook (a RunRecorder) is attached to it.
 #pragma once

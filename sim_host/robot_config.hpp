@@ -35,6 +35,8 @@ struct RealRange {
 inline constexpr int kMaxModules = static_cast<int>(core::NodeCapacity::kNeurons);  // 24
 inline constexpr IntRange kSnakeSegments{2, kMaxModules + 1};  // robot.segments, --segments
 inline constexpr IntRange kMultipedModules{1, kMaxModules};    // robot.modules, --segments
+// A general body's modules ([[robot.module]]), jointed or not; at most kMaxModules of them drive something.
+inline constexpr int kMaxBodyModules = 64;
 inline constexpr RealRange kStepRange{1e-4, 0.02};  // world.step, --step (s)
 inline constexpr RealRange kPeriodRange{1e-4, 10.0};  // control.period, --period (s)
 inline constexpr IntRange kSolverIterationsRange{1, 1000};  // world.solver_iterations, --solver-iterations
@@ -86,6 +88,37 @@ struct MultipedConfig {
   double leg_mass = 0.05;       // kg per leg
 };
 
+// The general modular body ([[robot.module]] in the file): a chain of modules from the head, each a box with
+// an optional pair of L-shaped legs, attached to the module before it either by a motorised universal joint or
+// rigidly. Consecutive entries may repeat a module (`count`). The seed's snake and multiped are two bodies of
+// this form (configs/snake6.toml, configs/multiped6.toml); `kind = "snake"` and `kind = "multiped"` with their
+// own keys are a shorter way to write them (body_plan.hpp expands either form into one list of modules).
+enum class Attachment { kUniversal, kRigid };
+
+struct LegConfig {
+  double thigh_length = 0.05;   // m, the L's horizontal bar, from the module's side outwards
+  double shin_length = 0.06;    // m, the L's vertical bar, from the thigh down to the foot
+  double thickness = 0.015;     // m, square cross-section of both bars
+  double mass = 0.05;           // kg per leg
+};
+
+struct ModuleConfig {
+  int count = 1;                // this many identical modules in a row
+  double length = 0.10;         // m, along the body
+  double width = 0.05;          // m
+  double height = 0.04;         // m
+  double mass = 0.2;            // kg
+  double gap = 0.005;           // m to the module before it (unused for the head)
+  Attachment joint = Attachment::kUniversal;  // to the module before it (unused for the head)
+  bool legs = false;
+  LegConfig leg;
+};
+
+struct BodyConfig {
+  std::string name;                   // the reference speeds' key is the name and the module count: "snake6"
+  std::vector<ModuleConfig> modules;  // empty: the body is the snake or multiped shorthand of RobotConfig::kind
+};
+
 struct JointLimitsConfig {
   double horizontal = 1.2;  // rad, stop at +/- this (well inside 90 degrees); targets are clamped to it
   double vertical = 1.2;    // rad
@@ -107,18 +140,25 @@ struct RobotConfig {
   std::string source;  // the file it came from ("" when built in code)
   WorldConfig world;
   FrictionConfig friction;
+  // What the modules drive, and so which output alphabets, gaits and baselines apply: the joints of a spine
+  // (kSnake) or pairs of legs (kMultiped). With a general body it follows from the body (body_plan.hpp).
   RobotKind kind = RobotKind::kSnake;
-  SnakeConfig snake;
-  MultipedConfig multiped;
+  SnakeConfig snake;        // kind = "snake" shorthand
+  MultipedConfig multiped;  // kind = "multiped" shorthand
+  BodyConfig body;          // the general form; when it lists modules, snake and multiped are unused
   JointLimitsConfig limits;
   ServoConfig servo;
   ControlConfig control;
 
-  // Segments of a snake, modules of a multiped.
+  // Segments of a snake, modules of a multiped or of a general body.
   int module_count() const;
+  // Whether set_module_count() applies: always for the shorthands, for a general body when it is one repeated
+  // module (a single [[robot.module]] entry).
+  bool resizable() const;
   void set_module_count(int count);
   // "snake6", "multiped6": the key of configs/reference_speeds.toml.
   std::string name() const;
+  bool general() const { return !body.modules.empty(); }
 };
 
 // The whole file: the robot, plus the parsed TOML document so the learning code can read its own tables with

@@ -1,11 +1,11 @@
-// What a robot builder (snake.hpp, multiped.hpp) leaves in a World: its rigid bodies, their collision boxes, and
+// What the body builder (body_builder.hpp) leaves in a World: its rigid bodies, their collision boxes, and
 // the motorised universal joints with the command each one follows. Plant drives it; nothing outside sim_host
 // sees these ODE handles.
 //
-// Angle conventions (every builder sets its joint axes so that ODE's angles follow them):
-//   snake, joint i between segment i (head side) and i+1:  h > 0 turns segment i+1 towards segment i's +y
-//     (its left, seen from above with the head leading); v > 0 turns segment i+1 upwards (+z).
-//   multiped, each leg: h > 0 swings the foot forwards (towards the head); v > 0 lifts the foot.
+// Angle conventions (the builder sets its joint axes so that ODE's angles follow them):
+//   spine joint between module i (head side) and i+1:  h > 0 turns module i+1 towards module i's +y
+//     (its left, seen from above with the head leading); v > 0 turns module i+1 upwards (+z).
+//   each leg: h > 0 swings the foot forwards (towards the head); v > 0 lifts the foot.
 #pragma once
 
 #include <string>
@@ -35,7 +35,7 @@ struct BoxShape {
 };
 
 // One motorised universal joint. It follows command `command` multiplied by `phase`: +1 for the joint the command
-// names, -1 for a multiped's right leg, which moves in counterphase (see multiped.hpp).
+// names, -1 for a multiped's right leg, which moves in counterphase (see body_builder.hpp).
 struct Actuator {
   dJointID joint = nullptr;
   int command = 0;

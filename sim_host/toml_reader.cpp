@@ -186,6 +186,45 @@ const toml::table* TableReader::table(std::string_view key) {
   return t;
 }
 
+bool TableReader::name(std::string_view key, std::string& out) {
+  const toml::node* node = find(key);
+  if (node == nullptr) return false;
+  const auto* s = node->as_string();
+  if (s == nullptr) {
+    wrong_type(key, *node, "a string");
+    return false;
+  }
+  const std::string& text = s->get();
+  bool ok = !text.empty() && text.size() <= 32 && text.front() >= 'a' && text.front() <= 'z' &&
+            !(text.back() >= '0' && text.back() <= '9');
+  for (char c : text) ok = ok && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-');
+  if (!ok) {
+    errors_.add(position_of(node->source(), file_), dotted(key),
+                "\"" + printable(text) +
+                    "\" is not a name: a lower-case letter, then lower-case letters, digits, '_' or '-', not ending "
+                    "in a digit, at most 32 characters");
+    return false;
+  }
+  out = text;
+  return true;
+}
+
+bool TableReader::is_boolean(std::string_view key) const {
+  const toml::node* node = table_ == nullptr ? nullptr : table_->get(key);
+  return node != nullptr && node->is_boolean();
+}
+
+const toml::array* TableReader::table_array(std::string_view key) {
+  const toml::node* node = find(key);
+  if (node == nullptr) return nullptr;
+  const auto* a = node->as_array();
+  if (a == nullptr || !a->is_array_of_tables()) {
+    wrong_type(key, *node, "an array of tables ([[" + dotted(key) + "]])");
+    return nullptr;
+  }
+  return a;
+}
+
 void TableReader::reserve(std::string_view key) { known_.emplace(key); }
 
 void TableReader::finish() {

@@ -36,6 +36,9 @@ class TableReader {
 
   bool present() const { return table_ != nullptr; }
   bool has(std::string_view key) const;
+  // Whether the key is given as a boolean (for a key that may be a boolean or a table).
+  bool is_boolean(std::string_view key) const;
+  const std::string& file() const { return file_; }
 
   // A float or an integer in [min, max] (or (min, max] with min_exclusive). Returns true when the key was given
   // and valid.
@@ -44,8 +47,13 @@ class TableReader {
   bool boolean(std::string_view key, bool& out);
   // A string that must be one of `choices`.
   bool choice(std::string_view key, std::string& out, std::initializer_list<std::string_view> choices);
+  // A name: a lower-case letter, then lower-case letters, digits, '_' or '-', not ending in a digit (a count is
+  // appended to it), at most 32 characters.
+  bool name(std::string_view key, std::string& out);
   // A sub-table; null when absent or not a table (the latter is reported).
   const toml::table* table(std::string_view key);
+  // An array of tables ([[key]] in the file); null when absent or not such an array (the latter is reported).
+  const toml::array* table_array(std::string_view key);
   // Accepts the key without looking at it (a table another parser owns).
   void reserve(std::string_view key);
   // Reports every key of the table that was never read or reserved.

@@ -120,6 +120,11 @@ LoadedConfig load_robot(const RobotFlags& flags) {
   if (!loaded) throw CommandError(loaded.error().message);
   RobotConfig& c = loaded->robot;
   if (flags.segments_option->count() > 0) {
+    if (!c.resizable()) {
+      throw CommandError("--segments: " + flags.robot + " lists " + std::to_string(c.body.modules.size()) +
+                         " kinds of module in [[robot.module]]; --segments sets the count of a body made of one "
+                         "repeated module");
+    }
     const IntRange range = module_count_range(c.kind);
     if (flags.segments < range.min || flags.segments > range.max) {
       throw CommandError("--segments " + std::to_string(flags.segments) + " is out of range [" +

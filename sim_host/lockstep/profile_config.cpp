@@ -6,13 +6,12 @@
 #include <toml++/toml.h>
 
 #include "firmware/core/config_error.hpp"
+#include "sim_host/body_plan.hpp"
 #include "sim_host/toml_reader.hpp"
 
 namespace vertebra::sim::lockstep {
 
-int module_count(const RobotConfig& robot) {
-  return robot.kind == RobotKind::kSnake ? robot.snake.segments - 1 : robot.multiped.modules;
-}
+int module_count(const RobotConfig& robot) { return neuron_count(robot); }
 
 Result<Plant> create_plant(const RobotConfig& robot, const app::RobotProfile& profile, std::uint64_t seed) {
   Result<Plant> created = Plant::create(robot, seed);
