@@ -16,8 +16,12 @@ Result<ReferenceLookup> load_reference_speed(const std::string& path, const Robo
   const toml::table* robot = root[config.name()].as_table();
   const toml::table* entry = robot != nullptr ? (*robot)[friction].as_table() : nullptr;
   if (entry == nullptr) {
-    lookup.why_none = "no reference gait for " + name + " in " + path + " (tools/sweep-reference --sizes " +
-                      std::to_string(config.module_count()) + " measures one)";
+    const bool shipped_kind = !config.general() || config.body.name == "snake" || config.body.name == "multiped";
+    lookup.why_none = "no reference gait for " + name + " in " + path +
+                      (shipped_kind ? " (tools/sweep-reference --sizes " + std::to_string(config.module_count()) +
+                                          " measures one)"
+                                    : " (a body of one's own: tools/sweep-reference measures the robots in its "
+                                      "list, or vertebra sweep finds its best gait)");
     return lookup;
   }
   ConfigErrors errors;

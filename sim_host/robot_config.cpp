@@ -104,6 +104,7 @@ void read_robot(TableReader& t, RobotConfig& c, ConfigErrors& errors) {
     if (t.has("kind")) {
       errors.add(t.where("kind"), t.dotted("kind"),
                  "a body given by [[robot.module]] has no kind: what its modules drive follows from them");
+      t.reserve("kind");
     }
     read_body(t, c, errors);
     t.finish();

@@ -19,7 +19,9 @@ void add_robot_flags(CLI::App& command, RobotFlags& flags) {
   flags.segments_option =
       command.add_option("--segments", flags.segments,
                          "Segments of a snake, " + range_text(kSnakeSegments) + ", or modules of a multiped, " +
-                             range_text(kMultipedModules) + " (overrides the file; the module firmware drives at most " +
+                             range_text(kMultipedModules) +
+                             ", or the count of a general body's one repeated module (overrides the file; the module "
+                             "firmware drives at most " +
                              std::to_string(kMaxModules) + " modules)")
           ->type_name("N");
   flags.friction_option = command.add_option("--friction", flags.friction, "Ground friction model (overrides the file)")
@@ -122,7 +124,7 @@ LoadedConfig load_robot(const RobotFlags& flags) {
   if (flags.segments_option->count() > 0) {
     if (!c.resizable()) {
       throw CommandError("--segments: " + flags.robot + " lists " + std::to_string(c.body.modules.size()) +
-                         " kinds of module in [[robot.module]]; --segments sets the count of a body made of one "
+                         " entries in [[robot.module]]; --segments sets the count of a body made of one "
                          "repeated module");
     }
     const IntRange range = module_count_range(c.kind);

@@ -15,7 +15,8 @@ add_executable(integration_tests
   turn_outputs_test.cpp
   progress_test.cpp
   run_report_test.cpp
-  faults_test.cpp)
+  faults_test.cpp
+  modular_body_test.cpp)
 target_link_libraries(integration_tests PRIVATE vertebra_lockstep GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE
   VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

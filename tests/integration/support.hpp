@@ -56,8 +56,10 @@ inline std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   return rows;
 }
 
+// configs/<name>.toml, or a robot file by its path in the repository ("examples/quadruped/quadruped4.toml").
 inline LoadedConfig shipped(const std::string& name) {
-  auto loaded = load_robot_config(source_path("configs/" + name + ".toml"));
+  const bool path = name.find('/') != std::string::npos;
+  auto loaded = load_robot_config(source_path(path ? name : "configs/" + name + ".toml"));
   EXPECT_TRUE(loaded.ok()) << (loaded.ok() ? "" : loaded.error().message);
   return loaded.ok() ? std::move(loaded.value()) : LoadedConfig{};
 }
@@ -68,7 +70,7 @@ inline app::RobotProfile profile_of(const LoadedConfig& config) {
   return profile.ok() ? profile.value() : app::RobotProfile{};
 }
 
-// A learning run of the shipped robot `name` into `out`; the summary, or an empty object after a failure.
+// A learning run of the shipped robot `name` (as shipped() finds it) into `out`; the summary, or an empty object after a failure.
 inline nlohmann::json learn(const std::string& name, double seconds, std::uint64_t seed, const std::string& out,
                             std::vector<ModuleKill> kills = {}, const std::string& images = "",
                             const Mission& mission = {}, FaultOptions faults = {}) {

@@ -18,7 +18,7 @@ def main():
     keys = set()
     for reader in READERS:
         text = open(os.path.join(root, reader)).read()
-        keys |= set(re.findall(r'\bt\.(?:number|integer|choice|boolean)\("([a-z0-9_]+)"', text))
+        keys |= set(re.findall(r'\bt\.(?:number|integer|choice|boolean|name|table|table_array)\("([a-z0-9_]+)"', text))
     if len(keys) < 40:
         print(f"only {len(keys)} keys found in {', '.join(READERS)}: has the reader changed its form?")
         return 1

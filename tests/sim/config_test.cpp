@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "sim_host/body_plan.hpp"
 #include "sim_host/robot_config.hpp"
 #include "sim_host/toml_reader.hpp"
 #include "support.hpp"
@@ -24,9 +25,15 @@ std::string load_error(const std::string& path) {
 TEST(Config, ShippedSnakeHasTheSeedsBody) {
   const RobotConfig c = test::shipped("snake6");
   EXPECT_EQ(c.kind, RobotKind::kSnake);
-  EXPECT_EQ(c.snake.segments, 6);
-  EXPECT_DOUBLE_EQ(c.snake.segment_length, 0.10);
-  EXPECT_DOUBLE_EQ(c.snake.segment_mass, 0.2);
+  ASSERT_TRUE(c.general());
+  EXPECT_EQ(c.module_count(), 6);
+  const BodyPlan plan = body_plan(c);
+  ASSERT_EQ(plan.modules.size(), 6u);
+  EXPECT_DOUBLE_EQ(plan.modules[0].length, 0.10);
+  EXPECT_DOUBLE_EQ(plan.modules[5].mass, 0.2);
+  EXPECT_EQ(plan.drives.size(), 5u);  // one neuron per joint
+  EXPECT_EQ(plan.groups.size(), 6u);  // six rigid bodies
+  EXPECT_TRUE(uniform(plan));
   EXPECT_EQ(c.friction.model, FrictionModel::kAnisotropic);
   EXPECT_DOUBLE_EQ(c.friction.mu_along, 0.1);
   EXPECT_DOUBLE_EQ(c.friction.mu_across, 1.0);
@@ -38,8 +45,11 @@ TEST(Config, ShippedSnakeHasTheSeedsBody) {
 TEST(Config, ShippedMultipedHasTwelveLegs) {
   const RobotConfig c = test::shipped("multiped6");
   EXPECT_EQ(c.kind, RobotKind::kMultiped);
-  EXPECT_EQ(c.multiped.modules, 6);
   EXPECT_EQ(c.module_count(), 6);
+  const BodyPlan plan = body_plan(c);
+  EXPECT_EQ(plan.drives.size(), 6u);  // one neuron per leg pair
+  EXPECT_EQ(plan.groups.size(), 1u);  // one rigid trunk
+  for (const ModuleConfig& m : plan.modules) EXPECT_TRUE(m.legs);
   EXPECT_EQ(c.name(), "multiped6");
 }
 
@@ -126,6 +136,103 @@ TEST(Config, ASyntaxErrorIsOneLineEvenWhenItQuotesANewline) {
   EXPECT_NE(error.find("TOML syntax error"), std::string::npos) << error;
   EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   EXPECT_NE(error.find("\\n"), std::string::npos) << error;  // the newline, written as an escape
+}
+
+// The general form: a body module by module. An entry's keys default to the entry before it's.
+constexpr const char* kWorm =
+    "[robot]\nname = \"worm\"\n"
+    "[[robot.module]]\nlength = 0.2\nwidth = 0.1\n"
+    "[[robot.module]]\ncount = 3\nlength = 0.1\ngap = 0.01\n";
+
+TEST(Config, AGeneralBodyIsReadModuleByModule) {
+  const std::string path = write_file(scratch_dir(), "worm.toml", kWorm);
+  auto loaded = load_robot_config(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const RobotConfig& c = loaded->robot;
+  EXPECT_EQ(c.kind, RobotKind::kSnake);  // its modules drive joints
+  EXPECT_EQ(c.name(), "worm4");
+  EXPECT_FALSE(c.resizable());
+  const BodyPlan plan = body_plan(c);
+  ASSERT_EQ(plan.modules.size(), 4u);
+  EXPECT_DOUBLE_EQ(plan.modules[0].length, 0.2);
+  EXPECT_DOUBLE_EQ(plan.modules[1].length, 0.1);
+  EXPECT_DOUBLE_EQ(plan.modules[3].width, 0.1);  // from the first entry
+  EXPECT_DOUBLE_EQ(plan.modules[3].gap, 0.01);
+  EXPECT_EQ(plan.drives.size(), 3u);
+  EXPECT_FALSE(uniform(plan));
+}
+
+TEST(Config, AGeneralBodyOfOneRepeatedModuleIsResizable) {
+  const std::string path = write_file(scratch_dir(), "worm.toml",
+                                      "[robot]\nname = \"worm\"\n[[robot.module]]\ncount = 5\n");
+  auto loaded = load_robot_config(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  RobotConfig c = loaded->robot;
+  ASSERT_TRUE(c.resizable());
+  c.set_module_count(9);
+  EXPECT_EQ(c.name(), "worm9");
+  EXPECT_EQ(body_plan(c).drives.size(), 8u);
+  EXPECT_TRUE(validate(c).ok());
+  c.set_module_count(1);  // one module: nothing to drive
+  ASSERT_FALSE(validate(c).ok());
+  EXPECT_NE(validate(c).error().message.find("nothing to drive"), std::string::npos) << validate(c).error().message;
+}
+
+TEST(Config, AGeneralBodyHasNoKind) {
+  const std::string both = write_file(scratch_dir(), "both.toml",
+                                      "[robot]\nkind = \"snake\"\nname = \"worm\"\n[[robot.module]]\ncount = 3\n");
+  const std::string error = load_error(both);
+  EXPECT_NE(error.find(both + ":2:8: key 'robot.kind': a body given by [[robot.module]] has no kind"), std::string::npos)
+      << error;
+  EXPECT_EQ(error.find("unknown key"), std::string::npos) << error;
+}
+
+TEST(Config, AGeneralBodyNamesItsMistakes) {
+  const std::string path = write_file(scratch_dir(), "bad.toml",
+                                      "[robot]\nname = \"Worm2\"\n"
+                                      "[[robot.module]]\ncount = 0\njoint = \"hinge\"\nlegs = true\nlenght = 1\n"
+                                      "[[robot.module]]\nlegs = { thigh_length = -1, toes = 5 }\n");
+  const std::string error = load_error(path);
+  EXPECT_NE(error.find("key 'robot.name': \"Worm2\" is not a name"), std::string::npos) << error;
+  EXPECT_NE(error.find(path + ":4:9: key 'robot.module[1].count': 0 is out of range [1, 64]"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("key 'robot.module[1].joint': \"hinge\" is not one of \"universal\", \"rigid\""),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("key 'robot.module[1].legs': true is not a leg"), std::string::npos) << error;
+  EXPECT_NE(error.find("key 'robot.module[1].lenght': unknown key"), std::string::npos) << error;
+  EXPECT_NE(error.find("key 'robot.module[2].legs.thigh_length': -1 is out of range"), std::string::npos) << error;
+  EXPECT_NE(error.find("key 'robot.module[2].legs.toes': unknown key"), std::string::npos) << error;
+}
+
+TEST(Config, AGeneralBodyMustBeNamed) {
+  const std::string path = write_file(scratch_dir(), "bad.toml", "[robot]\n[[robot.module]]\ncount = 3\n");
+  EXPECT_NE(load_error(path).find("key 'robot.name': missing"), std::string::npos);
+}
+
+TEST(Config, AGeneralBodyDrivesJointsOrLegsNotBoth) {
+  const std::string path = write_file(
+      scratch_dir(), "bad.toml",
+      "[robot]\nname = \"centaur\"\n[[robot.module]]\ncount = 3\nlegs = { shin_length = 0.06 }\n");
+  const std::string error = load_error(path);
+  EXPECT_NE(error.find("robot.module: the body drives both joints (behind modules 1, 2) and legs (of modules 1, 2, 3)"),
+            std::string::npos)
+      << error;
+}
+
+TEST(Config, AGeneralBodysLegsMustHoldItUp) {
+  const std::string path = write_file(scratch_dir(), "bad.toml",
+                                      "[robot]\nname = \"low\"\n[[robot.module]]\ncount = 2\njoint = \"rigid\"\n"
+                                      "height = 0.2\nlegs = { shin_length = 0.05 }\n");
+  const std::string error = load_error(path);
+  EXPECT_NE(error.find("module 1's legs.shin_length = 0.05 must exceed half of the highest module's height"),
+            std::string::npos)
+      << error;
+}
+
+TEST(Config, AnEmptyModuleListIsNotABody) {
+  const std::string path = write_file(scratch_dir(), "bad.toml", "[robot]\nname = \"none\"\nmodule = []\n");
+  EXPECT_NE(load_error(path).find("key 'robot.module': expected an array of tables"), std::string::npos);
 }
 
 TEST(Config, MissingRobotKind) {

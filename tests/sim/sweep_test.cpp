@@ -120,13 +120,37 @@ TEST(ReferenceSpeeds, UnmeasuredSizeHasNoneAndSaysWhy) {
 
 TEST(ReferenceSpeeds, AnotherBodyOfTheSameSizeHasNoneAndTheDifferenceIsNamed) {
   RobotConfig config = test::shipped("snake6");
-  config.snake.segment_length = 0.12;
+  ASSERT_TRUE(config.general());
+  config.body.modules.front().length = 0.12;
   auto lookup = load_reference_speed(default_reference_speeds_path(config), config);
   ASSERT_TRUE(lookup.ok());
   EXPECT_FALSE(lookup->reference.has_value());
   EXPECT_NE(lookup->why_none.find("measured on another body: segment_length 0.12 (the reference was measured with 0.1)"),
             std::string::npos)
       << lookup->why_none;
+
+  // The shorthand form of the same body is measured against the same entry, and differs the same way.
+  RobotConfig shorthand;
+  shorthand.snake.segment_length = 0.12;
+  auto same = load_reference_speed(default_reference_speeds_path(shorthand), shorthand);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same->why_none, lookup->why_none);
+  shorthand.snake.segment_length = 0.10;
+  auto found = load_reference_speed(default_reference_speeds_path(shorthand), shorthand);
+  ASSERT_TRUE(found.ok());
+  EXPECT_TRUE(found->reference.has_value()) << found->why_none;
+
+  // A body of unlike modules records every module: one module longer than the others is named as such.
+  RobotConfig unlike = test::shipped("snake6");
+  unlike.body.modules.front().count = 5;
+  ModuleConfig tail = unlike.body.modules.front();
+  tail.count = 1;
+  tail.length = 0.12;
+  unlike.body.modules.push_back(tail);
+  auto other = load_reference_speed(default_reference_speeds_path(unlike), unlike);
+  ASSERT_TRUE(other.ok());
+  EXPECT_FALSE(other->reference.has_value());
+  EXPECT_NE(other->why_none.find("module1_length"), std::string::npos) << other->why_none;
 
   RobotConfig weak = test::shipped("multiped6");
   weak.servo.max_torque = 0.5;
