@@ -1,6 +1,7 @@
 #include "sim_host/body_builder.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -106,8 +107,8 @@ RobotModel build_body(World& world, const RobotConfig& config) {
       // Angles are the module's rotation relative to the leg (ODE's convention); these axes make h > 0 swing the
       // foot forwards and v > 0 lift it on either side.
       dJointID joint = make_universal(world, model, body_of[static_cast<std::size_t>(d.module)], leg_body, pivot,
-                                      {0.0, 0.0, s}, {-s, 0.0, 0.0}, config.limits);
-      model.actuators.push_back({joint, static_cast<int>(neuron), side == 0 ? 1.0 : -1.0, name});
+                                      {0.0, 0.0, s}, {-s, 0.0, 0.0}, d.limits);
+      model.actuators.push_back({joint, static_cast<int>(neuron), side == 0 ? 1.0 : -1.0, name, d.servo});
     }
   }
 
@@ -118,12 +119,18 @@ RobotModel build_body(World& world, const RobotConfig& config) {
     const Vec3 anchor{x[i] - modules[i].length / 2.0 - modules[i + 1].gap / 2.0, 0.0, z};
     // ODE measures a universal joint's angles as body 1's rotation relative to body 2; with body 1 on the head
     // side, axis1 = +z and axis2 = -y give the conventions above.
-    dJointID joint = make_universal(world, model, body_of[i], body_of[i + 1], anchor, {0, 0, 1}, {0, -1, 0},
-                                    config.limits);
-    model.actuators.push_back({joint, static_cast<int>(neuron), 1.0, "joint" + std::to_string(d.module + 1)});
+    // axes_roll turns both axes about the body's x axis (exactly the seed's axes when it is 0).
+    const double c = std::cos(d.axes_roll);
+    const double r = std::sin(d.axes_roll);
+    const Vec3 axis1 = d.axes_roll == 0.0 ? Vec3{0, 0, 1} : Vec3{0.0, -r, c};
+    const Vec3 axis2 = d.axes_roll == 0.0 ? Vec3{0, -1, 0} : Vec3{0.0, -c, -r};
+    dJointID joint = make_universal(world, model, body_of[i], body_of[i + 1], anchor, axis1, axis2, d.limits);
+    model.actuators.push_back(
+        {joint, static_cast<int>(neuron), 1.0, "joint" + std::to_string(d.module + 1), d.servo});
   }
 
   model.command_count = static_cast<int>(plan.drives.size());
+  for (const Drive& d : plan.drives) model.command_limits.push_back(d.limits);
   model.head_body = 0;
   model.tail_body = body_of.empty() ? 0 : body_of.back();
   // A single rigid body heads along its own x axis; a jointed one from its tail to its head.

@@ -39,6 +39,26 @@ bool same_shape(const ModuleConfig& a, const ModuleConfig& b) {
   return a.length == b.length && a.width == b.width && a.height == b.height && a.mass == b.mass && same_legs;
 }
 
+// A drive with the settings of the module that owns its joints: its own where it overrides the robot's.
+Drive settled(DriveKind kind, int module, const ModuleConfig& owner, const RobotConfig& config) {
+  Drive d;
+  d.kind = kind;
+  d.module = module;
+  d.limits.horizontal = owner.horizontal_limit.value_or(config.limits.horizontal);
+  d.limits.vertical = owner.vertical_limit.value_or(config.limits.vertical);
+  d.servo.gain = owner.servo_gain.value_or(config.servo.gain);
+  d.servo.max_speed = owner.servo_max_speed.value_or(config.servo.max_speed);
+  d.servo.max_torque = owner.servo_max_torque.value_or(config.servo.max_torque);
+  d.axes_roll = d.kind == DriveKind::kSpineJoint ? owner.axes_roll : 0.0;
+  return d;
+}
+
+bool same_settings(const Drive& a, const Drive& b) {
+  return a.limits.horizontal == b.limits.horizontal && a.limits.vertical == b.limits.vertical &&
+         a.servo.gain == b.servo.gain && a.servo.max_speed == b.servo.max_speed &&
+         a.servo.max_torque == b.servo.max_torque && a.axes_roll == b.axes_roll;
+}
+
 std::string module_list(const std::vector<int>& modules) {
   std::string text;
   for (std::size_t i = 0; i < modules.size() && i < 4; ++i) {
@@ -67,8 +87,12 @@ BodyPlan body_plan(const RobotConfig& config) {
   const int n = static_cast<int>(plan.modules.size());
   for (int i = 0; i < n; ++i) {
     const bool joined_behind = i + 1 < n && plan.modules[static_cast<std::size_t>(i + 1)].joint == Attachment::kUniversal;
-    if (plan.modules[static_cast<std::size_t>(i)].legs) plan.drives.push_back({DriveKind::kLegPair, i});
-    if (joined_behind) plan.drives.push_back({DriveKind::kSpineJoint, i});
+    if (plan.modules[static_cast<std::size_t>(i)].legs) {
+      plan.drives.push_back(settled(DriveKind::kLegPair, i, plan.modules[static_cast<std::size_t>(i)], config));
+    }
+    if (joined_behind) {
+      plan.drives.push_back(settled(DriveKind::kSpineJoint, i, plan.modules[static_cast<std::size_t>(i + 1)], config));
+    }
     const bool starts_group = i == 0 || plan.modules[static_cast<std::size_t>(i)].joint == Attachment::kUniversal;
     if (starts_group) {
       plan.groups.push_back({i, i});
@@ -102,6 +126,9 @@ bool uniform(const BodyPlan& plan) {
     const ModuleConfig& m = plan.modules[i];
     if (!same_shape(m, plan.modules.front())) return false;
     if (m.joint != plan.modules[1].joint || m.gap != plan.modules[1].gap) return false;
+  }
+  for (const Drive& d : plan.drives) {
+    if (!same_settings(d, plan.drives.front())) return false;
   }
   return true;
 }

@@ -22,10 +22,14 @@ namespace vertebra::sim {
 
 enum class DriveKind { kSpineJoint, kLegPair };
 
-// What one neuron drives: the universal joint between `module` and `module + 1`, or `module`'s two legs.
+// What one neuron drives: the universal joint between `module` and `module + 1`, or `module`'s two legs, with
+// the joint settings that apply to it (the module behind's for a spine joint, the module's own for legs).
 struct Drive {
   DriveKind kind = DriveKind::kSpineJoint;
   int module = 0;  // 0-based, from the head
+  JointLimitsConfig limits;
+  ServoConfig servo;
+  double axes_roll = 0.0;  // rad, spine joints only
 };
 
 struct BodyPlan {

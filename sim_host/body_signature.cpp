@@ -72,6 +72,7 @@ BodySignature body_signature(const RobotConfig& c) {
       if (i > 0) {
         s.insert(s.end(), {{p + "gap", m.gap}, {p + "universal", m.joint == Attachment::kUniversal ? 1.0 : 0.0}});
       }
+      if (i > 0) s.emplace_back(p + "axes_roll", m.axes_roll);
       s.emplace_back(p + "legs", m.legs ? 1.0 : 0.0);
       if (m.legs) {
         s.insert(s.end(), {{p + "thigh_length", m.leg.thigh_length},
@@ -81,11 +82,26 @@ BodySignature body_signature(const RobotConfig& c) {
       }
     }
   }
-  s.insert(s.end(), {{"limit_horizontal", c.limits.horizontal},
-                     {"limit_vertical", c.limits.vertical},
-                     {"servo_gain", c.servo.gain},
-                     {"servo_max_speed", c.servo.max_speed},
-                     {"servo_max_torque", c.servo.max_torque},
+  if (!plan.drives.empty() && !uniform(plan)) {
+    // Each actuator's joint settings, as drive<k>_<key> (k: the module id).
+    for (std::size_t k = 0; k < plan.drives.size(); ++k) {
+      const Drive& d = plan.drives[k];
+      const std::string p = "drive" + std::to_string(k + 1) + "_";
+      s.insert(s.end(), {{p + "limit_horizontal", d.limits.horizontal},
+                         {p + "limit_vertical", d.limits.vertical},
+                         {p + "servo_gain", d.servo.gain},
+                         {p + "servo_max_speed", d.servo.max_speed},
+                         {p + "servo_max_torque", d.servo.max_torque}});
+    }
+  }
+  // The joints' settings: for alike modules their own (the robot's, unless every module overrides them).
+  const JointLimitsConfig limits = plan.drives.empty() ? c.limits : plan.drives.front().limits;
+  const ServoConfig servo = plan.drives.empty() ? c.servo : plan.drives.front().servo;
+  s.insert(s.end(), {{"limit_horizontal", limits.horizontal},
+                     {"limit_vertical", limits.vertical},
+                     {"servo_gain", servo.gain},
+                     {"servo_max_speed", servo.max_speed},
+                     {"servo_max_torque", servo.max_torque},
                      {"control_period", c.control.period}});
   return s;
 }

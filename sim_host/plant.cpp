@@ -37,8 +37,8 @@ struct Plant::Impl {
       const JointAngles target = targets[command];
       const JointAngles angle = actuator_angles(a);
       const bool off = limp[command] != 0;
-      const MotorCommand h = servo_command(config.servo, a.phase * target.h, angle.h, off);
-      const MotorCommand v = servo_command(config.servo, a.phase * target.v, angle.v, off);
+      const MotorCommand h = servo_command(a.servo, a.phase * target.h, angle.h, off);
+      const MotorCommand v = servo_command(a.servo, a.phase * target.v, angle.v, off);
       dJointSetUniversalParam(a.joint, dParamVel, h.velocity);
       dJointSetUniversalParam(a.joint, dParamFMax, h.max_torque);
       dJointSetUniversalParam(a.joint, dParamVel2, v.velocity);
@@ -119,7 +119,7 @@ JointAngles Plant::targets(int joint) const {
 
 void Plant::set_targets(int joint, double h, double v) {
   if (joint < 0 || joint >= joint_count()) return;
-  const JointLimitsConfig& limits = impl_->config.limits;
+  const JointLimitsConfig& limits = impl_->model.command_limits[static_cast<std::size_t>(joint)];
   impl_->targets[static_cast<std::size_t>(joint)] = {clamp_target(h, limits.horizontal),
                                                      clamp_target(v, limits.vertical)};
 }

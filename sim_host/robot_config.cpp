@@ -14,6 +14,10 @@ namespace {
 constexpr double kMaxSize = 10.0;       // m
 constexpr double kMaxMass = 1000.0;     // kg
 constexpr double kMaxJointLimit = 1.4;  // rad: "well inside +/-90 degrees" (80 degrees)
+constexpr double kMaxServoGain = 1000.0;   // 1/s
+constexpr double kMaxServoSpeed = 100.0;   // rad/s
+constexpr double kMaxServoTorque = 1000.0; // N m
+constexpr double kPi = 3.14159265358979323846;
 
 void read_world(TableReader& t, WorldConfig& w) {
   t.number("gravity", w.gravity, -100.0, 100.0);
@@ -58,6 +62,21 @@ void read_module(TableReader& t, ModuleConfig& m, ConfigErrors& errors) {
   std::string joint = m.joint == Attachment::kRigid ? "rigid" : "universal";
   if (t.choice("joint", joint, {"universal", "rigid"})) {
     m.joint = joint == "rigid" ? Attachment::kRigid : Attachment::kUniversal;
+  }
+  t.number("axes_roll", m.axes_roll, -kPi, kPi);
+  const auto optional = [&t](std::string_view key, std::optional<double>& out, double max, bool positive) {
+    double value = 0.0;
+    if (t.number(key, value, 0.0, max, positive)) out = value;
+  };
+  optional("horizontal_limit", m.horizontal_limit, kMaxJointLimit, true);
+  optional("vertical_limit", m.vertical_limit, kMaxJointLimit, true);
+  if (const toml::table* servo = t.table("servo")) {
+    TableReader sv(servo, t.file(), t.dotted("servo"), errors);
+    double value = 0.0;
+    if (sv.number("gain", value, 0.0, kMaxServoGain, true)) m.servo_gain = value;
+    if (sv.number("max_speed", value, 0.0, kMaxServoSpeed, true)) m.servo_max_speed = value;
+    if (sv.number("max_torque", value, 0.0, kMaxServoTorque)) m.servo_max_torque = value;
+    sv.finish();
   }
   // legs = { ... } gives the module legs (the entry before it's dimensions for the keys it leaves out),
   // legs = false takes them away.
@@ -143,9 +162,9 @@ void read_robot(TableReader& t, RobotConfig& c, ConfigErrors& errors) {
 }
 
 void read_servo(TableReader& t, ServoConfig& s) {
-  t.number("gain", s.gain, 0.0, 1000.0, true);
-  t.number("max_speed", s.max_speed, 0.0, 100.0, true);
-  t.number("max_torque", s.max_torque, 0.0, 1000.0);
+  t.number("gain", s.gain, 0.0, kMaxServoGain, true);
+  t.number("max_speed", s.max_speed, 0.0, kMaxServoSpeed, true);
+  t.number("max_torque", s.max_torque, 0.0, kMaxServoTorque);
   t.finish();
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -110,8 +111,19 @@ struct ModuleConfig {
   double mass = 0.2;            // kg
   double gap = 0.005;           // m to the module before it (unused for the head)
   Attachment joint = Attachment::kUniversal;  // to the module before it (unused for the head)
+  // The universal joint's axes turned about the body's long axis, rad: 0 puts the first axis (h) vertical and
+  // the second (v) lateral, pi/2 the first lateral and the second vertical (a pitch-yaw module of a modular
+  // snake). For the joint to the module before it.
+  double axes_roll = 0.0;
   bool legs = false;
   LegConfig leg;
+  // Overrides, for this module's joints (the one to the module before it, or its legs), of [robot]'s joint
+  // limits and of [servo]; unset: the robot's.
+  std::optional<double> horizontal_limit;
+  std::optional<double> vertical_limit;
+  std::optional<double> servo_gain;
+  std::optional<double> servo_max_speed;
+  std::optional<double> servo_max_torque;
 };
 
 struct BodyConfig {

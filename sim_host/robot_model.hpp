@@ -41,6 +41,7 @@ struct Actuator {
   int command = 0;
   double phase = 1.0;
   std::string name;
+  ServoConfig servo;  // its motors' servo (the robot's, or its module's own)
 };
 
 struct RobotModel {
@@ -49,6 +50,7 @@ struct RobotModel {
   std::vector<BoxShape> shapes;
   std::vector<Actuator> actuators;
   int command_count = 0;  // joints a controller commands
+  std::vector<JointLimitsConfig> command_limits;  // each command's joint stops, which its targets are clamped to
   int head_body = 0;
   int tail_body = 0;
   // When >= 0, the heading is this body's x axis (a rigid trunk); otherwise it is tail-to-head.

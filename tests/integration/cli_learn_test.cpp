@@ -179,7 +179,7 @@ TEST(CliLearn, AKilledModuleIsReported) {
 // The robot file's own count is checked against the same range as --segments, by every command.
 TEST(CliLearn, TheFilesModuleCountIsCheckedLikeTheFlag) {
   const std::string dir = scratch_dir();
-  std::string robot = read_file(source_path("configs/snake6.toml"));
+  std::string robot = read_file(source_path("tests/integration/data/snake6_shorthand.toml"));
   const std::size_t at = robot.find("segments = 6");
   ASSERT_NE(at, std::string::npos);
   robot.replace(at, 12, "segments = 30");
@@ -193,6 +193,18 @@ TEST(CliLearn, TheFilesModuleCountIsCheckedLikeTheFlag) {
   const Outcome gait = vertebra("gait --robot " + file + " --seconds 0.2 --no-trajectory --out " + dir + "/gait");
   EXPECT_EQ(gait.status, 2) << gait.output;
   EXPECT_TRUE(mentions(gait, "key 'robot.segments': 30 is out of range [2, 25]")) << gait.output;
+
+  // The general form: a body with more jointed modules than the firmware drives.
+  std::string general = read_file(source_path("configs/snake6.toml"));
+  const std::size_t count = general.find("count = 6");
+  ASSERT_NE(count, std::string::npos);
+  general.replace(count, 9, "count = 30");
+  const std::string long_file = write_file(dir, "long.toml", general);
+  const Outcome long_run = vertebra("learn --robot " + long_file + " --seconds 1 --out " + dir + "/long");
+  EXPECT_EQ(long_run.status, 2) << long_run.output;
+  EXPECT_TRUE(mentions(long_run, "robot.module: the body has 29 jointed modules (the module firmware drives at most "
+                                 "24 modules, one per joint)"))
+      << long_run.output;
 }
 
 // Images of another robot are refused before the run and kept byte for byte; --fresh-images moves them aside

@@ -205,6 +205,41 @@ TEST(Config, AGeneralBodyNamesItsMistakes) {
   EXPECT_NE(error.find("key 'robot.module[2].legs.toes': unknown key"), std::string::npos) << error;
 }
 
+TEST(Config, AModuleHasItsOwnJointAxesLimitsAndServo) {
+  const std::string path = write_file(scratch_dir(), "worm.toml",
+                                      "[robot]\nname = \"worm\"\nhorizontal_limit = 1.0\n[servo]\ngain = 8\n"
+                                      "[[robot.module]]\n"
+                                      "[[robot.module]]\naxes_roll = 1.5\nhorizontal_limit = 0.5\n"
+                                      "servo = { gain = 5, max_torque = 2 }\n"
+                                      "[[robot.module]]\naxes_roll = 0\n");
+  auto loaded = load_robot_config(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const BodyPlan plan = body_plan(loaded->robot);
+  ASSERT_EQ(plan.drives.size(), 2u);
+  EXPECT_DOUBLE_EQ(plan.drives[0].axes_roll, 1.5);
+  EXPECT_DOUBLE_EQ(plan.drives[0].limits.horizontal, 0.5);
+  EXPECT_DOUBLE_EQ(plan.drives[0].limits.vertical, 1.2);  // the robot's
+  EXPECT_DOUBLE_EQ(plan.drives[0].servo.gain, 5.0);
+  EXPECT_DOUBLE_EQ(plan.drives[0].servo.max_torque, 2.0);
+  EXPECT_DOUBLE_EQ(plan.drives[0].servo.max_speed, 6.0);
+  // The third entry keeps the second's overrides (an entry defaults to the one before it) but not its roll.
+  EXPECT_DOUBLE_EQ(plan.drives[1].axes_roll, 0.0);
+  EXPECT_DOUBLE_EQ(plan.drives[1].limits.horizontal, 0.5);
+  EXPECT_DOUBLE_EQ(plan.drives[1].servo.gain, 5.0);
+  EXPECT_FALSE(uniform(plan));
+
+  const std::string bad = write_file(scratch_dir(), "bad.toml",
+                                     "[robot]\nname = \"worm\"\n[[robot.module]]\ncount = 3\naxes_roll = 4\n"
+                                     "horizontal_limit = 2\nservo = { gian = 1, max_speed = 0 }\n");
+  const std::string error = load_error(bad);
+  EXPECT_NE(error.find("key 'robot.module[1].axes_roll': 4 is out of range"), std::string::npos) << error;
+  EXPECT_NE(error.find("key 'robot.module[1].horizontal_limit': 2 is out of range (0, 1.4]"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("key 'robot.module[1].servo.gian': unknown key"), std::string::npos) << error;
+  EXPECT_NE(error.find("key 'robot.module[1].servo.max_speed': 0 is out of range (0, 100]"), std::string::npos)
+      << error;
+}
+
 TEST(Config, AGeneralBodyMustBeNamed) {
   const std::string path = write_file(scratch_dir(), "bad.toml", "[robot]\n[[robot.module]]\ncount = 3\n");
   EXPECT_NE(load_error(path).find("key 'robot.name': missing"), std::string::npos);

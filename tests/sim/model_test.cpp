@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "sim_host/plant.hpp"
 #include "support.hpp"
@@ -95,6 +96,58 @@ TEST(SnakeModel, PositiveAnglesTurnTheTailSideLeftAndUp) {
   hold(plant, 1.0);
   EXPECT_NEAR(plant.angles(0).v, 0.5, 0.01);
   EXPECT_NEAR(relative(plant, 0, 1).z, half_pitch * std::sin(0.5), 0.003);  // segment 2 points up
+}
+
+// snake6 with the joints behind the head turned about the long axis (a pitch-yaw module of a modular snake): h
+// now bends in the vertical plane and v in the horizontal one.
+TEST(ModularModel, AxesRollTurnsTheJointsPlanes) {
+  RobotConfig config = weightless("snake6");
+  ASSERT_TRUE(config.general());
+  config.body.modules.front().count = 1;
+  ModuleConfig rolled = config.body.modules.front();
+  rolled.count = 5;
+  rolled.axes_roll = std::numbers::pi / 2.0;
+  config.body.modules.push_back(rolled);
+  Plant plant = make(config);
+  const double half_pitch = 0.105 / 2.0;
+  plant.set_targets(0, 0.5, 0.0);
+  hold(plant, 1.0);
+  EXPECT_NEAR(plant.angles(0).h, 0.5, 0.01);
+  EXPECT_NEAR(relative(plant, 0, 1).z, half_pitch * std::sin(0.5), 0.003);  // segment 2 points up
+  EXPECT_NEAR(relative(plant, 0, 1).y, 0.0, 0.003);
+
+  plant.set_targets(0, 0.0, 0.5);
+  hold(plant, 1.0);
+  EXPECT_NEAR(plant.angles(0).v, 0.5, 0.01);
+  EXPECT_NEAR(relative(plant, 0, 1).y, -half_pitch * std::sin(0.5), 0.003);  // segment 2 on segment 1's right
+}
+
+// A module's own joint limits and servo apply to its joint (the one to the module before it), the robot's to
+// the others.
+TEST(ModularModel, AModulesOwnLimitsAndServo) {
+  RobotConfig config = test::shipped("snake6");
+  config.body.modules.front().count = 3;
+  ModuleConfig stiff = config.body.modules.front();
+  stiff.count = 1;
+  stiff.horizontal_limit = 0.5;
+  stiff.servo_max_torque = 3.0;
+  config.body.modules.push_back(stiff);  // module 4: its joint is joint 3 (index 2), between modules 3 and 4
+  ModuleConfig rest = config.body.modules.front();
+  rest.count = 2;
+  config.body.modules.push_back(rest);
+  Plant plant = make(config);
+  plant.set_targets(2, 5.0, -5.0);
+  plant.set_targets(1, 5.0, -5.0);
+  EXPECT_DOUBLE_EQ(plant.targets(2).h, 0.5);
+  EXPECT_DOUBLE_EQ(plant.targets(2).v, -1.2);
+  EXPECT_DOUBLE_EQ(plant.targets(1).h, 1.2);
+  for (int i = 0; i < plant.actuator_count(); ++i) {
+    EXPECT_DOUBLE_EQ(plant.actuator(i).servo.max_torque, plant.actuator(i).command == 2 ? 3.0 : 1.0)
+        << plant.actuator(i).name;
+  }
+  hold(plant, 1.5);
+  EXPECT_LE(plant.angles(2).h, 0.5 + 0.02);  // its own stop holds
+  EXPECT_GT(plant.angles(1).h, 0.9);
 }
 
 TEST(SnakeModel, TargetsAreClampedToTheJointLimits) {
