@@ -1,7 +1,8 @@
 # Vertebra: a learning locomotion controller for modular robots.
 #
 # One tree, these kinds of build (CMakePresets.json):
-#   host  (presets host-debug, host-asan, host-release): firmware libraries, host HAL, simulator, tools, tests;
+#   host  (presets host-debug, host-asan, host-release): firmware libraries, host HAL, simulator, tools, tests,
+#         and the example examples/custom_reward;
 #         (hal/ itself skips its host implementations in a cross build)
 #   fuzz  (preset fuzz): clang, libFuzzer, ASan and UBSan; only the targets of tests/fuzz (tools/fuzz).
 #   cross (preset cortex-m4): the firmware libraries, the QEMU mps2-an386 board and the target tests.
@@ -53,7 +54,8 @@ elseif(CMAKE_CROSSCOMPILING)
     endif()
   endforeach()
 else()
-  foreach(part sim_host tools)
+  # examples/custom_reward: a program on the simulator library, so it builds (and is tested) with it.
+  foreach(part sim_host tools examples/custom_reward)
     if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt)
       add_subdirectory(${part})
     endif()

@@ -68,6 +68,10 @@ double goal_distance(const WorldGoal& goal, Vec3 com) {
 
 std::string_view to_string(RewardKind kind) { return kind == RewardKind::kGoal ? "goal" : "heading"; }
 
+std::string_view reward_name(const Mission& mission) {
+  return mission.custom_reward ? std::string_view("custom") : to_string(mission.reward);
+}
+
 std::optional<RewardKind> parse_reward_kind(std::string_view text) {
   if (text == "goal") return RewardKind::kGoal;
   if (text == "heading") return RewardKind::kHeading;

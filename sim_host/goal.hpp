@@ -11,13 +11,16 @@
 //            the period). A robot going round in circles earns nothing on average.
 //   kHeading the centre of mass's velocity along the body's *current* heading: the seed's "speed the robot
 //            develops", kept to compare with. It pays a circling robot in full.
+// or a reward of one's own (Mission::custom_reward), computed from each period's result.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "sim_host/result.hpp"
+#include "sim_host/step_result.hpp"
 #include "sim_host/vec3.hpp"
 
 namespace vertebra::sim {
@@ -35,6 +38,27 @@ struct Goal {
   double left_m = 0.0;
 };
 
+// The goal in world coordinates (z ignored), fixed at the start of a run.
+struct WorldGoal {
+  Goal::Kind kind = Goal::Kind::kDirection;
+  Vec3 direction{1.0, 0.0, 0.0};  // unit, horizontal (kDirection)
+  Vec3 point;                     // kPoint
+};
+
+// What a custom reward is handed at the end of every control period.
+struct RewardInput {
+  StepResult step;         // the period; step.reward_mps is still the built-in reward (Mission::reward)
+  Vec3 period_start_com;   // the centre of mass at the period's start (step.com is at its end)
+  WorldGoal goal;          // the goal in world coordinates
+  Vec3 run_start_com;      // the centre of mass when the mission was set (t = 0)
+  Vec3 run_start_heading;  // unit, horizontal: the body's heading then
+};
+
+// A reward of one's own, in the units of the built-in ones (m/s: the modules are paid in 1e-4 m/s steps, and
+// beyond +-3.2767 m/s they are paid that bound). Called once per control period, in order, on the thread that
+// steps the plant, so it may keep state of its own between calls.
+using CustomReward = std::function<double(const RewardInput&)>;
+
 // Where the robot is sent and what it is paid for: the run's mission.
 struct Mission {
   Goal goal;
@@ -43,14 +67,16 @@ struct Mission {
   // course, in control periods. kHeading pays none.
   double turn_credit_m = 0.0;
   int turn_window_periods = 6;
+  // When set, replaces the plant's reward (StepResult::reward_mps) every control period, and with it what the
+  // modules are paid; under kGoal the turn credit is still added on top, under kHeading none. A value that is
+  // not finite counts as 0. summary.json then records the reward as "custom", and custom_reward_name as
+  // "custom_reward_name" when it is not empty. Unset (the default), nothing changes.
+  CustomReward custom_reward;
+  std::string custom_reward_name;
 };
 
-// The goal in world coordinates (z ignored), fixed at the start of a run.
-struct WorldGoal {
-  Goal::Kind kind = Goal::Kind::kDirection;
-  Vec3 direction{1.0, 0.0, 0.0};  // unit, horizontal (kDirection)
-  Vec3 point;                     // kPoint
-};
+// "custom" for a mission with a custom reward, otherwise to_string(mission.reward): summary.json's "reward".
+std::string_view reward_name(const Mission& mission);
 
 // `goal` seen from a start pose: centre of mass `com`, unit horizontal heading `heading`.
 WorldGoal resolve_goal(const Goal& goal, Vec3 com, Vec3 heading);

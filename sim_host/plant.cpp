@@ -24,6 +24,11 @@ struct Plant::Impl {
   WorldGoal goal;
   RewardKind reward = RewardKind::kGoal;
   TurnCredit turn_credit{0.0, 1};
+  // The mission's custom reward, and the start pose it is handed (RewardInput).
+  CustomReward custom_reward;
+  std::string custom_reward_name;
+  Vec3 start_com;
+  Vec3 start_heading{1.0, 0.0, 0.0};
 
   JointAngles actuator_angles(const Actuator& a) const {
     // Both angles from one relative rotation: cheaper than two dJointGetUniversalAngle1/2 calls.
@@ -137,15 +142,24 @@ bool Plant::limp(int joint) const {
 }
 
 void Plant::set_mission(const Mission& mission) {
-  impl_->goal = resolve_goal(mission.goal, impl_->com(), impl_->heading());
+  impl_->start_com = impl_->com();
+  impl_->start_heading = impl_->heading();
+  impl_->goal = resolve_goal(mission.goal, impl_->start_com, impl_->start_heading);
   impl_->reward = mission.reward;
   impl_->turn_credit = TurnCredit(mission.reward == RewardKind::kGoal ? mission.turn_credit_m : 0.0,
                                   mission.turn_window_periods);
   impl_->turn_credit.reset(impl_->com());
+  impl_->custom_reward = mission.custom_reward;
+  impl_->custom_reward_name = mission.custom_reward_name;
 }
 
 const WorldGoal& Plant::goal() const { return impl_->goal; }
 RewardKind Plant::reward_kind() const { return impl_->reward; }
+bool Plant::has_custom_reward() const { return static_cast<bool>(impl_->custom_reward); }
+const std::string& Plant::custom_reward_name() const { return impl_->custom_reward_name; }
+std::string_view Plant::reward_name() const {
+  return impl_->custom_reward ? std::string_view("custom") : to_string(impl_->reward);
+}
 double Plant::turn_credit_m() const { return impl_->turn_credit.length_m(); }
 double Plant::goal_bearing() const { return sim::goal_bearing(impl_->goal, impl_->com(), impl_->heading()); }
 
@@ -181,9 +195,15 @@ StepResult Plant::period_result(const Vec3& start, const Vec3& start_heading, do
   result.heading_speed_mps = dot(result.com - start, result.heading) / result.period;
   result.goal_speed_mps = goal_progress(impl_->goal, start, result.com) / result.period;
   result.reward_mps = impl_->reward == RewardKind::kGoal ? result.goal_speed_mps : result.heading_speed_mps;
-  result.paid_mps = result.reward_mps;
   result.bearing_rad = sim::goal_bearing(impl_->goal, result.com, impl_->heading());
   result.goal_distance_m = goal_distance(impl_->goal, result.com);
+  if (impl_->custom_reward) {
+    // Handed the whole period, the built-in reward included, so that a custom reward can build on it.
+    const double custom =
+        impl_->custom_reward(RewardInput{result, start, impl_->goal, impl_->start_com, impl_->start_heading});
+    result.reward_mps = std::isfinite(custom) ? custom : 0.0;
+  }
+  result.paid_mps = result.reward_mps;
   return result;
 }
 

@@ -13,12 +13,14 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim_host/goal.hpp"
 #include "sim_host/result.hpp"
 #include "sim_host/robot_config.hpp"
 #include "sim_host/robot_model.hpp"
+#include "sim_host/step_result.hpp"
 #include "sim_host/vec3.hpp"
 
 namespace vertebra::sim {
@@ -26,19 +28,6 @@ namespace vertebra::sim {
 struct JointAngles {
   double h = 0.0;  // horizontal-plane angle, rad
   double v = 0.0;  // vertical-plane angle, rad
-};
-
-struct StepResult {
-  double time = 0.0;               // s, simulated time at the end of the period
-  double period = 0.0;             // s actually simulated (a whole number of physics steps)
-  double reward_mps = 0.0;         // the plant's reward: goal_speed_mps or heading_speed_mps (goal.hpp)
-  double paid_mps = 0.0;           // what the modules are paid: reward_mps + the mission's turn credit
-  double goal_speed_mps = 0.0;     // progress towards the goal over the period, / period
-  double heading_speed_mps = 0.0;  // COM displacement projected on the heading at the period's start, / period
-  double bearing_rad = 0.0;        // the goal's direction from the heading at the period's end, counterclockwise
-  double goal_distance_m = 0.0;    // from the COM to a goal point at the period's end (0 for a direction)
-  Vec3 com;                        // at the end of the period
-  Vec3 heading;                    // unit, horizontal, tail-to-head, at the start of the period
 };
 
 struct BodyInfo {
@@ -76,6 +65,11 @@ class Plant {
   void set_mission(const Mission& mission);
   const WorldGoal& goal() const;
   RewardKind reward_kind() const;
+  // Whether the mission has a custom reward (Mission::custom_reward), and the name it gave it.
+  bool has_custom_reward() const;
+  const std::string& custom_reward_name() const;
+  // "custom" with a custom reward, otherwise to_string(reward_kind()): summary.json's "reward".
+  std::string_view reward_name() const;
   // The goal's direction seen from the body's heading now, counterclockwise, in (-pi, pi].
   double goal_bearing() const;
   // The turn credit's L in m that advance() pays (turn_credit.hpp): 0 without one, and under kHeading.
@@ -87,6 +81,7 @@ class Plant {
   StepResult advance();
   // The result of a period of `seconds` that began with the centre of mass at `start` and the body heading
   // `start_heading` and ends now: what advance() returns, for callers that step the physics themselves.
+  // A mission's custom reward is called here: once per call, so once per period.
   StepResult period_result(const Vec3& start, const Vec3& start_heading, double seconds) const;
 
   double time() const;

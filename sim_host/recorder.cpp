@@ -149,7 +149,7 @@ nlohmann::json RunRecorder::summary_now() const {
       {"straightness", net.straightness},
       {"path_speed_mps", net.path_speed_mps},
       {"net_window_s", net.window_s},
-      {"reward", std::string(to_string(plant_.reward_kind()))},
+      {"reward", std::string(plant_.reward_name())},
       {"turn_credit_m", plant_.turn_credit_m()},
       {"goal", goal_json},
       {"final_com", {com.x, com.y, com.z}},
@@ -157,6 +157,9 @@ nlohmann::json RunRecorder::summary_now() const {
       {"version", kVersion},
       {"real_time_factor", wall > 0.0 ? seconds_ / wall : 0.0},
   };
+  if (plant_.has_custom_reward() && !plant_.custom_reward_name().empty()) {
+    s["custom_reward_name"] = plant_.custom_reward_name();
+  }
   s.update(extra_);
   return s;
 }

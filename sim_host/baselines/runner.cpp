@@ -71,10 +71,13 @@ Result<nlohmann::json> run_baseline(const LoadedConfig& config, const app::Robot
                             {"solver_iterations", config.robot.world.solver_iterations},
                             {"control_period_s", period},
                             {"config", config.robot.source},
-                            {"reward", std::string(to_string(options.mission.reward))},
+                            {"reward", std::string(reward_name(options.mission))},
                             {"turn_credit_m", options.mission.reward == RewardKind::kGoal ? options.mission.turn_credit_m : 0.0},
                             {"command_line", options.command_line},
                             {"version", kVersion}};
+  if (options.mission.custom_reward && !options.mission.custom_reward_name.empty()) {
+    summary["custom_reward_name"] = options.mission.custom_reward_name;
+  }
   summary.update(done.keys);
   if (auto figures = done.log.finish(summary, config.robot, done.body_length); !figures) return figures.error();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
