@@ -1,6 +1,7 @@
 # Integration suite: the learning runner (sim_host/lockstep) end to end: the lockstep timeout, determinism, the
 # [learner]/[neurons] parser, the learning metrics and log, the report's counters read from the frames, the
-# `vertebra learn` command line, and a short learning run of snake6 that must end above a speed threshold.
+# `vertebra learn` command line, a custom reward, and a short learning run of snake6 that must end above a speed
+# threshold.
 # Keep it under about two minutes in Debug.
 add_executable(integration_tests
   lockstep_timeout_test.cpp
@@ -15,8 +16,10 @@ add_executable(integration_tests
   turn_outputs_test.cpp
   progress_test.cpp
   run_report_test.cpp
-  faults_test.cpp)
-target_link_libraries(integration_tests PRIVATE vertebra_lockstep GTest::gtest_main)
+  faults_test.cpp
+  custom_reward_test.cpp)
+# custom_reward_test pays the reward of examples/custom_reward.
+target_link_libraries(integration_tests PRIVATE vertebra_lockstep example_stay_on_line GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE
   VERTEBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VERTEBRA_CLI="$<TARGET_FILE:vertebra>")

@@ -1,4 +1,5 @@
-# Simulator tests: config parsing and errors, model construction, servo, gaits, recorder, sweep, CLI.
+# Simulator tests: config parsing and errors, model construction, servo, gaits, recorder, sweep, CLI, the
+# mission's custom reward.
 add_executable(sim_tests
   config_test.cpp
   model_test.cpp
@@ -11,6 +12,7 @@ add_executable(sim_tests
   run_progress_test.cpp
   streaming_progress_test.cpp
   turn_credit_test.cpp
+  custom_reward_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE vertebra_cli GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE
