@@ -70,9 +70,10 @@ struct Mission {
   // When set, replaces the plant's reward (StepResult::reward_mps) every control period, and with it what the
   // modules are paid; under kGoal the turn credit is still added on top, under kHeading none. A value that is
   // not finite counts as 0. summary.json then records the reward as "custom", and custom_reward_name as
-  // "custom_reward_name" when it is not empty. Unset (the default), nothing changes.
-  CustomReward custom_reward;
-  std::string custom_reward_name;
+  // "custom_reward_name" when it is not empty. Unset (the default), nothing changes. (The braces let a
+  // Mission{goal, kind} leave both out without -Wmissing-field-initializers.)
+  CustomReward custom_reward{};
+  std::string custom_reward_name{};
 };
 
 // "custom" for a mission with a custom reward, otherwise to_string(mission.reward): summary.json's "reward".
