@@ -24,6 +24,7 @@ struct Flags {
   std::string out;
   bool overwrite = false;
   double weight = 1.0;
+  std::string command_line;  // recorded in summary.json
 };
 
 
@@ -45,8 +46,7 @@ int learn(const Flags& flags) {
   options.seconds = flags.seconds;
   options.seed = flags.seed;
   options.out = flags.out;
-  options.command_line = "example_custom_reward --seconds " + std::to_string(flags.seconds) + " --seed " +
-                         std::to_string(flags.seed) + " --weight " + std::to_string(flags.weight);
+  options.command_line = flags.command_line;
   options.before_writing = [&flags]() { return vertebra::sim::prepare_run_dir(flags.out, flags.overwrite); };
 
   // The reward, wrapped to remember the last offset from the line for the report below (summary.json does
@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
                "off the start line (examples/custom_reward/README.md)",
                "example_custom_reward"};
   Flags flags;
+  for (int i = 0; i < argc; ++i) flags.command_line += (i > 0 ? " " : "") + std::string(argv[i]);
   app.add_option("--robot", flags.robot, "Robot file (TOML)")->capture_default_str()->type_name("FILE");
   app.add_option("--seconds", flags.seconds, "Simulated seconds of learning")
       ->check(vertebra::cli_checks::finite_range(1e-3, 1e6))
