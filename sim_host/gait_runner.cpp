@@ -49,6 +49,7 @@ GaitRunResult run_gait(Plant& plant, const Gait& gait, const GaitRunOptions& opt
   const double period = plant.config().control.period;
   const auto periods = static_cast<long>(std::ceil(options.seconds / period - 1e-9));
   const double start = plant.time();
+  for (int joint : options.limp) plant.set_limp(joint, true);
   GaitRunResult result;
   double measured_distance = 0.0;
   double measured_seconds = 0.0;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "sim_host/gaits.hpp"
 #include "sim_host/plant.hpp"
@@ -19,6 +20,8 @@ struct GaitRunOptions {
   bool continuous = false;     // update targets every physics step instead of every control period
   int levels = 0;              // quantize targets to this many levels (0: no quantization)
   RunRecorder* recorder = nullptr;  // when set, gets every period
+  // Joints (0-based) held limp for the whole run, as a dead module's: what a gait can still do around them.
+  std::vector<int> limp;
 };
 
 struct GaitRunResult {

@@ -74,6 +74,7 @@ Result<SweepResult> run_sweep(const RobotConfig& config, const SweepGrid& grid, 
     run.seconds = options.seconds;
     run.warmup = options.warmup;
     run.continuous = options.continuous;
+    run.limp = options.limp;
     const GaitRunResult r = run_gait(*plant, gaits[i], run);
     result.points.push_back({gaits[i], r.measured_speed_mps});
     result.simulated_seconds += r.seconds;
@@ -141,6 +142,11 @@ Result<void> write_sweep(const std::string& dir, const RobotConfig& config, cons
   nlohmann::json body = nlohmann::json::object();
   for (const auto& [name, value] : body_signature(config)) body[name] = value;
   json["body"] = body;
+  // A sweep around limp joints measures a crippled body: not a reference for the whole one.
+  if (!options.limp.empty()) {
+    json["limp_joints"] = nlohmann::json::array();
+    for (int j : options.limp) json["limp_joints"].push_back(j + 1);
+  }
   const std::string json_path = dir + "/best.json";
   std::ofstream out(json_path);
   out << json.dump(2) << '\n';

@@ -31,6 +31,7 @@ struct SweepOptions {
   double warmup = 2.0;    // s left out of the score
   std::uint64_t seed = 1;
   bool continuous = false;
+  std::vector<int> limp;  // joints (0-based) limp at every point (GaitRunOptions::limp)
   // Called after every point (index, count, gait, its run): progress output.
   std::function<void(std::size_t, std::size_t, const Gait&, const GaitRunResult&)> progress;
 };

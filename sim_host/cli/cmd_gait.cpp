@@ -52,10 +52,14 @@ void run_gait_command(const GaitCommand& cmd) {
   run.continuous = cmd.continuous;
   run.levels = cmd.levels;
   run.recorder = recorder->get();
+  run.limp = limp_joints(cmd.gait, plant->joint_count());
   const GaitRunResult result = run_gait(*plant, gait, run);
 
   auto& extra = (*recorder)->summary();
   extra["gait"] = std::string(to_string(gait.kind));
+  if (!run.limp.empty()) {
+    for (int j : run.limp) extra["limp_joints"].push_back(j + 1);
+  }
   const auto params = gait_parameters(gait.kind);
   for (std::size_t i = 0; i < params.size(); ++i) extra["gait_parameters"][std::string(params[i].name)] = gait.values[i];
   extra["continuous_targets"] = cmd.continuous;

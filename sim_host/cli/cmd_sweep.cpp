@@ -79,6 +79,11 @@ void run_sweep_command(const SweepCommand& cmd) {
   std::printf("sweep: %s, %s friction, %zu %s gaits of %.1f s (score after %.1f s)\n", loaded.robot.name().c_str(),
               std::string(to_string(loaded.robot.friction.model)).c_str(), count,
               std::string(to_string(grid.kind)).c_str(), options.seconds, options.warmup);
+  {
+    auto probe = Plant::create(loaded.robot, options.seed);
+    if (!probe) throw CommandError(probe.error().message);
+    options.limp = limp_joints(cmd.gait, probe->joint_count());
+  }
   auto result = run_sweep(loaded.robot, grid, options);
   if (progress) progress->finish();
   if (!result) throw CommandError(result.error().message);
@@ -97,9 +102,11 @@ void run_sweep_command(const SweepCommand& cmd) {
   run.warmup = options.warmup;
   run.continuous = options.continuous;
   run.recorder = recorder->get();
+  run.limp = options.limp;
   const GaitRunResult replay = run_gait(*plant, gait, run);
   auto& extra = (*recorder)->summary();
   extra["gait"] = std::string(to_string(gait.kind));
+  for (int j : options.limp) extra["limp_joints"].push_back(j + 1);
   const auto params = gait_parameters(gait.kind);
   for (std::size_t i = 0; i < params.size(); ++i) extra["gait_parameters"][std::string(params[i].name)] = gait.values[i];
   extra["warmup_s"] = options.warmup;

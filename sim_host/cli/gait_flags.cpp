@@ -1,5 +1,7 @@
 #include "sim_host/cli/gait_flags.hpp"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <set>
 
@@ -55,7 +57,23 @@ void check_flags(const GaitFlags& flags, GaitKind kind) {
 
 }  // namespace
 
+std::vector<int> limp_joints(const GaitFlags& flags, int joints) {
+  std::vector<int> limp;
+  for (int j : flags.limp) {
+    if (j < 1 || j > joints) {
+      throw CommandError("--limp " + std::to_string(j) + ": the robot's joints are 1.." + std::to_string(joints));
+    }
+    if (std::find(limp.begin(), limp.end(), j - 1) == limp.end()) limp.push_back(j - 1);
+  }
+  return limp;
+}
+
 void add_gait_flags(CLI::App& command, GaitFlags& flags, bool lists) {
+  command.add_option("--limp", flags.limp,
+                     "Hold joint J (a module id, 1-based) limp for the whole run, as a dead module's: what the gait "
+                     "can still do around it (repeatable)")
+      ->type_name("J")
+      ->allow_extra_args(false);
   flags.gait_option = command.add_option("--gait", flags.gait, "serpenoid (snake) or metachronal (multiped); default: "
                                                                "the robot's gait")
                           ->check(CLI::IsMember({"serpenoid", "metachronal"}))

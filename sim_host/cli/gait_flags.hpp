@@ -19,6 +19,7 @@ struct GaitFlags {
   CLI::Option* gait_option = nullptr;
   std::map<std::string, std::vector<double>> values;  // by parameter name
   std::map<std::string, CLI::Option*> options;
+  std::vector<int> limp;  // --limp J (1-based joints, repeatable)
 };
 
 // lists = false: one value per flag (gait); true: comma-separated lists (sweep).
@@ -29,5 +30,8 @@ Gait make_gait(const GaitFlags& flags, RobotKind robot);
 SweepGrid make_grid(const GaitFlags& flags, RobotKind robot);
 
 std::string describe(const Gait& gait);
+
+// --limp's joints, 0-based, checked against the robot's `joints`. Throws CommandError naming a bad one.
+std::vector<int> limp_joints(const GaitFlags& flags, int joints);
 
 }  // namespace vertebra::sim::cli

@@ -4,9 +4,12 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -157,6 +160,67 @@ TEST(Cli, SweepWritesItsFiles) {
   for (const char* file : {"sweep.csv", "log.csv", "summary.json", "trajectory.bin"}) {
     EXPECT_FALSE(test::read_file(dir + "/" + file).empty()) << file;
   }
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::string part;
+  for (char c : text) {
+    if (c == sep) {
+      parts.push_back(part);
+      part.clear();
+    } else {
+      part += c;
+    }
+  }
+  parts.push_back(part);
+  return parts;
+}
+
+// --limp holds a joint limp for the whole run: its motors are off, so it does not follow the gait, and the
+// files say which joint it was; a joint the robot does not have is a usage error.
+TEST(Cli, ALimpJointFollowsNoGait) {
+  const std::string dir = test::scratch_dir();
+  const Outcome run = vertebra("gait --robot configs/snake6.toml --limp 3 --seconds 3 --no-trajectory --out " + dir);
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/summary.json"));
+  EXPECT_EQ(summary["limp_joints"], nlohmann::json::array({3}));
+  // log.csv: joint 2 follows its target, joint 3 (limp) is pushed about by its neighbours only.
+  const std::string log = test::read_file(dir + "/log.csv");
+  const auto lines = split(log, '\n');
+  const auto header = split(lines.at(0), ',');
+  const auto column = [&header](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  double error2 = 0.0;
+  double error3 = 0.0;
+  int rows = 0;
+  for (std::size_t i = 11; i + 1 < lines.size(); ++i) {  // after 1 s
+    const auto cells = split(lines[i], ',');
+    if (cells.size() != header.size()) continue;
+    error2 += std::abs(std::stod(cells[column("j2_h")]) - std::stod(cells[column("j2_h_target")]));
+    error3 += std::abs(std::stod(cells[column("j3_h")]) - std::stod(cells[column("j3_h_target")]));
+    ++rows;
+  }
+  ASSERT_GT(rows, 10);
+  EXPECT_LT(error2 / rows, 0.3);
+  EXPECT_GT(error3 / rows, 2.0 * error2 / rows);
+
+  const Outcome bad = vertebra("gait --robot configs/snake6.toml --limp 6 --seconds 1 --out " + dir + "/bad");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_TRUE(mentions(bad, "--limp 6: the robot's joints are 1..5")) << bad.output;
+}
+
+TEST(Cli, ASweepAroundALimpJointSaysSo) {
+  const std::string dir = test::scratch_dir();
+  const Outcome run = vertebra("sweep --robot configs/snake6.toml --limp 2 --amplitude 0.8 --frequency 1 "
+                               "--phase-lag 0.8,1.0 --vertical-amplitude 0 --seconds 2 --warmup 1 --quiet --out " +
+                               dir);
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto best = nlohmann::json::parse(test::read_file(dir + "/best.json"));
+  EXPECT_EQ(best["limp_joints"], nlohmann::json::array({2}));
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/summary.json"));
+  EXPECT_EQ(summary["limp_joints"], nlohmann::json::array({2}));
 }
 
 }  // namespace
