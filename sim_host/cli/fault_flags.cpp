@@ -78,6 +78,10 @@ void add_fault_flags(CLI::App& cmd, FaultFlags& flags) {
                  "Every frame delivered to a module node is delayed by a uniform random time in [0, S] seconds, "
                  "S below the control period (seeded by --seed)")
       ->type_name("S");
+  cmd.add_option("--faulty-frames", flags.faulty_frames,
+                 "--frame-loss and --jitter act only on these message types: a comma-separated list of sync, reward, "
+                 "sensor, motor, sample, service_request, service_response, status (default: all)")
+      ->type_name("TYPES");
   cmd.add_option("--sensor-noise", flags.sensor_noise_sd,
                  "Gaussian noise of this SD (rad) on every joint angle the SENSOR frames carry (seeded by --seed)")
       ->type_name("SD");
@@ -132,6 +136,14 @@ lockstep::FaultOptions fault_options(const FaultFlags& flags, int modules) {
   f.frame_loss = flags.frame_loss;
   f.jitter_s = flags.jitter_s;
   f.sensor_noise_sd = flags.sensor_noise_sd;
+  if (!flags.faulty_frames.empty()) {
+    auto types = lockstep::parse_frame_types(flags.faulty_frames);
+    if (!types) throw CommandError(types.error().message);
+    if (flags.frame_loss == 0.0 && flags.jitter_s == 0.0) {
+      throw CommandError("--faulty-frames " + flags.faulty_frames + ": it only narrows --frame-loss or --jitter");
+    }
+    f.faulty_types = *types;
+  }
   return f;
 }
 

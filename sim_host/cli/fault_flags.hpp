@@ -1,5 +1,5 @@
 // `vertebra learn`'s fault flags (docs/robustness.md): --revive M@T, --stick M@T[=ANGLE], --frame-loss P,
-// --jitter S, --sensor-noise SD. The parsers check the syntax and the module range and name what is wrong;
+// --jitter S, --faulty-frames TYPES, --sensor-noise SD. The parsers check the syntax and the module range and name what is wrong;
 // lockstep::check_faults checks the rest against the run (a revive after a kill, jitter within the period).
 #pragma once
 
@@ -18,6 +18,7 @@ struct FaultFlags {
   double frame_loss = 0.0;
   double jitter_s = 0.0;
   double sensor_noise_sd = 0.0;
+  std::string faulty_frames;  // "" = every type
 };
 
 void add_fault_flags(CLI::App& cmd, FaultFlags& flags);

@@ -91,7 +91,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   Port& plant_port = bus.attach(kNodeQueue);
   PlantNode<Port> plant_node(plant, plant_port);
   PlantFaults plant_faults(options.faults.sticks, options.faults.sensor_noise_sd, options.seed);
-  BusFaults bus_faults(options.faults.frame_loss, options.faults.jitter_s, options.seed, clock);
+  BusFaults bus_faults(options.faults.frame_loss, options.faults.jitter_s, options.seed, clock,
+                       options.faults.faulty_types);
   if (plant_faults.any()) plant_node.set_faults(&plant_faults);
   if (!options.images.empty()) {
     // Checked now, so that images that could not be saved fail the run before it starts.

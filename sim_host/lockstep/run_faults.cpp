@@ -1,5 +1,9 @@
 #include "sim_host/lockstep/run_faults.hpp"
 
+#include <algorithm>
+
+#include "protocol/ids.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -72,16 +76,56 @@ bool node_runs(int module, double t, const std::vector<ModuleKill>& kills, const
   return last_kill < 0.0 || last_revive >= last_kill;
 }
 
+namespace {
+
+// The names --faulty-frames takes, by MessageType.
+constexpr const char* kTypeNames[protocol::kMessageTypeCount] = {
+    "unknown", "sync", "reward", "sensor", "motor", "sample", "service_request", "service_response", "status"};
+
+}  // namespace
+
+Result<std::uint32_t> parse_frame_types(const std::string& text) {
+  std::uint32_t mask = 0;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string word = text.substr(start, comma - start);
+    bool known = false;
+    for (unsigned t = 1; t < protocol::kMessageTypeCount; ++t) {
+      if (word == kTypeNames[t]) {
+        mask |= 1u << t;
+        known = true;
+      }
+    }
+    if (!known) {
+      return Error{"--faulty-frames " + text + ": \"" + word +
+                   "\" is not a message type (sync, reward, sensor, motor, sample, service_request, "
+                   "service_response, status)"};
+    }
+    start = comma + 1;
+  }
+  return mask;
+}
+
+std::vector<std::string> frame_type_names(std::uint32_t mask) {
+  std::vector<std::string> names;
+  for (unsigned t = 1; t < protocol::kMessageTypeCount; ++t) {
+    if ((mask & (1u << t)) != 0) names.emplace_back(kTypeNames[t]);
+  }
+  return names;
+}
+
 void BusFaults::cover(std::size_t index) {
   if (covered_.size() <= index) covered_.resize(index + 1, false);
   covered_[index] = true;
 }
 
 std::optional<std::uint64_t> BusFaults::due_us(const hal::CanFrame& frame, std::size_t sender, std::size_t receiver) {
-  static_cast<void>(frame);
   static_cast<void>(sender);
   const std::uint64_t now = clock_.now_us();
   if (receiver >= covered_.size() || !covered_[receiver]) return now;
+  const auto type = static_cast<unsigned>(protocol::classify(frame.id).type);
+  if ((types_ & (1u << type)) == 0) return now;
   ++offered_;
   if (loss_ > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < loss_) {
     ++dropped_;
@@ -108,6 +152,7 @@ nlohmann::json faults_summary(const FaultOptions& faults, const std::vector<Modu
     const double offered = static_cast<double>(bus.offered());
     j["bus"] = {{"frame_loss", faults.frame_loss},
                 {"jitter_s", faults.jitter_s},
+                {"frame_types", frame_type_names(faults.faulty_types)},
                 {"deliveries_offered", bus.offered()},
                 {"deliveries_dropped", bus.dropped()},
                 {"dropped_share", offered > 0 ? static_cast<double>(bus.dropped()) / offered : 0.0},

@@ -39,6 +39,10 @@ struct FaultOptions {
   double frame_loss = 0.0;       // probability, 0..1 (below 1)
   double jitter_s = 0.0;         // s, at most the control period
   double sensor_noise_sd = 0.0;  // rad, the SD of the noise on every joint angle SENSOR carries
+  // The message types frame loss and jitter act on: bit (1 << protocol::MessageType) each; all by default. Fewer
+  // types tell which frames' loss costs what (docs/robustness.md).
+  std::uint32_t faulty_types = kAllFrameTypes;
+  static constexpr std::uint32_t kAllFrameTypes = 0xFFFFFFFFu;
   bool any() const {
     return !revives.empty() || !sticks.empty() || frame_loss > 0.0 || jitter_s > 0.0 || sensor_noise_sd > 0.0;
   }
@@ -49,14 +53,21 @@ struct FaultOptions {
 Result<void> check_faults(const FaultOptions& faults, const std::vector<ModuleKill>& kills, int modules,
                           double period);
 
+// --faulty-frames: a comma-separated list of message types (sync, reward, sensor, motor, sample, service_request,
+// service_response, status), as a FaultOptions::faulty_types mask; the error names a word it does not know.
+Result<std::uint32_t> parse_frame_types(const std::string& text);
+// The names of the types in `mask`, for summary.json.
+std::vector<std::string> frame_type_names(std::uint32_t mask);
+
 // Whether module `module`'s node runs at simulated time `t`: not after its latest kill unless revived since.
 bool node_runs(int module, double t, const std::vector<ModuleKill>& kills, const std::vector<ModuleRevive>& revives);
 
 // Frame loss and jitter on deliveries to the module nodes' endpoints.
 class BusFaults : public hal::DeliveryFault {
  public:
-  BusFaults(double loss, double jitter_s, std::uint64_t seed, const hal::ManualClock& clock)
-      : loss_(loss), jitter_us_(static_cast<std::uint64_t>(jitter_s * 1e6 + 0.5)), clock_(clock),
+  BusFaults(double loss, double jitter_s, std::uint64_t seed, const hal::ManualClock& clock,
+            std::uint32_t types = FaultOptions::kAllFrameTypes)
+      : loss_(loss), jitter_us_(static_cast<std::uint64_t>(jitter_s * 1e6 + 0.5)), types_(types), clock_(clock),
         rng_(seed ^ 0xB05F4A17D00Dull) {}
 
   bool any() const { return loss_ > 0.0 || jitter_us_ > 0; }
@@ -75,6 +86,7 @@ class BusFaults : public hal::DeliveryFault {
  private:
   double loss_;
   std::uint64_t jitter_us_;
+  std::uint32_t types_;
   const hal::ManualClock& clock_;
   std::mt19937_64 rng_;
   std::vector<bool> covered_;

@@ -26,7 +26,8 @@ TEST(CliLearn, Help) {
   const Outcome help = vertebra("learn --help");
   EXPECT_EQ(help.status, 0);
   for (const char* flag : {"--robot", "--segments", "--seconds", "--seed", "--out", "--kill", "--no-trajectory",
-                           "--images", "--revive", "--stick", "--frame-loss", "--jitter", "--sensor-noise"}) {
+                           "--images", "--revive", "--stick", "--frame-loss", "--jitter", "--faulty-frames",
+                           "--sensor-noise"}) {
     EXPECT_TRUE(mentions(help, flag)) << "learn --help lacks " << flag;
   }
 }
@@ -72,6 +73,8 @@ TEST(CliLearn, BadFlagsExitWithTwoAndNameTheFlag) {
       {base + "--stick 3@1=nan", "--stick 3@1=nan: the angle must be a finite number of radians"},
       {base + "--frame-loss lots", "--frame-loss"},
       {base + "--frame-loss 1.5", "--frame-loss 1.5: a probability in [0, 1) is needed"},
+      {base + "--frame-loss 0.1 --faulty-frames reward,sync,bogus", "--faulty-frames reward,sync,bogus: \"bogus\" is not a message type"},
+      {base + "--faulty-frames reward", "--faulty-frames reward: it only narrows --frame-loss or --jitter"},
       {base + "--jitter 0.5", "--jitter 0.5: seconds in [0, 0.1)"},
       {base + "--sensor-noise -0.1", "--sensor-noise -0.1"},
       {base + "--friction sticky", "--friction"},

@@ -287,6 +287,42 @@ TEST(Faults, ALossyJitteryRunFinishesAndReportsWhatWasInjected) {
   EXPECT_EQ(read_file(out + "/learning.csv"), read_file(again + "/learning.csv"));
 }
 
+// --faulty-frames narrows the loss to some message types: with only REWARD frames lost, no SYNC is implied and
+// no sample goes missing, but horizons are gapped; the summary names the types.
+TEST(Faults, LossCanBeNarrowedToSomeMessageTypes) {
+  auto types = parse_frame_types("reward");
+  ASSERT_TRUE(types.ok()) << types.error().message;
+  EXPECT_EQ(frame_type_names(*types), (std::vector<std::string>{"reward"}));
+  auto two = parse_frame_types("sample,status");
+  ASSERT_TRUE(two.ok());
+  EXPECT_EQ(frame_type_names(*two), (std::vector<std::string>{"sample", "status"}));
+  auto bad = parse_frame_types("reward,samples");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("\"samples\" is not a message type"), std::string::npos) << bad.error().message;
+  EXPECT_FALSE(parse_frame_types("").ok());
+
+  const std::string out = scratch_dir() + "/run";
+  FaultOptions f;
+  f.frame_loss = 0.2;
+  f.faulty_types = *types;
+  const nlohmann::json s = learn("snake6", 20.0, 3, out, {}, "", {}, f);
+  ASSERT_FALSE(s.empty());
+  const nlohmann::json& bus = s["faults"]["bus"];
+  EXPECT_EQ(bus["frame_types"], nlohmann::json::array({"reward"}));
+  EXPECT_NEAR(bus["dropped_share"].get<double>(), 0.2, 0.03);  // of the REWARD deliveries
+  int implied = 0;
+  int missing = 0;
+  int gapped = 0;
+  for (const auto& m : s["module_stats"]) {
+    implied += m["implied_syncs"].get<int>();
+    missing += m["missing_samples"].get<int>();
+    gapped += m["gapped_horizons"].get<int>();
+  }
+  EXPECT_EQ(implied, 0);
+  EXPECT_EQ(missing, 0);
+  EXPECT_GT(gapped, 0);
+}
+
 TEST(Faults, BadFaultsAreRefusedNamingTheProblem) {
   const LoadedConfig config = shipped("snake6");
   const app::RobotProfile profile = profile_of(config);
