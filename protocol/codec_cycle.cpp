@@ -41,11 +41,13 @@ CodecResult decode(const CanFrame& frame, Sync& out) {
 
 CodecResult encode(const Reward& message, CanFrame& out) {
   if (!speed_raw_in_range(message.reward)) return out_of_range(4);
+  // previous: every int16 is valid (a speed, or kNoPreviousReward, the one raw value speeds leave out).
   CanFrame frame;
   const CodecResult started = start_frame(MessageType::kReward, kPlantNodeId, kRewardLength, frame);
   if (!started.ok()) return started;
   le::put_u32(frame.data, message.cycle);
   le::put_i16(frame.data + 4, message.reward);
+  le::put_i16(frame.data + 6, message.previous);
   out = frame;
   return CodecResult::success();
 }
@@ -56,8 +58,10 @@ CodecResult decode(const CanFrame& frame, Reward& out) {
   if (!checked.ok()) return checked;
   const std::int16_t reward = le::get_i16(frame.data + 4);
   if (!speed_raw_in_range(reward)) return out_of_range(4);
+  const std::int16_t previous = le::get_i16(frame.data + 6);
   out.cycle = le::get_u32(frame.data);
   out.reward = reward;
+  out.previous = previous;
   return CodecResult::success();
 }
 

@@ -111,10 +111,14 @@ def cycle_signals():
             Signal("episode_start", 32, 1, comment="First cycle of an episode: forget cycle k-1."),
             Signal("learning_enabled", 33, 1, comment="Modules learn (else act on the rules they have)."),
         ]),
-        "REWARD": (6, "Reward of a cycle (plant to all), sent after SYNC(k) for cycle k-1.", [
+        "REWARD": (8, "Reward of a cycle (plant to all), sent after SYNC(k) for cycle k-1, with the reward of the "
+                      "cycle before it again.", [
             Signal("rewarded_cycle", 0, 32, comment="The cycle whose outputs earned the reward."),
             Signal("reward", 32, 16, True, SPEED[0], 0, SPEED[1], SPEED[2], SPEED[3],
                    comment="Forward speed of the centre of mass over that period; raw -32768 is invalid."),
+            Signal("previous_reward", 48, 16, True, SPEED[0], 0, SPEED[1], SPEED[2], SPEED[3],
+                   comment="The reward of the cycle before, repeated for a node that lost its REWARD; raw -32768 = "
+                           "none (the first cycle of an episode).", values=[(-32768, "none")]),
         ]),
         "SENSOR": (8, "Joint angles and goal bearing of module j at cycle k: sent by the plant in simulation, by "
                       "module j on a real robot.", [

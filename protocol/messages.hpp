@@ -31,11 +31,17 @@ struct Sync {
   friend constexpr bool operator==(const Sync&, const Sync&) = default;
 };
 
-// REWARD, plant -> all, DLC 6: [0..3] rewarded cycle uint32, [4..5] reward int16 (1e-4 m/s, |raw| <= 32767).
-inline constexpr std::uint8_t kRewardLength = 6;
+// REWARD, plant -> all, DLC 8: [0..3] rewarded cycle uint32, [4..5] reward int16 (1e-4 m/s, |raw| <= 32767),
+// [6..7] the reward of the cycle before it, as the REWARD before this one carried it, or kNoPreviousReward (the
+// first cycle of an episode). The repeat is for a node that lost that REWARD: at 5% independent loss, two in a
+// row are lost 0.25% of the time, and a node that mends a lost reward keeps the same window as its peers
+// (docs/robustness.md).
+inline constexpr std::uint8_t kRewardLength = 8;
+inline constexpr std::int16_t kNoPreviousReward = -32768;
 struct Reward {
   std::uint32_t cycle = 0;    // the cycle whose outputs earned this reward (k-1 when sent after SYNC(k))
   std::int16_t reward = 0;    // forward speed of the centre of mass over that period, 1e-4 m/s
+  std::int16_t previous = kNoPreviousReward;  // cycle - 1's reward, or kNoPreviousReward
   friend constexpr bool operator==(const Reward&, const Reward&) = default;
 };
 

@@ -254,7 +254,7 @@ class ModuleNode {
       ++counters_.late_frames;
       return;
     }
-    close_previous(reward.reward);
+    close_previous(reward.reward, reward.previous);
     reward_in_ = true;
   }
 
@@ -301,13 +301,13 @@ class ModuleNode {
   }
 
   // Cycle k-1 got its reward: its samples go to the reward horizon (reward_horizon.hpp), unless learning is off.
-  void close_previous(std::int16_t reward) {
+  void close_previous(std::int16_t reward, std::int16_t repeated) {
     previous_.open = false;
     if (!learning()) {
       horizon_.clear();
       return;
     }
-    horizon_.reward(previous_, reward, profile_, neuron_, learner_, counters_);
+    horizon_.reward(previous_, reward, repeated, profile_, neuron_, learner_, counters_);
   }
 
   // --- Acting -------------------------------------------------------------------------------------------------

@@ -8,6 +8,9 @@
 // frame) leaves a gap: every cycle whose horizon holds it joins, once its horizon is over, with the mean of the
 // rewards that came (counted in gapped_horizons), the cycle whose own REWARD was lost included; a cycle none of
 // whose rewards came (with H = 1, any cycle whose REWARD was lost) is dropped. An episode start drops them all.
+// Each REWARD also repeats the reward of the cycle before it (protocol/messages.hpp): a reward the node missed is
+// taken from there (counted in mended_rewards), so that one lost REWARD leaves no gap, and the node's window
+// stays the same as its peers'.
 #pragma once
 
 #include <array>
@@ -17,6 +20,7 @@
 #include "firmware/app/robot_profile.hpp"
 #include "firmware/core/learner_scope.hpp"
 #include "firmware/core/sample.hpp"
+#include "protocol/messages.hpp"
 
 namespace vertebra::app {
 
@@ -43,14 +47,18 @@ class RewardHorizon {
     p.samples = c.samples;
     p.reward_sum = 0;
     p.rewards = 0;
+    p.got = 0;
   }
 
   // Cycle `closed` got its reward. Feeds it to the cycles waiting for it, then adds every cycle whose horizon is
   // complete to the learner, oldest first, each module's sample in neuron order (so every module's window is the
   // same), or only neuron `own`'s with Experience::kOwn (the pooling ablation).
+  // `previous` is the reward of cycle closed.cycle - 1 that the same REWARD repeats (protocol::kNoPreviousReward:
+  // none); it mends the waiting cycles that missed it.
   template <class Learner>
-  void reward(const StagedCycle& closed, std::int16_t reward, const RobotProfile& profile, std::uint8_t own,
-              Learner& learner, NodeCounters& counters) {
+  void reward(const StagedCycle& closed, std::int16_t reward, std::int16_t previous, const RobotProfile& profile,
+              std::uint8_t own, Learner& learner, NodeCounters& counters) {
+    if (previous != protocol::kNoPreviousReward && closed.cycle > 0) mend(closed.cycle - 1, previous, profile, counters);
     // Feed the waiting cycles. One whose horizon ended before this reward (the rewards at its end were lost)
     // joins the window now with the mean of those it got.
     std::uint8_t kept = 0;
@@ -64,8 +72,7 @@ class RewardHorizon {
         }
         continue;
       }
-      p.reward_sum += reward;
-      ++p.rewards;
+      add(p, closed.cycle - p.cycle, reward);
       if (kept != i) pending_[kept] = p;
       ++kept;
     }
@@ -78,6 +85,7 @@ class RewardHorizon {
       p.samples = closed.samples;
       p.reward_sum = reward;
       p.rewards = 1;
+      p.got = 1;
     }
     // Oldest first: a cycle whose horizon is complete enters the window.
     kept = 0;
@@ -99,9 +107,35 @@ class RewardHorizon {
     std::uint32_t cycle = 0;
     std::int32_t reward_sum = 0;
     std::uint8_t rewards = 0;
+    std::uint8_t got = 0;  // bit i: the reward of cycle `cycle + i` is in the sum (i < kMaxRewardHorizon)
     std::array<bool, Cap::kNeurons> present{};
     std::array<core::Sample<Cap>, Cap::kNeurons> samples{};
   };
+
+  static_assert(kMaxRewardHorizon <= 8, "Pending::got has a bit per cycle of the horizon");
+
+  // The reward of cycle `cycle + offset` joins p's sum, unless it is in already or outside p's horizon.
+  static bool add(Pending& p, std::uint32_t offset, std::int16_t reward) {
+    if (offset >= kMaxRewardHorizon) return false;
+    const auto bit = static_cast<std::uint8_t>(1u << offset);
+    if ((p.got & bit) != 0) return false;
+    p.got = static_cast<std::uint8_t>(p.got | bit);
+    p.reward_sum += reward;
+    ++p.rewards;
+    return true;
+  }
+
+  // Cycle `cycle`'s reward, repeated by the REWARD after it: every waiting cycle whose horizon holds it and that
+  // missed it takes it now.
+  void mend(std::uint32_t cycle, std::int16_t reward, const RobotProfile& profile, NodeCounters& counters) {
+    bool mended = false;
+    for (std::uint8_t i = 0; i < count_; ++i) {
+      Pending& p = pending_[i];
+      if (cycle < p.cycle || cycle - p.cycle >= profile.reward_horizon) continue;
+      mended = add(p, cycle - p.cycle, reward) || mended;
+    }
+    if (mended) ++counters.mended_rewards;
+  }
 
   template <class Learner>
   static void add_to_window(const Pending& p, const RobotProfile& profile, std::uint8_t own, Learner& learner,

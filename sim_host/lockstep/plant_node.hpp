@@ -124,7 +124,15 @@ class PlantNode {
       s.bearing = bearing;
       send(s);
     }
-    if (!episode_start && has_reward_) send(protocol::Reward{k - 1, last_reward_raw_});
+    if (episode_start) {
+      has_reward_ = false;
+      has_previous_reward_ = false;
+    }
+    if (!episode_start && has_reward_) {
+      // With the reward of cycle k-2 again, for a node that lost the REWARD that carried it (messages.hpp).
+      send(protocol::Reward{k - 1, last_reward_raw_,
+                            has_previous_reward_ ? previous_reward_raw_ : protocol::kNoPreviousReward});
+    }
   }
 
   // Drains the port. True when every live module's MOTOR(k) is in.
@@ -187,6 +195,8 @@ class PlantNode {
                            : raw < -protocol::kMaxSpeedRaw ? -protocol::kMaxSpeedRaw
                                                            : raw;
     out.reward_raw = static_cast<std::int16_t>(clamped);
+    previous_reward_raw_ = last_reward_raw_;
+    has_previous_reward_ = has_reward_;
     last_reward_raw_ = out.reward_raw;
     has_reward_ = true;
     return out;
@@ -308,8 +318,10 @@ class PlantNode {
   std::vector<FailureEvent> failures_;
   PlantNodeCounters counters_;
   std::uint32_t cycle_ = 0;
-  std::int16_t last_reward_raw_ = 0;
+  std::int16_t last_reward_raw_ = 0;  // cycle k-1's, sent in REWARD(k-1) at cycle k
   bool has_reward_ = false;
+  std::int16_t previous_reward_raw_ = 0;  // cycle k-2's, repeated in REWARD(k-1)
+  bool has_previous_reward_ = false;
 };
 
 }  // namespace vertebra::sim::lockstep

@@ -76,8 +76,8 @@ nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard)
 // so that both modes' module_stats have the same keys.
 inline constexpr const char* kNodeOnlyCounters[] = {"peers_lost",    "peers_back",       "rewirings",
                                                     "role_changes",  "role_refusals",    "implied_syncs",
-                                                    "estimated_phases", "gapped_horizons", "feeder_module",
-                                                    "plays_head"};
+                                                    "estimated_phases", "gapped_horizons", "mended_rewards",
+                                                    "feeder_module",    "plays_head"};
 
 // What a runner did with a module's learner image file before the first cycle: the one part of the report that
 // does not come from the frames. A node restores its image inside init(), before it is on the bus, and no

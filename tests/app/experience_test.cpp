@@ -274,6 +274,43 @@ TEST(NodeExperience, ARewardHorizonCreditsTheMeanOfTheNextRewards) {
   EXPECT_EQ(h.node().counters().gapped_horizons, 3u);
 }
 
+// Each REWARD repeats the reward before it: a node that lost REWARD(4) takes it from REWARD(5), and every cycle
+// whose horizon holds cycle 4 is credited as if nothing had been lost (no gapped horizon; the same window as
+// the peers that heard REWARD(4)).
+TEST(NodeExperience, ALostRewardIsMendedFromTheNextOnesRepeat) {
+  RobotProfile profile = test_snake();
+  profile.reward_horizon = 3;
+  Harness h(3);
+  h.start(profile, 3);
+  const std::int16_t rewards[] = {100, 200, 601, -50, 7, 9, 11};
+  auto play = [&](std::uint32_t k, bool lose_reward) {
+    h.sync(k, k == 0);
+    h.sensor(3, k, 0.0f);
+    if (k > 0 && !lose_reward) {
+      h.send(protocol::Reward{k - 1, rewards[k - 1], k >= 2 ? rewards[k - 2] : protocol::kNoPreviousReward});
+    }
+    h.poll();
+    if (lose_reward) {
+      h.advance_us(profile.cycle_timeout_us);
+      h.poll();
+    }
+    h.take();
+    for (const std::uint8_t m : std::array<std::uint8_t, 4>{1, 2, 4, 5}) {
+      h.sample(m, k, static_cast<std::uint8_t>(k % 5), m == 1 ? snake_head_levels(kAbsent, 4) : snake_follower_levels(kAbsent));
+    }
+  };
+  for (std::uint32_t k = 0; k <= 7; ++k) play(k, k == 5);  // cycle 5 gets no REWARD(4)
+  EXPECT_EQ(h.node().counters().missing_rewards, 1u);
+  EXPECT_EQ(h.node().counters().mended_rewards, 1u);
+  EXPECT_EQ(h.node().counters().gapped_horizons, 0u);
+  EXPECT_EQ(h.node().counters().broken_horizons, 0u);
+  // Cycles 0..4 have complete horizons by REWARD(6): 5 cycles of 5 samples.
+  ASSERT_EQ(h.node().learner().window_size(), 25u);
+  EXPECT_EQ(h.node().learner().window_sample(10).reward, 186) << "cycle 2: (601 - 50 + 7) / 3";
+  EXPECT_EQ(h.node().learner().window_sample(15).reward, -11) << "cycle 3: (-50 + 7 + 9) / 3, rounded";
+  EXPECT_EQ(h.node().learner().window_sample(20).reward, 9) << "cycle 4: (7 + 9 + 11) / 3";
+}
+
 // With H = 1 a cycle whose REWARD was lost has nothing to be credited with: it is dropped.
 TEST(NodeExperience, ALostRewardDropsItsCycleWhenTheHorizonIsOne) {
   RobotProfile profile = test_snake();

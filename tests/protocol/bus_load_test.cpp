@@ -34,13 +34,13 @@ TEST(BusLoad, FramesPerSecond) {
 }
 
 TEST(BusLoad, OneControlCycle) {
-  // SYNC 5 bytes = 105, REWARD 6 = 115, per module SENSOR 8 = 135 + MOTOR 7 = 125 + SAMPLE 8 = 135 (395).
-  EXPECT_EQ(cycle_bits_worst_case(0), 220u);
-  EXPECT_EQ(cycle_bits_worst_case(5), 220u + 5u * 395u);    // 2195: the seed's snake
-  EXPECT_EQ(cycle_bits_worst_case(24), 220u + 24u * 395u);  // 9700
-  // At a 0.1 s period on 1 Mbit/s: 2195 bits * 10 / 1e6 = 2.195 %.
-  EXPECT_NEAR(bus_load(cycle_bits_worst_case(5) * 10, 1.0, 1'000'000), 0.02195, 1e-12);
-  EXPECT_NEAR(bus_load(cycle_bits_worst_case(24) * 10, 1.0, 500'000), 0.194, 1e-12);
+  // SYNC 5 bytes = 105, REWARD 8 = 135, per module SENSOR 8 = 135 + MOTOR 7 = 125 + SAMPLE 8 = 135 (395).
+  EXPECT_EQ(cycle_bits_worst_case(0), 240u);
+  EXPECT_EQ(cycle_bits_worst_case(5), 240u + 5u * 395u);    // 2215: the seed's snake
+  EXPECT_EQ(cycle_bits_worst_case(24), 240u + 24u * 395u);  // 9720
+  // At a 0.1 s period on 1 Mbit/s: 2215 bits * 10 / 1e6 = 2.215 %.
+  EXPECT_NEAR(bus_load(cycle_bits_worst_case(5) * 10, 1.0, 1'000'000), 0.02215, 1e-12);
+  EXPECT_NEAR(bus_load(cycle_bits_worst_case(24) * 10, 1.0, 500'000), 0.1944, 1e-12);
 }
 
 TEST(BusLoad, FromCountsPerType) {

@@ -81,24 +81,33 @@ TEST(Reward, LayoutAndBoundaries) {
   EXPECT_EQ(frame.data[0], 9);
   EXPECT_EQ(frame.data[4], 0xFE);
   EXPECT_EQ(frame.data[5], 0xFF);
+  EXPECT_EQ(frame.data[6], 0x00);  // no previous reward: -32768
+  EXPECT_EQ(frame.data[7], 0x80);
   for (std::int16_t r : {std::int16_t{-32767}, std::int16_t{-1}, std::int16_t{0}, std::int16_t{3600},
                          std::int16_t{32767}}) {
     const Reward reward{0xFFFFFFFFu, r};
     EXPECT_EQ(round_trip(reward), reward);
+    const Reward with_previous{0x10u, 5, r};
+    EXPECT_EQ(round_trip(with_previous), with_previous);
   }
+  ASSERT_TRUE(encode(Reward{9, -2, 0x1234}, frame).ok());
+  EXPECT_EQ(frame.data[6], 0x34);
+  EXPECT_EQ(frame.data[7], 0x12);
 }
 
 TEST(Reward, MinusOneUnitBeyondTheRangeIsRejected) {
-  CanFrame frame = make_frame(kRewardId, {0, 0, 0, 0, 0, 0});
+  CanFrame frame = make_frame(kRewardId, {0, 0, 0, 0, 0, 0, 0, 0});
   const Reward below{1, -32768};
   const CodecResult encoded = encode(below, frame);
   EXPECT_EQ(encoded.status, CodecStatus::kOutOfRange);
   EXPECT_EQ(encoded.offset, 4);
   EXPECT_EQ(frame.id, kRewardId);  // untouched
-  const CodecResult decoded = decode_as<Reward>(make_frame(kRewardId, {1, 0, 0, 0, 0x00, 0x80}));
+  const CodecResult decoded = decode_as<Reward>(make_frame(kRewardId, {1, 0, 0, 0, 0x00, 0x80, 0, 0}));
   EXPECT_EQ(decoded.status, CodecStatus::kOutOfRange);
   EXPECT_EQ(decoded.offset, 4);
   EXPECT_EQ(decode_as<Reward>(make_frame(kRewardId, {1, 0, 0, 0, 0})).status, CodecStatus::kWrongLength);
+  // The frame before the repeat was added (6 bytes) is refused as of the wrong length, not misread.
+  EXPECT_EQ(decode_as<Reward>(make_frame(kRewardId, {1, 0, 0, 0, 0, 0})).status, CodecStatus::kWrongLength);
   EXPECT_EQ(decode_as<Reward>(make_frame(kSyncId, {1, 0, 0, 0, 0})).status, CodecStatus::kWrongType);
 }
 
@@ -244,7 +253,7 @@ TEST(Sample, RangeErrors) {
 
 TEST(Codec, MaxLengths) {
   EXPECT_EQ(max_length(MessageType::kSync), 5);
-  EXPECT_EQ(max_length(MessageType::kReward), 6);
+  EXPECT_EQ(max_length(MessageType::kReward), 8);
   EXPECT_EQ(max_length(MessageType::kSensor), 8);
   EXPECT_EQ(max_length(MessageType::kMotor), 7);
   EXPECT_EQ(max_length(MessageType::kSample), 8);

@@ -246,9 +246,10 @@ TEST_F(DbcTest, CycleMessageSignals) {
   ASSERT_TRUE(encode(Sync{7, true, false}, frame).ok());
   check_signals(frame, -1, {{"cycle", plain(7, kU32)}, {"episode_start", flag(true)}, {"learning_enabled", flag(false)}});
 
-  ASSERT_TRUE(encode(Reward{0x01020304u, -12345}, frame).ok());
+  ASSERT_TRUE(encode(Reward{0x01020304u, -12345, 2000}, frame).ok());
   check_signals(frame, -1, {{"rewarded_cycle", plain(0x01020304u, kU32)},
-                            {"reward", {raw_to_speed<double>(-12345), -kSpeedMax, kSpeedMax, "m/s"}}});
+                            {"reward", {raw_to_speed<double>(-12345), -kSpeedMax, kSpeedMax, "m/s"}},
+                            {"previous_reward", {raw_to_speed<double>(2000), -kSpeedMax, kSpeedMax, "m/s"}}});
 
   for (std::uint8_t j = 1; j <= kDbcModules; ++j) {
     ASSERT_TRUE(encode(Sensor{j, 0xBEEF, -31416, 12345, -777}, frame).ok());
