@@ -104,6 +104,12 @@ class ModuleNode {
     while (port_.receive(frame)) handle(frame);
     const hal::JointReading r = joint_.read();
     if (r.valid) own_reading_ = r;
+    if (r.valid && r.fresh && current_.open && r.cycle == protocol::cycle_low(current_.cycle + 1)) {
+      // The joint measured cycle k+1, which the plant does only after SYNC(k+1): that SYNC was lost (or is late).
+      // Cycle k+1 opens now, as it would have, with the last SYNC's flags; a late SYNC(k+1) then repeats it.
+      // Without this a node that lost both SYNC(k+1) and REWARD(k), which would have implied it, misses the cycle.
+      open_implied_cycle();
+    }
     if (state_ != protocol::NodeState::kError) try_act();
   }
 
@@ -205,8 +211,28 @@ class ModuleNode {
     open_cycle(sync);
   }
 
+  // Opens cycle k+1 whose SYNC was not heard, with the last SYNC's flags (counted in implied_syncs).
+  void open_implied_cycle() {
+    protocol::Sync implied;
+    implied.cycle = current_.cycle + 1;
+    implied.episode_start = false;
+    implied.learning_enabled = sync_learning_;
+    open_cycle(implied);
+    current_implied_ = true;
+    ++counters_.implied_syncs;
+  }
+
   void open_cycle(const protocol::Sync& sync) {
-    if (current_.open && sync.cycle == current_.cycle) return;  // a repeated SYNC: nothing new
+    if (current_.open && sync.cycle == current_.cycle) {
+      // A repeated SYNC: nothing new. Unless the cycle was implied and this is its late SYNC: its flags are the
+      // plant's, so they replace the guessed ones (an episode start then starts the cycle afresh).
+      if (!current_implied_) return;
+      current_implied_ = false;
+      sync_learning_ = sync.learning_enabled;
+      if (!sync.episode_start) return;
+      current_.open = false;
+    }
+    current_implied_ = false;
     if (!current_.open || sync.episode_start || sync.cycle != current_.cycle + 1) {
       // An episode start, the first SYNC heard, or a jump in the cycle count (the plant restarted, or cycles were
       // lost): nothing staged can be paired with a reward any more.
@@ -243,12 +269,7 @@ class ModuleNode {
     if (current_.open && reward.cycle == current_.cycle) {
       // REWARD(k) follows SYNC(k+1) on the bus, so SYNC(k+1) was lost: cycle k+1 opens now, as it would have
       // (same flags as the last SYNC), and this reward closes cycle k.
-      protocol::Sync implied;
-      implied.cycle = current_.cycle + 1;
-      implied.episode_start = false;
-      implied.learning_enabled = sync_learning_;
-      open_cycle(implied);
-      ++counters_.implied_syncs;
+      open_implied_cycle();
     }
     if (!previous_.open || reward.cycle != previous_.cycle) {
       ++counters_.late_frames;
@@ -526,6 +547,7 @@ class ModuleNode {
   bool episode_start_ = false;
   std::uint64_t sync_time_us_ = 0;
   hal::JointReading own_reading_{};
+  bool current_implied_ = false;  // the current cycle was opened without its SYNC (open_implied_cycle)
   hal::JointReading feeder_reading_{};
   bool feeder_reading_valid_ = false;
   std::uint8_t last_output_ = 0;

@@ -224,6 +224,34 @@ TEST(NodeLiveness, ALostSyncIsOpenedByTheRewardThatFollowsIt) {
   EXPECT_EQ(h.node().cycle(), 4u);
 }
 
+// SYNC(4) and the REWARD(3) that would imply it are both lost: the joint's SENSOR(4), which the plant sends only
+// after SYNC(4), opens cycle 4, and the node acts at its timeout; the late SYNC(4) is then a repeat.
+TEST(NodeLiveness, ALostSyncIsOpenedByTheJointsNextMeasurement) {
+  const RobotProfile p = step_snake();
+  Harness h(3);
+  h.start(p, 3);
+  for (std::uint32_t k = 0; k < 4; ++k) play(h, 3, k, {true, true, true, true, true});
+  h.sensor(3, 4, 0.0f);
+  h.poll();
+  EXPECT_EQ(h.node().cycle(), 4u);
+  EXPECT_EQ(h.node().counters().implied_syncs, 1u);
+  h.advance_us(p.cycle_timeout_us);
+  h.poll();
+  const Sent sent = h.take();
+  ASSERT_EQ(sent.motors.size(), 1u);
+  EXPECT_EQ(sent.motors[0].cycle, 4);
+  h.sync(4);
+  h.poll();
+  EXPECT_EQ(h.node().cycle(), 4u);
+  EXPECT_EQ(h.node().counters().implied_syncs, 1u);
+  EXPECT_EQ(h.node().counters().cycle_jumps, 0u);
+  EXPECT_TRUE(h.take().motors.empty()) << "one decision per cycle";
+  // The next cycles run as usual.
+  play(h, 3, 5, {true, true, true, true, true});
+  EXPECT_EQ(h.node().cycle(), 5u);
+  EXPECT_EQ(h.node().counters().implied_syncs, 1u);
+}
+
 TEST(NodeLiveness, ALostFeederSampleIsReplacedByThePhaseTheWaveBrings) {
   const RobotProfile p = step_snake();
   Harness h(3);
