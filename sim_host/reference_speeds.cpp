@@ -16,12 +16,10 @@ Result<ReferenceLookup> load_reference_speed(const std::string& path, const Robo
   const toml::table* robot = root[config.name()].as_table();
   const toml::table* entry = robot != nullptr ? (*robot)[friction].as_table() : nullptr;
   if (entry == nullptr) {
-    const bool shipped_kind = !config.general() || config.body.name == "snake" || config.body.name == "multiped";
     lookup.why_none = "no reference gait for " + name + " in " + path +
-                      (shipped_kind ? " (tools/sweep-reference --sizes " + std::to_string(config.module_count()) +
-                                          " measures one)"
-                                    : " (a body of one's own: tools/sweep-reference measures the robots in its "
-                                      "list, or vertebra sweep finds its best gait)");
+                      (config.resizable() ? " (tools/sweep-reference --sizes " + std::to_string(config.module_count()) +
+                                                " measures one for the robots in its list)"
+                                          : " (tools/sweep-reference measures one once the body is in its list)");
     return lookup;
   }
   ConfigErrors errors;

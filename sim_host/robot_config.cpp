@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "sim_host/body_plan.hpp"
 #include "sim_host/config_error.hpp"
@@ -17,7 +18,6 @@ constexpr double kMaxJointLimit = 1.4;  // rad: "well inside +/-90 degrees" (80 
 constexpr double kMaxServoGain = 1000.0;   // 1/s
 constexpr double kMaxServoSpeed = 100.0;   // rad/s
 constexpr double kMaxServoTorque = 1000.0; // N m
-constexpr double kPi = 3.14159265358979323846;
 
 void read_world(TableReader& t, WorldConfig& w) {
   t.number("gravity", w.gravity, -100.0, 100.0);
@@ -63,7 +63,7 @@ void read_module(TableReader& t, ModuleConfig& m, ConfigErrors& errors) {
   if (t.choice("joint", joint, {"universal", "rigid"})) {
     m.joint = joint == "rigid" ? Attachment::kRigid : Attachment::kUniversal;
   }
-  t.number("axes_roll", m.axes_roll, -kPi, kPi);
+  t.number("axes_roll", m.axes_roll, -std::numbers::pi, std::numbers::pi);
   const auto optional = [&t](std::string_view key, std::optional<double>& out, double max, bool positive) {
     double value = 0.0;
     if (t.number(key, value, 0.0, max, positive)) out = value;
@@ -80,7 +80,7 @@ void read_module(TableReader& t, ModuleConfig& m, ConfigErrors& errors) {
   }
   // legs = { ... } gives the module legs (the entry before it's dimensions for the keys it leaves out),
   // legs = false takes them away.
-  if (t.has("legs") && t.is_boolean("legs")) {
+  if (t.is_boolean("legs")) {
     bool legs = m.legs;
     t.boolean("legs", legs);
     if (legs) {

@@ -153,14 +153,17 @@ bool TableReader::boolean(std::string_view key, bool& out) {
   return true;
 }
 
-bool TableReader::choice(std::string_view key, std::string& out, std::initializer_list<std::string_view> choices) {
+const toml::value<std::string>* TableReader::string_value(std::string_view key) {
   const toml::node* node = find(key);
-  if (node == nullptr) return false;
+  if (node == nullptr) return nullptr;
   const auto* s = node->as_string();
-  if (s == nullptr) {
-    wrong_type(key, *node, "a string");
-    return false;
-  }
+  if (s == nullptr) wrong_type(key, *node, "a string");
+  return s;
+}
+
+bool TableReader::choice(std::string_view key, std::string& out, std::initializer_list<std::string_view> choices) {
+  const auto* s = string_value(key);
+  if (s == nullptr) return false;
   for (std::string_view allowed : choices) {
     if (s->get() == allowed) {
       out = s->get();
@@ -174,7 +177,7 @@ bool TableReader::choice(std::string_view key, std::string& out, std::initialize
     list += allowed;
     list += '"';
   }
-  errors_.add(position_of(node->source(), file_), dotted(key), "\"" + s->get() + "\" is not one of " + list);
+  errors_.add(position_of(s->source(), file_), dotted(key), "\"" + s->get() + "\" is not one of " + list);
   return false;
 }
 
@@ -187,19 +190,14 @@ const toml::table* TableReader::table(std::string_view key) {
 }
 
 bool TableReader::name(std::string_view key, std::string& out) {
-  const toml::node* node = find(key);
-  if (node == nullptr) return false;
-  const auto* s = node->as_string();
-  if (s == nullptr) {
-    wrong_type(key, *node, "a string");
-    return false;
-  }
+  const auto* s = string_value(key);
+  if (s == nullptr) return false;
   const std::string& text = s->get();
   bool ok = !text.empty() && text.size() <= 32 && text.front() >= 'a' && text.front() <= 'z' &&
             !(text.back() >= '0' && text.back() <= '9');
   for (char c : text) ok = ok && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-');
   if (!ok) {
-    errors_.add(position_of(node->source(), file_), dotted(key),
+    errors_.add(position_of(s->source(), file_), dotted(key),
                 "\"" + printable(text) +
                     "\" is not a name: a lower-case letter, then lower-case letters, digits, '_' or '-', not ending "
                     "in a digit, at most 32 characters");

@@ -65,6 +65,8 @@ class TableReader {
 
  private:
   const toml::node* find(std::string_view key);
+  // The key's string, or null when absent or not a string (the latter is reported).
+  const toml::value<std::string>* string_value(std::string_view key);
   void wrong_type(std::string_view key, const toml::node& node, std::string_view expected);
 
   const toml::table* table_;

@@ -34,7 +34,7 @@ struct StagedCycle {
 
 class RewardHorizon {
  public:
-  // Forgets every waiting cycle (learning off, or a new start).
+  // Forgets every waiting cycle (learning off, or a fresh start).
   void clear() { count_ = 0; }
 
   // Cycle `unrewarded` closed without its REWARD (lost, or late): it waits for the rest of its horizon's rewards

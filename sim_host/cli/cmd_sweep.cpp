@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "sim_host/body_plan.hpp"
 #include "sim_host/cli/app.hpp"
 #include "sim_host/cli/gait_flags.hpp"
 #include "sim_host/cli/numbers.hpp"
@@ -39,6 +40,7 @@ void run_sweep_command(const SweepCommand& cmd) {
   if (!staged) throw CommandError(staged.error().message);
 
   SweepOptions options;
+  options.limp = limp_joints(cmd.gait, neuron_count(loaded.robot));
   options.seconds = cmd.run.seconds;
   options.warmup = cmd.warmup;
   options.seed = cmd.run.seed;
@@ -79,11 +81,6 @@ void run_sweep_command(const SweepCommand& cmd) {
   std::printf("sweep: %s, %s friction, %zu %s gaits of %.1f s (score after %.1f s)\n", loaded.robot.name().c_str(),
               std::string(to_string(loaded.robot.friction.model)).c_str(), count,
               std::string(to_string(grid.kind)).c_str(), options.seconds, options.warmup);
-  {
-    auto probe = Plant::create(loaded.robot, options.seed);
-    if (!probe) throw CommandError(probe.error().message);
-    options.limp = limp_joints(cmd.gait, probe->joint_count());
-  }
   auto result = run_sweep(loaded.robot, grid, options);
   if (progress) progress->finish();
   if (!result) throw CommandError(result.error().message);

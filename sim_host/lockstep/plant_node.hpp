@@ -128,7 +128,7 @@ class PlantNode {
       has_reward_ = false;
       has_previous_reward_ = false;
     }
-    if (!episode_start && has_reward_) {
+    if (has_reward_) {
       // With the reward of cycle k-2 again, for a node that lost the REWARD that carried it (messages.hpp).
       send(protocol::Reward{k - 1, last_reward_raw_,
                             has_previous_reward_ ? previous_reward_raw_ : protocol::kNoPreviousReward});
