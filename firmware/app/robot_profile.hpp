@@ -561,6 +561,25 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
   p.left_sign = left_sign;
 }
 
+// The step alphabet's wave for a snake of `joints` joints, the defaults of its robot file's [neurons] table.
+// A phase step of the wave is one control period in time and one joint along the body, so the phase count P sets
+// both the frequency and the phase lag: P = 6 is a wave of 1.67 Hz and 1.05 rad per joint, close to the best
+// serpenoid of a short snake's sweep. A long snake's best serpenoid is a smaller, slower wave (0.4 rad at 1.5 Hz
+// and 0.6 rad per joint from 16 segments on), and on it the turn outputs break the wave in many places at once.
+// So from kLongSnakeJoints joints on the default is P = 8 (1.25 Hz, 0.79 rad per joint) with 0.7 rad bends and
+// no turn outputs: on tuning seeds snake12, 16 and 24 then made 63%, 54% and 35% of their reference gaits,
+// against 55%, 22% and 9% with the short snake's wave (docs/learning.md, "A long snake's wave").
+struct SnakeStepWave {
+  std::uint8_t steps;
+  float amplitude;
+  bool turns;
+};
+inline constexpr std::uint8_t kLongSnakeJoints = 10;
+constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
+  if (joints >= kLongSnakeJoints) return {8, 0.7f, false};
+  return {6, 1.0f, true};
+}
+
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs
 // (AlphabetKind::kStep), and the paper's wiring read as phases: a follower's x1 is its feeder's last phase, the
 // head's x2 its own. The head keeps x3, its bending angle, in `angle_bins` bins over [-A, A] (0: none), and x4,

@@ -54,10 +54,13 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
   };
   if (robot.kind == RobotKind::kSnake && phased) {
     const bool step = alphabet == "step";
-    int steps = 6;
+    // The step alphabet's wave follows the body's length (robot_profile.hpp, snake_step_wave); the cycle
+    // alphabet's is the short snake's.
+    const app::SnakeStepWave wave = app::snake_step_wave(step ? n : std::uint8_t{0});
+    int steps = wave.steps;
     int bins = step ? 0 : 3;
     int bearing_bins = step ? 5 : 0;  // snake_step_profile's default; the cycle alphabet's none
-    double amplitude = 1.0;
+    double amplitude = wave.amplitude;
     t.integer("cycle_steps", steps, 3, std::min(max_outputs, max_bins));
     t.number("output_amplitude", amplitude, 0.0, robot.limits.horizontal, true);
     t.integer("angle_bins", bins, 0, max_bins);
@@ -66,7 +69,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     const auto a = static_cast<float>(amplitude);
     const auto ab = static_cast<std::uint8_t>(bins);
     const auto bb = static_cast<std::uint8_t>(bearing_bins);
-    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns(true))
+    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns(wave.turns))
                    : app::snake_cycle_profile(n, s, a, ab, bb);
     read_bearing_scope(profile);
   } else if (robot.kind == RobotKind::kSnake) {

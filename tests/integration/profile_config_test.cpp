@@ -147,6 +147,28 @@ TEST(ProfileConfig, TurnsAddTwoOutputsAfterTheDeviations) {
   }
 }
 
+TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
+  // Up to 9 joints the short snake's wave: 6 phases of 1.0 rad and the turn outputs.
+  const Loaded short_snake = load("[robot]\nkind = \"snake\"\nsegments = 10\n");
+  ASSERT_TRUE(short_snake.ok) << short_snake.error;
+  expect_same(short_snake.profile, app::snake_step_profile(9, 6, 5, 1.0f, 0, 5, true));
+  // From 10 joints on: 8 phases of 0.7 rad, five deviations and no turns.
+  const Loaded long_snake = load("[robot]\nkind = \"snake\"\nsegments = 11\n");
+  ASSERT_TRUE(long_snake.ok) << long_snake.error;
+  expect_same(long_snake.profile, app::snake_step_profile(10, 8, 5, 0.7f, 0, 5, false));
+  EXPECT_EQ(long_snake.profile.phases, 8);
+  EXPECT_EQ(long_snake.profile.turn_outputs, 0);
+  EXPECT_NEAR(long_snake.profile.alphabet[2].horizontal, 0.7f, 1e-5f);  // phase 2 of 8: 0.7 sin(pi / 2)
+  // The file's own keys still win, and the cycle alphabet keeps the short snake's wave.
+  const Loaded keyed = load("[robot]\nkind = \"snake\"\nsegments = 12\n[neurons]\ncycle_steps = 6\n"
+                            "output_amplitude = 1.0\nturns = true\n");
+  ASSERT_TRUE(keyed.ok) << keyed.error;
+  expect_same(keyed.profile, app::snake_step_profile(11, 6, 5, 1.0f, 0, 5, true));
+  const Loaded cycle = load("[robot]\nkind = \"snake\"\nsegments = 12\n[neurons]\nalphabet = \"cycle\"\n");
+  ASSERT_TRUE(cycle.ok) << cycle.error;
+  expect_same(cycle.profile, app::snake_cycle_profile(11, 6, 1.0f, 3, 0));
+}
+
 TEST(ProfileConfig, ModuleCountFollowsTheRobot) {
   const Loaded snake = load("[robot]\nkind = \"snake\"\nsegments = 9\n");
   ASSERT_TRUE(snake.ok) << snake.error;
