@@ -118,6 +118,7 @@ add_library(vertebra_hil STATIC
   hil/spawn.cpp
   hil/status_file.cpp
   hil/supervisor.cpp
+  hil/sync_listener.cpp
 )
 target_include_directories(vertebra_hil PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vertebra_hil PUBLIC vertebra_lockstep)

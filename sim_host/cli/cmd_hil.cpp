@@ -4,9 +4,17 @@
 // With --nodes qemu the modules are the cross-compiled bus node image under QEMU instead (`vertebra qemu-node`,
 // one per module, each told who it is by a provisioning record), and the bus is made for the run by
 // tools/vcan-run, which attaches each module's UART as an slcan interface of vcan0 and runs the simulator there.
+// Host nodes can be given frame loss and jitter on their ports (--frame-loss, --jitter, --faulty-frames, passed
+// to every node) and be killed and started again at simulated times (--kill, --revive, carried out by the
+// supervisor); what they did is added to the simulator's summary.json under "faults" (docs/robustness.md).
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <optional>
 #include <unistd.h>
 #include <filesystem>
 #include <memory>
@@ -22,7 +30,9 @@
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/lockstep/image_files.hpp"
 #include "sim_host/run_dir.hpp"
+#include "sim_host/hil/status_file.hpp"
 #include "sim_host/hil/supervisor.hpp"
+#include "sim_host/hil/sync_listener.hpp"
 #include "sim_host/lockstep/learn_runner.hpp"
 #include "sim_host/lockstep/profile_config.hpp"
 #include "sim_host/hil/provisioning_file.hpp"
@@ -47,6 +57,9 @@ struct HilCommand {
   bool fresh_images = false;
   std::string status_dir;
   PlantFaultFlags faults;
+  NodeFaultFlags node_faults;
+  std::vector<std::string> kills;
+  std::vector<std::string> revives;
   std::string nodes = "host";
   std::string node_image = std::string(VERTEBRA_SOURCE_DIR) +
                            "/build/cortex-m4/firmware/boards/mps2_an386/bus_node_image/vertebra_bus_node_image.elf";
@@ -163,6 +176,131 @@ std::vector<std::string> robot_args(const RobotFlags& f) {
   return args;
 }
 
+// The node faults of a run (--frame-loss, --jitter, --faulty-frames, --kill, --revive), checked as `vertebra learn`
+// checks them, and what hil needs to carry them out and report them.
+struct NodeFaults {
+  lockstep::FaultOptions frames;  // loss, jitter and their types (every node's port)
+  std::vector<lockstep::ModuleKill> kills;
+  std::vector<lockstep::ModuleRevive> revives;
+  bool frame_faults() const { return frames.frame_loss > 0.0 || frames.jitter_s > 0.0; }
+  bool any() const { return frame_faults() || !kills.empty() || !revives.empty(); }
+};
+
+NodeFaults node_faults(const HilCommand& cmd, int modules, double period) {
+  NodeFaults f;
+  f.frames = node_fault_options(cmd.node_faults, modules, period);
+  for (const std::string& k : cmd.kills) f.kills.push_back(parse_kill(k, modules));
+  lockstep::FaultOptions revives;
+  for (const std::string& r : cmd.revives) revives.revives.push_back(parse_revive(r, modules));
+  if (auto ok = lockstep::check_faults(revives, f.kills, modules, period); !ok) throw CommandError(ok.error().message);
+  f.revives = revives.revives;
+  return f;
+}
+
+// The first cycle that begins at or after `time_s`.
+std::uint32_t cycle_at(double time_s, double period) {
+  const double c = std::ceil(time_s / period - 1e-9);
+  return c <= 0.0 ? 0u : c >= 4e9 ? 4000000000u : static_cast<std::uint32_t>(c);
+}
+
+// Kills and revives as the supervisor's events, by cycle; in one cycle a kill comes before a revive.
+std::vector<hil::NodeEvent> node_events(const NodeFaults& f, double period) {
+  std::vector<hil::NodeEvent> events;
+  for (const lockstep::ModuleKill& k : f.kills) {
+    events.push_back({static_cast<std::size_t>(k.module - 1), cycle_at(k.time_s, period), false});
+  }
+  for (const lockstep::ModuleRevive& r : f.revives) {
+    events.push_back({static_cast<std::size_t>(r.module - 1), cycle_at(r.time_s, period), true});
+  }
+  std::stable_sort(events.begin(), events.end(), [](const hil::NodeEvent& a, const hil::NodeEvent& b) {
+    return a.cycle != b.cycle ? a.cycle < b.cycle : (!a.start && b.start);
+  });
+  return events;
+}
+
+// A directory of the nodes' status files for a run with frame faults and no --status-dir: hil reads the nodes'
+// counters from them. Removed with its files when the run is over.
+class PrivateStatusDir {
+ public:
+  PrivateStatusDir() {
+    std::error_code ec;
+    std::string pattern = (std::filesystem::temp_directory_path(ec) / "vertebra-hil-XXXXXX").string();
+    if (ec) pattern = "/tmp/vertebra-hil-XXXXXX";
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw CommandError("cannot create a directory for the nodes' status files (" + pattern + "): " +
+                         std::strerror(errno));
+    }
+    path_ = pattern;
+  }
+  ~PrivateStatusDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  PrivateStatusDir(const PrivateStatusDir&) = delete;
+  PrivateStatusDir& operator=(const PrivateStatusDir&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+void add_counters(hal::FrameFaultCounters& sum, const hal::FrameFaultCounters& c) {
+  sum.offered += c.offered;
+  sum.dropped += c.dropped;
+  sum.delayed += c.delayed;
+  sum.delay_sum_us += c.delay_sum_us;
+  sum.max_delay_us = std::max(sum.max_delay_us, c.max_delay_us);
+}
+
+// summary.json's "faults" gets what the nodes' faults did: "bus" (summed over the nodes, from their status files)
+// and the kills and revives with the cycle each was carried out at. Written in place (a new file renamed over it).
+void report_node_faults(const std::string& out, const NodeFaults& faults, const hal::FrameFaultCounters& frames,
+                        const std::vector<hil::NodeEventOutcome>& events, double period) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::path(out) / "summary.json";
+  std::ifstream in(path);
+  if (!in) return;  // the simulator wrote none (it failed); it said why
+  nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  in.close();
+  if (!summary.is_object()) return;
+  nlohmann::json& j = summary["faults"];
+  if (!j.is_object()) j = nlohmann::json::object();
+  if (faults.frame_faults()) j["bus"] = lockstep::bus_fault_summary(faults.frames, frames);
+  nlohmann::json kills = nlohmann::json::array();
+  nlohmann::json revives = nlohmann::json::array();
+  const auto done = [&events, period](int module, std::uint32_t cycle, bool start) {
+    for (const hil::NodeEventOutcome& e : events) {
+      if (e.event.node + 1 == static_cast<std::size_t>(module) && e.event.cycle == cycle && e.event.start == start) {
+        return e.done ? nlohmann::json(static_cast<double>(e.at_cycle) * period) : nlohmann::json(nullptr);
+      }
+    }
+    return nlohmann::json(nullptr);
+  };
+  for (const lockstep::ModuleKill& k : faults.kills) {
+    kills.push_back({{"module", k.module}, {"time_s", k.time_s}, {"done_at_s", done(k.module, cycle_at(k.time_s, period), false)}});
+  }
+  for (const lockstep::ModuleRevive& r : faults.revives) {
+    revives.push_back({{"module", r.module}, {"time_s", r.time_s}, {"done_at_s", done(r.module, cycle_at(r.time_s, period), true)}});
+  }
+  j["kills"] = kills;
+  j["revives"] = revives;
+  const fs::path staged = fs::path(out) / "summary.json.hil";
+  {
+    std::ofstream w(staged);
+    w << summary.dump(2) << '\n';
+    if (!w) throw CommandError(staged.string() + ": cannot write it");
+  }
+  std::error_code ec;
+  fs::rename(staged, path, ec);
+  if (ec) throw CommandError(path.string() + ": cannot replace it: " + ec.message());
+  if (faults.frame_faults()) {
+    std::printf("hil: frame faults on the nodes' ports: %llu of %llu frames dropped (%.2f%%), %llu delayed (max %.3f ms)\n",
+                static_cast<unsigned long long>(frames.dropped), static_cast<unsigned long long>(frames.offered),
+                frames.offered > 0 ? 100.0 * static_cast<double>(frames.dropped) / static_cast<double>(frames.offered) : 0.0,
+                static_cast<unsigned long long>(frames.delayed), static_cast<double>(frames.max_delay_us) * 1e-3);
+  }
+}
+
 void run_hil_command(const HilCommand& cmd) {
   hil::StopSignals stop;
   // Everything the children would refuse is refused here first, before any process starts.
@@ -170,6 +308,12 @@ void run_hil_command(const HilCommand& cmd) {
   auto profile = lockstep::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
   const bool qemu = cmd.nodes == "qemu";
+  const double period = loaded.robot.control.period;
+  const NodeFaults faults = node_faults(cmd, profile->modules, period);
+  if (qemu && faults.any()) {
+    throw CommandError("--frame-loss, --jitter, --kill and --revive are for host nodes: with --nodes qemu the bus is "
+                       "inside the machine tools/vcan-run makes, out of the supervisor's reach");
+  }
   if (!qemu) {
     if (cmd.iface.empty()) throw CommandError("--iface is required (the SocketCAN interface, e.g. vcan0)");
     auto probe = hal::SocketCanPort::open(cmd.iface);
@@ -218,6 +362,13 @@ void run_hil_command(const HilCommand& cmd) {
 
   (void)mission_from_flags(cmd.mission, loaded.robot.kind);  // refused here, before any process starts
   prepare_out(cmd.run);  // the simulator then finds --out clear
+  std::optional<PrivateStatusDir> private_status;
+  if (faults.frame_faults() && cmd.status_dir.empty()) private_status.emplace();
+  const std::string node_status_dir = private_status ? private_status->path() : cmd.status_dir;
+  const auto node_status = [&node_status_dir](std::size_t j) {
+    return node_status_dir + "/node" + std::to_string(j) + ".status";
+  };
+  const std::vector<std::string> frame_fault_args = node_fault_args(cmd.node_faults);
   std::vector<hil::ChildSpec> nodes;
   std::vector<std::string> ttys;
   if (qemu) nodes = qemu_nodes(cmd, *profile, ttys);
@@ -229,9 +380,10 @@ void run_hil_command(const HilCommand& cmd) {
     if (!cmd.images.empty()) {
       node.argv.insert(node.argv.end(), {"--image", lockstep::image_path(cmd.images, j)});
     }
-    if (!cmd.status_dir.empty()) {
-      node.argv.insert(node.argv.end(), {"--status-file", cmd.status_dir + "/node" + std::to_string(j) + ".status"});
+    if (!node_status_dir.empty()) {
+      node.argv.insert(node.argv.end(), {"--status-file", node_status(static_cast<std::size_t>(j))});
     }
+    node.argv.insert(node.argv.end(), frame_fault_args.begin(), frame_fault_args.end());
     nodes.push_back(std::move(node));
   }
   hil::ChildSpec sim{"sim", {}};
@@ -255,9 +407,9 @@ void run_hil_command(const HilCommand& cmd) {
   if (cmd.no_trajectory) sim.argv.emplace_back("--no-trajectory");
   if (cmd.progress) sim.argv.emplace_back("--progress");
   if (!cmd.images.empty()) sim.argv.emplace_back("--save-images");
-  static_cast<void>(plant_fault_options(cmd.faults, profile->modules, loaded.robot.control.period));  // refused here
-  const std::vector<std::string> faults = plant_fault_args(cmd.faults);
-  sim.argv.insert(sim.argv.end(), faults.begin(), faults.end());
+  static_cast<void>(plant_fault_options(cmd.faults, profile->modules, period));  // refused here
+  const std::vector<std::string> plant_faults = plant_fault_args(cmd.faults);
+  sim.argv.insert(sim.argv.end(), plant_faults.begin(), plant_faults.end());
 
   hil::SupervisorOptions options;
   options.grace_s = cmd.grace_s;
@@ -269,7 +421,28 @@ void run_hil_command(const HilCommand& cmd) {
     status = std::move(opened.value());
     options.status = &status;
   }
+  // --kill and --revive: the supervisor follows the simulated time by the simulator's SYNC frames.
+  std::optional<hil::SyncListener> sync;
+  hal::FrameFaultCounters frame_counts;  // of the nodes' earlier processes (before a revive)
+  if (!faults.kills.empty()) {
+    auto port = hal::SocketCanPort::open(iface);
+    if (!port) throw CommandError(port.error());
+    sync.emplace(std::move(port).value());
+    if (!sync->filtered()) throw CommandError(iface + ": the supervisor's socket refused its SYNC filter");
+    options.events = node_events(faults, period);
+    options.cycles = &*sync;
+    options.before_restart = [&](std::size_t node) {
+      if (!faults.frame_faults()) return;
+      if (auto c = hil::read_frame_fault_counters(node_status(node + 1))) add_counters(frame_counts, *c);
+    };
+  }
   const hil::SupervisorOutcome outcome = hil::supervise(nodes, sim, options, stop);
+  if (faults.any()) {
+    for (int j = 1; faults.frame_faults() && j <= profile->modules; ++j) {
+      if (auto c = hil::read_frame_fault_counters(node_status(static_cast<std::size_t>(j)))) add_counters(frame_counts, *c);
+    }
+    report_node_faults(cmd.run.out, faults, frame_counts, outcome.events, period);
+  }
   if (outcome.ok) {
     std::printf("hil: the simulator and %d nodes finished cleanly\n", profile->modules);
     return;
@@ -349,6 +522,13 @@ void add_hil_command(CLI::App& app) {
                   "they change: where each one is if the run seems stuck (docs/hil.md)")
       ->type_name("DIR");
   add_plant_fault_flags(*cmd, state->faults);
+  add_node_fault_flags(*cmd, state->node_faults);
+  cmd->add_option("--kill", state->kills,
+                  "Stop a module's node (SIGKILL) at a simulated time, MODULE@SECONDS: at the first SYNC of a cycle at "
+                  "or after it that the supervisor hears (repeatable)");
+  cmd->add_option("--revive", state->revives,
+                  "Start a killed module's node again, with the same arguments, at a simulated time: MODULE@SECONDS, "
+                  "after a --kill of that module (repeatable)");
   cmd->callback([state] { run_hil_command(*state); });
 }
 

@@ -1,10 +1,7 @@
 // vertebra learn: the robot learns to move. The simulator and one module node per joint (snake) or module
 // (multiped) run in one process over the in-process CAN bus, deterministic from --seed.
-#include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -35,36 +32,6 @@ struct LearnCommand {
   std::string images;
   bool fresh_images = false;
 };
-
-// MODULE@SECONDS. The syntax is checked here; whether MODULE is one of the robot's and SECONDS a finite time
-// >= 0 is said separately, naming the problem.
-lockstep::ModuleKill parse_kill(const std::string& text, int modules) {
-  const auto at = text.find('@');
-  lockstep::ModuleKill k;
-  bool syntax = at != std::string::npos && at > 0;
-  if (syntax) {
-    const std::string module = text.substr(0, at);
-    const std::string time = text.substr(at + 1);
-    syntax = module.find_first_not_of("0123456789") == std::string::npos && !time.empty();
-    char* end = nullptr;
-    if (syntax) {
-      errno = 0;
-      const unsigned long m = std::strtoul(module.c_str(), nullptr, 10);
-      k.module = errno == ERANGE || m > 1000000ul ? 1000000 : static_cast<int>(m);
-      k.time_s = std::strtod(time.c_str(), &end);
-      syntax = end != time.c_str() && *end == '\0';
-    }
-  }
-  if (!syntax) throw CommandError("--kill: '" + text + "' is not MODULE@SECONDS (e.g. 3@120)");
-  if (k.module < 1 || k.module > modules) {
-    throw CommandError("--kill " + text + ": module " + std::to_string(k.module) + " is not one of the robot's (1.." +
-                       std::to_string(modules) + ")");
-  }
-  if (!std::isfinite(k.time_s) || k.time_s < 0.0) {
-    throw CommandError("--kill " + text + ": the time must be a finite number of seconds >= 0");
-  }
-  return k;
-}
 
 // Image save failures in summary.json (run_learn counts them).
 int image_save_failures(const nlohmann::json& summary) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sim_host/cli/app.hpp"
+#include "sim_host/cli/fault_flags.hpp"
 #include "sim_host/cli/numbers.hpp"
 #include "sim_host/cli/run_flags.hpp"
 #include "sim_host/hil/node_runner.hpp"
@@ -22,6 +23,7 @@ struct NodeCommand {
   std::string image;
   bool fresh_image = false;
   std::string status_file;
+  NodeFaultFlags faults;
 };
 
 void run_node_command(const NodeCommand& cmd) {
@@ -30,7 +32,12 @@ void run_node_command(const NodeCommand& cmd) {
   const LoadedConfig loaded = load_robot(cmd.robot);
   auto profile = lockstep::load_profile(loaded);
   if (!profile) throw CommandError(profile.error().message);
+  const lockstep::FaultOptions faults =
+      node_fault_options(cmd.faults, profile->modules, loaded.robot.control.period);  // before any socket opens
   hil::NodeOptions options;
+  options.frame_loss = faults.frame_loss;
+  options.jitter_us = static_cast<std::uint64_t>(faults.jitter_s * 1e6 + 0.5);
+  options.faulty_types = faults.faulty_types;
   options.iface = cmd.iface;
   options.module = cmd.id;
   options.run_seed = cmd.seed;
@@ -72,6 +79,7 @@ void add_node_command(CLI::App& app) {
   cmd->add_option("--status-file", state->status_file,
                   "Keep the node's cycle and state in FILE, one line rewritten as they change (docs/hil.md)")
       ->type_name("FILE");
+  add_node_fault_flags(*cmd, state->faults);
   cmd->callback([state] { run_node_command(*state); });
 }
 

@@ -35,7 +35,23 @@ lockstep::FaultOptions plant_fault_options(const PlantFaultFlags& flags, int mod
 // The same flags again, for a child `vertebra sim` (hil).
 std::vector<std::string> plant_fault_args(const PlantFaultFlags& flags);
 
-// MODULE@SECONDS, as --kill takes it; `flag` names the flag in the error.
+// Frame loss and jitter on a `vertebra node`'s own port (hal/host/frame_faults.hpp), for `vertebra node` and, for
+// every node it starts, `vertebra hil`. The delay is wall-clock time on the node.
+struct NodeFaultFlags {
+  double frame_loss = 0.0;
+  double jitter_s = 0.0;
+  std::string faulty_frames;  // "" = every type
+};
+void add_node_fault_flags(CLI::App& cmd, NodeFaultFlags& flags);
+// Parsed and checked as `vertebra learn` checks its --frame-loss, --jitter and --faulty-frames (the same errors);
+// `period` is the control period.
+lockstep::FaultOptions node_fault_options(const NodeFaultFlags& flags, int modules, double period);
+// The same flags again, for a child `vertebra node` (hil); none when no fault is set.
+std::vector<std::string> node_fault_args(const NodeFaultFlags& flags);
+
+// MODULE@SECONDS, as --kill takes it.
+lockstep::ModuleKill parse_kill(const std::string& text, int modules);
+// MODULE@SECONDS, as --revive takes it.
 lockstep::ModuleRevive parse_revive(const std::string& text, int modules);
 // MODULE@SECONDS or MODULE@SECONDS=ANGLE (rad).
 lockstep::MotorStick parse_stick(const std::string& text, int modules);

@@ -1,5 +1,6 @@
 #include "sim_host/hil/node_runner.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -20,18 +21,25 @@ namespace vertebra::sim::hil {
 namespace {
 
 using Port = hal::SocketCanPort;
+using NodePort = hal::FaultyPort<Port, hal::SteadyClock>;
 using Joint = hal::SimulatedJointIo<Port>;
-using Node = app::ModuleNode<Port, Joint, hal::SteadyClock, hal::FileStorage>;
+using Node = app::ModuleNode<NodePort, Joint, hal::SteadyClock, hal::FileStorage>;
+// Mixed into the node's seed for its frame faults, so that they do not follow its learner's draws.
+constexpr std::uint64_t kFaultSeedMix = 0xB05F4A17D00Dull;
 
 // While a cycle is open and undecided the node must notice its own timeout; otherwise it only waits for frames.
 constexpr std::chrono::milliseconds kDecidingPoll{2};
 constexpr std::chrono::milliseconds kIdlePoll{1000};
 
-// The counters a status line carries (formatted without allocating: the loop runs on every wake).
-std::array<char, 96> status_detail(const app::NodeCounters& c) {
-  std::array<char, 96> text{};
-  std::snprintf(text.data(), text.size(), "decisions %u, missing rewards %u, missing samples %u", c.decisions,
-                c.missing_rewards, c.missing_samples);
+// The counters a status line carries (formatted without allocating: the loop runs on every wake), with what the
+// frame faults did when there are any (status_file.hpp: frame_fault_text).
+std::array<char, 256> status_detail(const app::NodeCounters& c, const NodePort& port) {
+  std::array<char, 256> text{};
+  const int n = std::snprintf(text.data(), text.size(), "decisions %u, missing rewards %u, missing samples %u",
+                              c.decisions, c.missing_rewards, c.missing_samples);
+  if (port.any() && n > 0 && static_cast<std::size_t>(n) < text.size()) {
+    frame_fault_text(port.fault_counters(), text.data() + n, text.size() - static_cast<std::size_t>(n));
+  }
   return text;
 }
 
@@ -62,10 +70,13 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
     return Error{std::string("module ") + std::to_string(options.module) + ": " + e.what()};
   }
   hal::SteadyClock clock;
+  const std::uint64_t seed = provisioning->node_seed;
+  NodePort faulty_port(node_port.value(), clock,
+                       hal::FrameFaults(options.frame_loss, options.jitter_us, options.faulty_types,
+                                        seed ^ kFaultSeedMix));
   std::optional<hal::FileStorage> store;
   if (!options.image.empty()) store.emplace(options.image, app::kMaxImageSize<app::Cap>);
-  Node node(node_port.value(), *joint, clock, store ? &*store : nullptr);
-  const std::uint64_t seed = provisioning->node_seed;
+  Node node(faulty_port, *joint, clock, store ? &*store : nullptr);
   app::NodeInitError e = node.init(profile, id, seed);
   std::string moved_aside;
   if (e == app::NodeInitError::kOk && node.keeps_unusable_image()) {
@@ -135,15 +146,22 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
     const bool deciding = node.has_cycle() && !node.decided();
     if (status.enabled()) {
       status.set(node.cycle(), !node.has_cycle() ? "waiting_for_sync" : deciding ? "deciding" : "decided", {},
-                 status_detail(node.counters()).data());
+                 status_detail(node.counters(), faulty_port).data());
     }
-    ready = wait_readable({wake_fd, joint_fd, stop.fd()}, deciding ? kDecidingPoll : kIdlePoll);
+    std::chrono::microseconds timeout = deciding ? kDecidingPoll : kIdlePoll;
+    if (const std::optional<std::uint64_t> due = faulty_port.next_due_us()) {
+      // A frame held back by the jitter: wake when it falls due (at once if it already has).
+      const std::uint64_t now = clock.now_us();
+      timeout = std::min(timeout, std::chrono::microseconds(*due > now ? static_cast<std::int64_t>(*due - now) : 0));
+    }
+    ready = wait_readable({wake_fd, joint_fd, stop.fd()}, timeout);
     if ((ready & 4u) != 0 && stop.requested()) break;
   }
 
-  status.set(node.cycle(), "stopped", {}, status_detail(node.counters()).data());
+  status.set(node.cycle(), "stopped", {}, status_detail(node.counters(), faulty_port).data());
   NodeReport report;
   report.counters = node.counters();
+  report.frame_faults = faulty_port.fault_counters();
   report.stop_signal = stop.signal();
   if (!options.quiet) {
     const app::NodeCounters& c = report.counters;
@@ -152,6 +170,20 @@ Result<NodeReport> run_node(const app::RobotProfile& robot, const NodeOptions& o
                  "missing rewards %u, missing samples %u\n",
                  options.module, report.stop_signal, c.cycles, c.decisions, c.malformed_frames, c.unknown_frames,
                  c.late_frames, c.missing_rewards, c.missing_samples);
+    if (faulty_port.any()) {
+      const hal::FrameFaultCounters& f = report.frame_faults;
+      std::fprintf(stderr,
+                   "node %d: frame faults: %llu frames offered, %llu dropped (%.2f%%), %llu delayed (mean %.3f ms, "
+                   "max %.3f ms)\n",
+                   options.module, static_cast<unsigned long long>(f.offered),
+                   static_cast<unsigned long long>(f.dropped),
+                   f.offered > 0 ? 100.0 * static_cast<double>(f.dropped) / static_cast<double>(f.offered) : 0.0,
+                   static_cast<unsigned long long>(f.delayed),
+                   f.offered > f.dropped ? static_cast<double>(f.delay_sum_us) * 1e-3 /
+                                               static_cast<double>(f.offered - f.dropped)
+                                         : 0.0,
+                   static_cast<double>(f.max_delay_us) * 1e-3);
+    }
   }
   return report;
 }

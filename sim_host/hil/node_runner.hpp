@@ -3,7 +3,8 @@
 // SimulatedJointIo (SENSOR frames about this module in, MOTOR frames out), as a servo board on the bus would
 // be. Its clock is the steady clock; it sleeps in poll() on both sockets and the stop signals, so it uses no
 // CPU between frames, and it keeps running across simulator restarts (a new episode-start SYNC, or a jump in
-// the cycle count, resets its cycle state; its learner keeps what it has learned).
+// the cycle count, resets its cycle state; its learner keeps what it has learned). With frame loss or jitter its
+// own port is a hal::FaultyPort, and it also wakes when a frame held back falls due.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 
 #include "firmware/app/node_counters.hpp"
 #include "firmware/app/robot_profile.hpp"
+#include "hal/host/frame_faults.hpp"
 #include "sim_host/hil/io_wait.hpp"
 #include "sim_host/result.hpp"
 
@@ -34,10 +36,18 @@ struct NodeOptions {
   bool fresh_image = false;
   // Where the node keeps its cycle and state for a person or a test to read (status_file.hpp); "" for none.
   std::string status_file;
+  // Frame loss and jitter on the node's own port (hal::FaultyPort, docs/robustness.md): each frame it receives
+  // there is lost with probability `frame_loss`, otherwise delayed by up to `jitter_us` of wall-clock time, only
+  // frames of the types in `faulty_types` (bit 1 << protocol::MessageType). Drawn from a generator seeded by the
+  // node's seed. The joint's socket (the module's servo and encoder) is not touched, as in `vertebra learn`.
+  double frame_loss = 0.0;
+  std::uint64_t jitter_us = 0;
+  std::uint32_t faulty_types = hal::FrameFaults::kAllTypes;
 };
 
 struct NodeReport {
   app::NodeCounters counters;
+  hal::FrameFaultCounters frame_faults;  // what the loss and jitter did (zero without them)
   int stop_signal = 0;  // the signal that stopped it
 };
 

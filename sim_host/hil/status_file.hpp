@@ -19,9 +19,11 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "hal/host/frame_faults.hpp"
 #include "sim_host/result.hpp"
 
 namespace vertebra::sim::hil {
@@ -56,6 +58,13 @@ class StatusFile {
   std::string state_;
   std::int64_t since_ms_ = 0;
 };
+
+// A node's frame-fault counters in its status line's detail ("; frames offered=N dropped=N delayed=N
+// delay_sum_us=N max_delay_us=N"), written into `out` (of `size` bytes, cut to fit) without allocating, and read
+// back from a status file's line (nullopt when the line has none: a node without frame faults, or no file).
+// `vertebra hil` sums them over its nodes into summary.json's faults.bus.
+void frame_fault_text(const hal::FrameFaultCounters& counters, char* out, std::size_t size);
+std::optional<hal::FrameFaultCounters> read_frame_fault_counters(const std::string& status_path);
 
 // Milliseconds of the steady clock, as the status lines carry them.
 std::int64_t steady_ms(StatusFile::Clock::time_point t);

@@ -55,6 +55,8 @@ struct Running {
   bool ended = false;
   bool terminated_by_us = false;  // we sent SIGTERM (the run is over)
   bool killed_by_us = false;      // we had to send SIGKILL
+  bool killed_on_request = false; // a NodeEvent stopped it (not a failure)
+  std::uint32_t killed_at_cycle = 0;
   int status = 0;
 };
 
@@ -118,6 +120,51 @@ void signal_all(std::vector<Running>& children, int signal) {
   }
 }
 
+void announce(const SupervisorOptions& options, const char* what, const std::string& name, pid_t pid,
+              std::uint32_t cycle) {
+  if (!options.announce) return;
+  std::printf("hil: %s %s (pid %d) at cycle %u\n", name.c_str(), what, static_cast<int>(pid), cycle);
+  std::fflush(stdout);
+}
+
+// Carries out every pending event whose cycle has begun; `next` is the first pending one.
+void run_events(const std::vector<ChildSpec>& nodes, std::vector<Running>& children, const SupervisorOptions& options,
+                std::uint32_t cycle, std::size_t& next, std::vector<NodeEventOutcome>& outcomes) {
+  for (; next < options.events.size() && options.events[next].cycle <= cycle; ++next) {
+    const NodeEvent& e = options.events[next];
+    NodeEventOutcome& o = outcomes[next];
+    if (e.node >= nodes.size()) continue;
+    Running& c = children[e.node];
+    if (!e.start) {
+      if (c.ended || c.outcome.pid <= 0) continue;  // gone already: that is its own failure
+      ::kill(c.outcome.pid, SIGKILL);
+      c.killed_on_request = true;
+      c.killed_at_cycle = cycle;
+      o = {e, true, cycle, c.outcome.pid};
+      announce(options, "killed", c.outcome.name, c.outcome.pid, cycle);
+      continue;
+    }
+    if (!c.killed_on_request) continue;  // still running (or died unasked): not started twice
+    if (!c.ended) {
+      int status = 0;
+      if (::waitpid(c.outcome.pid, &status, 0) == c.outcome.pid) c.status = status;  // SIGKILLed: at once
+      c.ended = true;
+    }
+    if (options.before_restart) options.before_restart(e.node);
+    Running fresh;
+    fresh.outcome.name = c.outcome.name;
+    std::string error;
+    fresh.outcome.pid = start(nodes[e.node], error);
+    if (fresh.outcome.pid < 0) {
+      fresh.ended = true;
+      fresh.outcome.what = "could not be started again: " + error;
+    }
+    c = fresh;
+    o = {e, fresh.outcome.pid > 0, cycle, fresh.outcome.pid};
+    if (fresh.outcome.pid > 0) announce(options, "started again", c.outcome.name, c.outcome.pid, cycle);
+  }
+}
+
 }  // namespace
 
 SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec& sim, const SupervisorOptions& options,
@@ -153,16 +200,26 @@ SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec
   // Phase 1: until the simulator ends. Nodes that end meanwhile are noted (they have failed).
   bool sim_done = simulator == nullptr;
   bool interrupted = false;
+  result.events.resize(options.events.size());
+  for (std::size_t i = 0; i < options.events.size(); ++i) result.events[i].event = options.events[i];
+  std::size_t next_event = 0;
   while (!sim_done) {
     reap(children);
     sim_done = simulator->ended;
     if (sim_done) break;
+    const bool following = options.cycles != nullptr && next_event < options.events.size();
+    if (following) {
+      if (const std::optional<std::uint32_t> cycle = options.cycles->cycle()) {
+        run_events(nodes, children, options, *cycle, next_event, result.events);
+      }
+    }
     if (own.enabled()) {
       own.set(0, interrupted ? "interrupting" : "running", {},
               "waiting for the simulator (pid " + std::to_string(simulator->outcome.pid) +
                   "); running: " + still_running(children));
     }
-    const unsigned ready = wait_readable({stop.fd(), child_signals.fd()}, kReapPoll);
+    const int cycle_fd = following && next_event < options.events.size() ? options.cycles->fd() : -1;
+    const unsigned ready = wait_readable({stop.fd(), child_signals.fd(), cycle_fd}, kReapPoll);
     if ((ready & 2u) != 0) child_signals.drain();
     if ((ready & 1u) != 0 && stop.requested() && !interrupted) {
       interrupted = true;
@@ -211,6 +268,9 @@ SupervisorOutcome supervise(const std::vector<ChildSpec>& nodes, const ChildSpec
       // Asked to stop, it ends with status 130 after writing its files: that is what an interrupted run does.
       o.ok = WIFEXITED(c.status) && (WEXITSTATUS(c.status) == 0 || (interrupted && WEXITSTATUS(c.status) == 130));
       o.what = describe_status(c.status);
+    } else if (c.killed_on_request && c.ended) {
+      o.ok = true;  // asked for: not a failure
+      o.what = "killed as asked at cycle " + std::to_string(c.killed_at_cycle) + " (" + describe_status(c.status) + ")";
     } else if (c.killed_by_us) {
       o.ok = false;
       o.what = "did not stop within " + std::to_string(options.grace_s) + " s of SIGTERM: killed";

@@ -124,19 +124,24 @@ std::optional<std::uint64_t> BusFaults::due_us(const hal::CanFrame& frame, std::
   static_cast<void>(sender);
   const std::uint64_t now = clock_.now_us();
   if (receiver >= covered_.size() || !covered_[receiver]) return now;
-  const auto type = static_cast<unsigned>(protocol::classify(frame.id).type);
-  if ((types_ & (1u << type)) == 0) return now;
-  ++offered_;
-  if (loss_ > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < loss_) {
-    ++dropped_;
-    return std::nullopt;
-  }
-  if (jitter_us_ == 0) return now;
-  const std::uint64_t d = std::uniform_int_distribution<std::uint64_t>(0, jitter_us_)(rng_);
-  if (d > 0) ++delayed_;
-  delay_sum_us_ += d;
-  if (d > max_delay_us_) max_delay_us_ = d;
-  return now + d;
+  const std::optional<std::uint64_t> delay = draw_.draw(frame);
+  if (!delay) return std::nullopt;
+  return now + *delay;
+}
+
+nlohmann::json bus_fault_summary(const FaultOptions& faults, const hal::FrameFaultCounters& c) {
+  const double offered = static_cast<double>(c.offered);
+  return {{"frame_loss", faults.frame_loss},
+          {"jitter_s", faults.jitter_s},
+          {"frame_types", frame_type_names(faults.faulty_types)},
+          {"deliveries_offered", c.offered},
+          {"deliveries_dropped", c.dropped},
+          {"dropped_share", offered > 0 ? static_cast<double>(c.dropped) / offered : 0.0},
+          {"deliveries_delayed", c.delayed},
+          {"mean_delay_s", c.offered > c.dropped ? static_cast<double>(c.delay_sum_us) * 1e-6 /
+                                                       static_cast<double>(c.offered - c.dropped)
+                                                 : 0.0},
+          {"max_delay_s", static_cast<double>(c.max_delay_us) * 1e-6}};
 }
 
 nlohmann::json faults_summary(const FaultOptions& faults, const std::vector<ModuleKill>& kills,
@@ -148,21 +153,7 @@ nlohmann::json faults_summary(const FaultOptions& faults, const std::vector<Modu
   nlohmann::json r = nlohmann::json::array();
   for (const ModuleRevive& x : faults.revives) r.push_back({{"module", x.module}, {"time_s", x.time_s}});
   j["revives"] = r;
-  if (bus.any()) {
-    const double offered = static_cast<double>(bus.offered());
-    j["bus"] = {{"frame_loss", faults.frame_loss},
-                {"jitter_s", faults.jitter_s},
-                {"frame_types", frame_type_names(faults.faulty_types)},
-                {"deliveries_offered", bus.offered()},
-                {"deliveries_dropped", bus.dropped()},
-                {"dropped_share", offered > 0 ? static_cast<double>(bus.dropped()) / offered : 0.0},
-                {"deliveries_delayed", bus.delayed()},
-                {"mean_delay_s", bus.offered() > bus.dropped()
-                                     ? static_cast<double>(bus.delay_sum_us()) * 1e-6 /
-                                           static_cast<double>(bus.offered() - bus.dropped())
-                                     : 0.0},
-                {"max_delay_s", static_cast<double>(bus.max_delay_us()) * 1e-6}};
-  }
+  if (bus.any()) j["bus"] = bus_fault_summary(faults, bus.counters());
   return j;
 }
 

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hal/host/clocks.hpp"
+#include "hal/host/frame_faults.hpp"
 #include "hal/host/in_process_bus.hpp"
 #include "sim_host/lockstep/plant_faults.hpp"
 #include "sim_host/result.hpp"
@@ -67,35 +68,32 @@ class BusFaults : public hal::DeliveryFault {
  public:
   BusFaults(double loss, double jitter_s, std::uint64_t seed, const hal::ManualClock& clock,
             std::uint32_t types = FaultOptions::kAllFrameTypes)
-      : loss_(loss), jitter_us_(static_cast<std::uint64_t>(jitter_s * 1e6 + 0.5)), types_(types), clock_(clock),
-        rng_(seed ^ 0xB05F4A17D00Dull) {}
+      : draw_(loss, static_cast<std::uint64_t>(jitter_s * 1e6 + 0.5), types, seed ^ 0xB05F4A17D00Dull),
+        clock_(clock) {}
 
-  bool any() const { return loss_ > 0.0 || jitter_us_ > 0; }
+  bool any() const { return draw_.any(); }
   // Endpoint `index` is a module node's: its deliveries are subject to the faults.
   void cover(std::size_t index);
 
   std::uint64_t now_us() const override { return clock_.now_us(); }
   std::optional<std::uint64_t> due_us(const hal::CanFrame& frame, std::size_t sender, std::size_t receiver) override;
 
-  std::uint64_t offered() const { return offered_; }
-  std::uint64_t dropped() const { return dropped_; }
-  std::uint64_t delayed() const { return delayed_; }
-  std::uint64_t delay_sum_us() const { return delay_sum_us_; }
-  std::uint64_t max_delay_us() const { return max_delay_us_; }
+  const hal::FrameFaultCounters& counters() const { return draw_.counters(); }
+  std::uint64_t offered() const { return counters().offered; }
+  std::uint64_t dropped() const { return counters().dropped; }
+  std::uint64_t delayed() const { return counters().delayed; }
+  std::uint64_t delay_sum_us() const { return counters().delay_sum_us; }
+  std::uint64_t max_delay_us() const { return counters().max_delay_us; }
 
  private:
-  double loss_;
-  std::uint64_t jitter_us_;
-  std::uint32_t types_;
+  hal::FrameFaults draw_;  // the draw `vertebra node --frame-loss/--jitter` makes too (hal/host/frame_faults.hpp)
   const hal::ManualClock& clock_;
-  std::mt19937_64 rng_;
   std::vector<bool> covered_;
-  std::uint64_t offered_ = 0;
-  std::uint64_t dropped_ = 0;
-  std::uint64_t delayed_ = 0;
-  std::uint64_t delay_sum_us_ = 0;
-  std::uint64_t max_delay_us_ = 0;
 };
+
+// summary.json's "faults"."bus": the loss and jitter asked for and what was injected (summed over the nodes for a
+// SocketCAN run, docs/robustness.md).
+nlohmann::json bus_fault_summary(const FaultOptions& faults, const hal::FrameFaultCounters& counters);
 
 // summary.json's "faults": what was asked for and what was injected (bus: copies offered, dropped, delayed).
 nlohmann::json faults_summary(const FaultOptions& faults, const std::vector<ModuleKill>& kills,

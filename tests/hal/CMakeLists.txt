@@ -2,6 +2,7 @@
 # clocks, storage, and the interfaces compiled as firmware code.
 add_executable(hal_tests
   in_process_bus_test.cpp
+  frame_faults_test.cpp
   simulated_joint_io_test.cpp
   serial_can_bus_test.cpp
   clocks_test.cpp

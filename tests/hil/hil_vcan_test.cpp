@@ -13,6 +13,8 @@
 //   - an image a node cannot use is kept: `node` and `hil` refuse it, `--fresh-image` moves it aside;
 //   - a `vertebra node --image FILE` saves its learner image when asked with cansend, restores it when
 //     restarted, and removes it when asked to erase;
+//   - frame loss and jitter on the nodes' ports (`hil --frame-loss --jitter`) are reported in summary.json, and
+//     `hil --kill 3@T --revive 3@T2` fails module 3 and takes it back, with the run ending ok;
 //   - a missing interface is a clear error for node, sim and hil.
 #include <gtest/gtest.h>
 
@@ -626,6 +628,77 @@ TEST(Hil, AStuckMotorAndSensorNoiseAreInjectedByTheSimulator) {
     ++rows;
   }
   EXPECT_EQ(rows, 26);
+}
+
+// Frame loss and jitter on every node's port (docs/robustness.md): the run finishes, and summary.json's
+// faults.bus sums what the nodes' ports did, read from their status files.
+TEST(Hil, FrameLossAndJitterOnTheNodesPortsAreReported) {
+  const std::string dir = work_dir("frame_loss");
+  const std::string out = dir + "/run";
+  // A node that lost its REWARD decides after its cycle timeout: short here, well inside the simulator's wait.
+  ASSERT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "3", "--seed", "4", "--out", out,
+                 "--frame-loss", "0.05", "--jitter", "0.002", "--node-cycle-timeout-ms", "50", "--timeout-ms", "3000"},
+                dir, "hil", 120s),
+            0)
+      << read_file(dir + "/hil.out") << read_file(dir + "/hil.err");
+  const nlohmann::json s = read_json(out + "/summary.json");
+  ASSERT_TRUE(s.is_object()) << "no summary.json";
+  EXPECT_FALSE(s["interrupted"].get<bool>());
+  EXPECT_EQ(s["socketcan"]["cycles"], 30);
+  ASSERT_TRUE(s["faults"].contains("bus")) << s["faults"];
+  const nlohmann::json& bus = s["faults"]["bus"];
+  EXPECT_EQ(bus["frame_loss"], 0.05);
+  EXPECT_EQ(bus["jitter_s"], 0.002);
+  // Every node hears the whole bus on its port: some 25 frames a cycle each, 30 cycles, 5 nodes.
+  const auto offered = bus["deliveries_offered"].get<std::uint64_t>();
+  EXPECT_GT(offered, 2000u) << bus;
+  EXPECT_NEAR(bus["dropped_share"].get<double>(), 0.05, 0.015) << bus;
+  EXPECT_EQ(bus["deliveries_dropped"].get<std::uint64_t>(),
+            static_cast<std::uint64_t>(std::llround(bus["dropped_share"].get<double>() * static_cast<double>(offered))));
+  EXPECT_GT(bus["deliveries_delayed"].get<std::uint64_t>(), offered * 8 / 10) << bus;
+  EXPECT_LE(bus["max_delay_s"].get<double>(), 0.002);
+  EXPECT_NEAR(bus["mean_delay_s"].get<double>(), 0.001, 0.0002) << bus;
+  EXPECT_TRUE(s["faults"]["kills"].empty());
+  EXPECT_NE(read_file(dir + "/hil.out").find("hil: frame faults on the nodes' ports: "), std::string::npos)
+      << read_file(dir + "/hil.out");
+}
+
+// --kill and --revive: the supervisor kills node 3 at 1 s of simulated time and starts it again at 2.5 s; the
+// simulator fails module 3 and takes it back, and the run ends ok (a kill asked for is no failure).
+TEST(Hil, AKilledAndRevivedNodeIsFailedAndTakenBack) {
+  const std::string dir = work_dir("kill_revive");
+  const std::string out = dir + "/run";
+  ASSERT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "5", "--seed", "6", "--out", out,
+                 "--realtime", "--timeout-ms", "500", "--kill", "3@1", "--revive", "3@2.5"},
+                dir, "hil", 120s),
+            0)
+      << read_file(dir + "/hil.out") << read_file(dir + "/hil.err");
+  const std::string hil_out = read_file(dir + "/hil.out");
+  EXPECT_NE(hil_out.find("hil: node 3 killed (pid "), std::string::npos) << hil_out;
+  EXPECT_NE(hil_out.find("hil: node 3 started again (pid "), std::string::npos) << hil_out;
+  const nlohmann::json s = read_json(out + "/summary.json");
+  ASSERT_TRUE(s.is_object()) << "no summary.json";
+  EXPECT_EQ(s["socketcan"]["cycles"], 50);
+  // Module 3: failed once, from the kill on, then back after the revive. Any other module may only have
+  // answered late once (failed and recovered in the same way on a loaded machine).
+  std::vector<nlohmann::json> three;
+  for (const nlohmann::json& f : s["module_failures"]) {
+    if (f["module"] == 3) three.push_back(f);
+  }
+  ASSERT_EQ(three.size(), 2u) << s["module_failures"];
+  EXPECT_FALSE(three[0]["recovered"].get<bool>());
+  EXPECT_GE(three[0]["cycle"].get<int>(), 10);
+  EXPECT_LT(three[0]["cycle"].get<int>(), 25);
+  EXPECT_TRUE(three[1]["recovered"].get<bool>());
+  EXPECT_GE(three[1]["cycle"].get<int>(), 25);
+  EXPECT_FALSE(s["module_stats"][2]["failed"].get<bool>()) << "module 3 ends the run alive";
+  const nlohmann::json& faults = s["faults"];
+  ASSERT_EQ(faults["kills"].size(), 1u) << faults;
+  EXPECT_EQ(faults["kills"][0]["module"], 3);
+  EXPECT_GE(faults["kills"][0]["done_at_s"].get<double>(), 1.0 - 1e-9);
+  ASSERT_EQ(faults["revives"].size(), 1u) << faults;
+  EXPECT_GE(faults["revives"][0]["done_at_s"].get<double>(), 2.5 - 1e-9);
+  EXPECT_FALSE(faults.contains("bus"));
 }
 
 TEST(Hil, MissingInterfaceIsAClearError) {

@@ -9,6 +9,7 @@ add_executable(integration_tests
   profile_config_test.cpp
   learning_log_test.cpp
   cli_learn_test.cpp
+  cli_node_faults_test.cpp
   credit_probe_test.cpp
   learns_to_move_test.cpp
   learner_images_test.cpp
