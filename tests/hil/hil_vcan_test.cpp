@@ -663,13 +663,14 @@ TEST(Hil, FrameLossAndJitterOnTheNodesPortsAreReported) {
       << read_file(dir + "/hil.out");
 }
 
-// --kill and --revive: the supervisor kills node 3 at 1 s of simulated time and starts it again at 2.5 s; the
-// simulator fails module 3 and takes it back, and the run ends ok (a kill asked for is no failure).
+// --kill and --revive: the supervisor kills node 3 at 1 s of simulated time and starts it again at 1.5 s; the
+// simulator fails module 3 and takes it back, and the run ends ok (a kill asked for is no failure). A process
+// takes a second or two to start inside user-mode Linux on a loaded machine: the run leaves it 6.5 s.
 TEST(Hil, AKilledAndRevivedNodeIsFailedAndTakenBack) {
   const std::string dir = work_dir("kill_revive");
   const std::string out = dir + "/run";
-  ASSERT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "5", "--seed", "6", "--out", out,
-                 "--realtime", "--timeout-ms", "500", "--kill", "3@1", "--revive", "3@2.5"},
+  ASSERT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "8", "--seed", "6", "--out", out,
+                 "--realtime", "--timeout-ms", "500", "--kill", "3@1", "--revive", "3@1.5"},
                 dir, "hil", 120s),
             0)
       << read_file(dir + "/hil.out") << read_file(dir + "/hil.err");
@@ -678,7 +679,7 @@ TEST(Hil, AKilledAndRevivedNodeIsFailedAndTakenBack) {
   EXPECT_NE(hil_out.find("hil: node 3 started again (pid "), std::string::npos) << hil_out;
   const nlohmann::json s = read_json(out + "/summary.json");
   ASSERT_TRUE(s.is_object()) << "no summary.json";
-  EXPECT_EQ(s["socketcan"]["cycles"], 50);
+  EXPECT_EQ(s["socketcan"]["cycles"], 80);
   // Module 3: failed once, from the kill on, then back after the revive. Any other module may only have
   // answered late once (failed and recovered in the same way on a loaded machine).
   std::vector<nlohmann::json> three;
@@ -688,16 +689,16 @@ TEST(Hil, AKilledAndRevivedNodeIsFailedAndTakenBack) {
   ASSERT_EQ(three.size(), 2u) << s["module_failures"];
   EXPECT_FALSE(three[0]["recovered"].get<bool>());
   EXPECT_GE(three[0]["cycle"].get<int>(), 10);
-  EXPECT_LT(three[0]["cycle"].get<int>(), 25);
+  EXPECT_LT(three[0]["cycle"].get<int>(), 15);
   EXPECT_TRUE(three[1]["recovered"].get<bool>());
-  EXPECT_GE(three[1]["cycle"].get<int>(), 25);
+  EXPECT_GE(three[1]["cycle"].get<int>(), 15);
   EXPECT_FALSE(s["module_stats"][2]["failed"].get<bool>()) << "module 3 ends the run alive";
   const nlohmann::json& faults = s["faults"];
   ASSERT_EQ(faults["kills"].size(), 1u) << faults;
   EXPECT_EQ(faults["kills"][0]["module"], 3);
   EXPECT_GE(faults["kills"][0]["done_at_s"].get<double>(), 1.0 - 1e-9);
   ASSERT_EQ(faults["revives"].size(), 1u) << faults;
-  EXPECT_GE(faults["revives"][0]["done_at_s"].get<double>(), 2.5 - 1e-9);
+  EXPECT_GE(faults["revives"][0]["done_at_s"].get<double>(), 1.5 - 1e-9);
   EXPECT_FALSE(faults.contains("bus"));
 }
 
