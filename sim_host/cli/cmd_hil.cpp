@@ -277,10 +277,14 @@ void report_node_faults(const std::string& out, const NodeFaults& faults, const 
     return nlohmann::json(nullptr);
   };
   for (const lockstep::ModuleKill& k : faults.kills) {
-    kills.push_back({{"module", k.module}, {"time_s", k.time_s}, {"done_at_s", done(k.module, cycle_at(k.time_s, period), false)}});
+    kills.push_back({{"module", k.module},
+                     {"time_s", k.time_s},
+                     {"done_at_s", done(k.module, cycle_at(k.time_s, period), false)}});
   }
   for (const lockstep::ModuleRevive& r : faults.revives) {
-    revives.push_back({{"module", r.module}, {"time_s", r.time_s}, {"done_at_s", done(r.module, cycle_at(r.time_s, period), true)}});
+    revives.push_back({{"module", r.module},
+                       {"time_s", r.time_s},
+                       {"done_at_s", done(r.module, cycle_at(r.time_s, period), true)}});
   }
   j["kills"] = kills;
   j["revives"] = revives;
@@ -294,9 +298,12 @@ void report_node_faults(const std::string& out, const NodeFaults& faults, const 
   fs::rename(staged, path, ec);
   if (ec) throw CommandError(path.string() + ": cannot replace it: " + ec.message());
   if (faults.frame_faults()) {
-    std::printf("hil: frame faults on the nodes' ports: %llu of %llu frames dropped (%.2f%%), %llu delayed (max %.3f ms)\n",
+    const double share =
+        frames.offered > 0 ? static_cast<double>(frames.dropped) / static_cast<double>(frames.offered) : 0.0;
+    std::printf("hil: frame faults on the nodes' ports: %llu of %llu frames dropped (%.2f%%), %llu delayed (max %.3f "
+                "ms)\n",
                 static_cast<unsigned long long>(frames.dropped), static_cast<unsigned long long>(frames.offered),
-                frames.offered > 0 ? 100.0 * static_cast<double>(frames.dropped) / static_cast<double>(frames.offered) : 0.0,
+                100.0 * share,
                 static_cast<unsigned long long>(frames.delayed), static_cast<double>(frames.max_delay_us) * 1e-3);
   }
 }
@@ -439,7 +446,9 @@ void run_hil_command(const HilCommand& cmd) {
   const hil::SupervisorOutcome outcome = hil::supervise(nodes, sim, options, stop);
   if (faults.any()) {
     for (int j = 1; faults.frame_faults() && j <= profile->modules; ++j) {
-      if (auto c = hil::read_frame_fault_counters(node_status(static_cast<std::size_t>(j)))) add_counters(frame_counts, *c);
+      if (auto c = hil::read_frame_fault_counters(node_status(static_cast<std::size_t>(j)))) {
+        add_counters(frame_counts, *c);
+      }
     }
     report_node_faults(cmd.run.out, faults, frame_counts, outcome.events, period);
   }

@@ -98,7 +98,8 @@ std::string first_line(const std::string& path);
 void frame_fault_text(const hal::FrameFaultCounters& c, char* out, std::size_t size) {
   if (size == 0) return;
   // The same words read_frame_fault_counters reads.
-  std::snprintf(out, size, "; frames offered=%llu dropped=%llu delayed=%llu delay_sum_us=%llu max_delay_us=%llu", static_cast<unsigned long long>(c.offered),
+  std::snprintf(out, size, "; frames offered=%llu dropped=%llu delayed=%llu delay_sum_us=%llu max_delay_us=%llu",
+                static_cast<unsigned long long>(c.offered),
                 static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.delayed),
                 static_cast<unsigned long long>(c.delay_sum_us), static_cast<unsigned long long>(c.max_delay_us));
 }
@@ -109,7 +110,10 @@ std::optional<hal::FrameFaultCounters> read_frame_fault_counters(const std::stri
   if (at == std::string::npos) return std::nullopt;
   unsigned long long v[5] = {};
   if (std::sscanf(line.c_str() + at,
-                  "; frames offered=%llu dropped=%llu delayed=%llu delay_sum_us=%llu max_delay_us=%llu", &v[0], &v[1], &v[2], &v[3], &v[4]) != 5) return std::nullopt;
+                  "; frames offered=%llu dropped=%llu delayed=%llu delay_sum_us=%llu max_delay_us=%llu", &v[0], &v[1],
+                  &v[2], &v[3], &v[4]) != 5) {
+    return std::nullopt;
+  }
   return hal::FrameFaultCounters{v[0], v[1], v[2], v[3], v[4]};
 }
 

@@ -100,8 +100,8 @@ TEST(FaultyPort, DropsAtTheGivenRateAndTheSameSeedGivesTheSamePattern) {
 
 TEST(FaultyPort, OnlyFramesOfTheGivenTypesAreLost) {
   Rig rig;
-  Faulty port(rig.receiver, rig.clock,
-              FrameFaults(0.5, 0, type_bit(protocol::MessageType::kSync) | type_bit(protocol::MessageType::kReward), 3));
+  const std::uint32_t types = type_bit(protocol::MessageType::kSync) | type_bit(protocol::MessageType::kReward);
+  Faulty port(rig.receiver, rig.clock, FrameFaults(0.5, 0, types, 3));
   const auto type_of = [](std::uint16_t i) {
     constexpr protocol::MessageType kCycle[4] = {protocol::MessageType::kSync, protocol::MessageType::kReward,
                                                  protocol::MessageType::kSample, protocol::MessageType::kStatus};

@@ -653,8 +653,8 @@ TEST(Hil, FrameLossAndJitterOnTheNodesPortsAreReported) {
   const auto offered = bus["deliveries_offered"].get<std::uint64_t>();
   EXPECT_GT(offered, 2000u) << bus;
   EXPECT_NEAR(bus["dropped_share"].get<double>(), 0.05, 0.015) << bus;
-  EXPECT_EQ(bus["deliveries_dropped"].get<std::uint64_t>(),
-            static_cast<std::uint64_t>(std::llround(bus["dropped_share"].get<double>() * static_cast<double>(offered))));
+  const double dropped = bus["dropped_share"].get<double>() * static_cast<double>(offered);
+  EXPECT_EQ(bus["deliveries_dropped"].get<std::uint64_t>(), static_cast<std::uint64_t>(std::llround(dropped)));
   EXPECT_GT(bus["deliveries_delayed"].get<std::uint64_t>(), offered * 8 / 10) << bus;
   EXPECT_LE(bus["max_delay_s"].get<double>(), 0.002);
   EXPECT_NEAR(bus["mean_delay_s"].get<double>(), 0.001, 0.0002) << bus;
