@@ -126,20 +126,52 @@ namespace {
 
 constexpr bool sample_flags_valid(bool no_rule, bool specific_rule) { return !(no_rule && specific_rule); }
 
+// SAMPLE's nibbles: a level 0..kSampleMaxLevel, or kSampleNibbleNone for kAbsentLevel.
+constexpr bool sample_level_or_absent(std::uint8_t level) { return level <= kSampleMaxLevel || level == kAbsentLevel; }
+constexpr std::uint8_t level_nibble(std::uint8_t level) { return level == kAbsentLevel ? kSampleNibbleNone : level; }
+constexpr std::uint8_t nibble_level(std::uint8_t nibble) { return nibble == kSampleNibbleNone ? kAbsentLevel : nibble; }
+constexpr std::uint8_t pack_nibbles(std::uint8_t low, std::uint8_t high) {
+  return static_cast<std::uint8_t>((low & 0x0Fu) | ((high & 0x0Fu) << 4u));
+}
+constexpr std::uint8_t low_nibble(std::uint8_t byte) { return static_cast<std::uint8_t>(byte & 0x0Fu); }
+constexpr std::uint8_t high_nibble(std::uint8_t byte) { return static_cast<std::uint8_t>(byte >> 4u); }
+// Input k's nibble of the two bytes from data[first] on (input 0 in the low nibble of data[first]).
+constexpr std::uint8_t nibble(const std::uint8_t* data, std::uint8_t first, std::uint8_t k) {
+  const std::uint8_t byte = data[first + k / 2];
+  return k % 2 == 0 ? low_nibble(byte) : high_nibble(byte);
+}
+
 }  // namespace
 
 CodecResult encode(const Sample& message, CanFrame& out) {
-  if (message.output > kMaxLevel) return out_of_range(2);
+  if (message.output > kSampleMaxLevel) return out_of_range(2);
   for (std::uint8_t k = 0; k < kMaxInputs; ++k) {
-    if (!is_level_or_absent(message.inputs[k])) return out_of_range(static_cast<std::uint8_t>(3 + k));
+    if (!sample_level_or_absent(message.inputs[k])) return out_of_range(static_cast<std::uint8_t>(3 + k / 2));
+  }
+  if (message.has_previous) {
+    if (message.previous_output > kSampleMaxLevel) return out_of_range(2);
+    for (std::uint8_t k = 0; k < kMaxInputs; ++k) {
+      if (!sample_level_or_absent(message.previous_inputs[k])) {
+        return out_of_range(static_cast<std::uint8_t>(5 + k / 2));
+      }
+    }
   }
   if (!sample_flags_valid(message.no_rule, message.specific_rule)) return out_of_range(7);
   CanFrame frame;
   const CodecResult started = start_frame(MessageType::kSample, message.node, kSampleLength, frame);
   if (!started.ok()) return started;
   le::put_u16(frame.data, message.cycle);
-  frame.data[2] = message.output;
-  for (std::uint8_t k = 0; k < kMaxInputs; ++k) frame.data[3 + k] = message.inputs[k];
+  const std::uint8_t previous_output = message.has_previous ? message.previous_output : kSampleNibbleNone;
+  frame.data[2] = pack_nibbles(message.output, previous_output);
+  frame.data[3] = pack_nibbles(level_nibble(message.inputs[0]), level_nibble(message.inputs[1]));
+  frame.data[4] = pack_nibbles(level_nibble(message.inputs[2]), level_nibble(message.inputs[3]));
+  if (message.has_previous) {
+    frame.data[5] = pack_nibbles(level_nibble(message.previous_inputs[0]), level_nibble(message.previous_inputs[1]));
+    frame.data[6] = pack_nibbles(level_nibble(message.previous_inputs[2]), level_nibble(message.previous_inputs[3]));
+  } else {
+    frame.data[5] = pack_nibbles(kSampleNibbleNone, kSampleNibbleNone);
+    frame.data[6] = pack_nibbles(kSampleNibbleNone, kSampleNibbleNone);
+  }
   frame.data[7] = static_cast<std::uint8_t>((message.no_rule ? kSampleNoRule : 0u) |
                                             (message.exploration ? kSampleExploration : 0u) |
                                             (message.specific_rule ? kSampleSpecificRule : 0u));
@@ -154,11 +186,21 @@ CodecResult decode(const CanFrame& frame, Sample& out) {
   Sample sample;
   sample.node = node;
   sample.cycle = le::get_u16(frame.data);
-  sample.output = frame.data[2];
-  if (sample.output > kMaxLevel) return out_of_range(2);
+  sample.output = low_nibble(frame.data[2]);
+  if (sample.output == kSampleNibbleNone) return out_of_range(2);  // a module always has an output
   for (std::uint8_t k = 0; k < kMaxInputs; ++k) {
-    sample.inputs[k] = frame.data[3 + k];
-    if (!is_level_or_absent(sample.inputs[k])) return out_of_range(static_cast<std::uint8_t>(3 + k));
+    sample.inputs[k] = nibble_level(nibble(frame.data, 3, k));
+  }
+  const std::uint8_t previous_output = high_nibble(frame.data[2]);
+  sample.has_previous = previous_output != kSampleNibbleNone;
+  if (sample.has_previous) {
+    sample.previous_output = previous_output;
+    for (std::uint8_t k = 0; k < kMaxInputs; ++k) {
+      sample.previous_inputs[k] = nibble_level(nibble(frame.data, 5, k));
+    }
+  } else if (frame.data[5] != 0xFF || frame.data[6] != 0xFF) {
+    // No previous sample: its inputs must say none too, so that a frame has one reading only.
+    return out_of_range(frame.data[5] != 0xFF ? 5 : 6);
   }
   const std::uint8_t flags = frame.data[7];
   sample.no_rule = (flags & kSampleNoRule) != 0;

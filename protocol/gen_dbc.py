@@ -69,6 +69,8 @@ NODE_STATES = [(0, "booting"), (1, "running"), (2, "learning_off"), (3, "error")
 STATUS_PAGES = [(0, "summary"), (1, "frame_errors"), (2, "learning_errors"), (3, "io_errors")]
 ABSENT_LEVEL = 255
 MAX_LEVEL = 63
+SAMPLE_MAX_LEVEL = 14
+SAMPLE_NONE = 15
 
 
 def can_id(function, node):
@@ -134,14 +136,21 @@ def cycle_signals():
             angle("vertical_target", 32, comment="Vertical (pitch) position target."),
             Signal("limp", 48, 1, comment="Motors off; targets ignored."),
         ]),
-        "SAMPLE": (8, "Output and quantized inputs of module j in cycle k: peers' delayed input and pooled "
-                      "experience.", [
+        "SAMPLE": (8, "Output and quantized inputs of module j in cycle k, and its SAMPLE of cycle k-1 repeated: "
+                      "peers' delayed input and pooled experience.", [
             Signal("cycle_low", 0, 16, comment="Low 16 bits of the cycle."),
-            Signal("output", 16, 8, lo=0, hi=MAX_LEVEL, comment="Output index."),
+            Signal("output", 16, 4, lo=0, hi=SAMPLE_MAX_LEVEL, comment="Output index."),
+            Signal("previous_output", 20, 4, lo=0, hi=SAMPLE_NONE,
+                   comment="Output index of cycle k-1, 15 = no previous sample.", values=[(SAMPLE_NONE, "none")]),
         ] + [
-            Signal("input%d" % (k + 1), 24 + 8 * k, 8, lo=0, hi=ABSENT_LEVEL,
-                   comment="Quantized level of input %d (0..63), 255 = absent." % (k + 1),
-                   values=[(ABSENT_LEVEL, "absent")])
+            Signal("input%d" % (k + 1), 24 + 4 * k, 4, lo=0, hi=SAMPLE_NONE,
+                   comment="Quantized level of input %d (0..14), 15 = absent." % (k + 1),
+                   values=[(SAMPLE_NONE, "absent")])
+            for k in range(4)
+        ] + [
+            Signal("previous_input%d" % (k + 1), 40 + 4 * k, 4, lo=0, hi=SAMPLE_NONE,
+                   comment="Quantized level of input %d in cycle k-1 (0..14), 15 = absent or no previous sample."
+                   % (k + 1), values=[(SAMPLE_NONE, "absent")])
             for k in range(4)
         ] + [
             Signal("no_rule", 56, 1, comment="No rule applied: the output was drawn at random."),

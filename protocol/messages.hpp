@@ -76,9 +76,15 @@ struct Motor {
   friend constexpr bool operator==(const Motor&, const Motor&) = default;
 };
 
-// SAMPLE from module j, DLC 8: [0..1] cycle low, [2] output index (0..63), [3..6] input levels (0..63 or
-// 0xFF absent), [7] flags. What peers take as delayed input and as pooled experience.
+// SAMPLE from module j, DLC 8: [0..1] cycle low, [2] output index (low nibble) and the previous cycle's (high
+// nibble), [3..4] input levels, a nibble each (input 1 in the low nibble of [3]), [5..6] the previous cycle's
+// input levels, [7] flags. What peers take as delayed input and as pooled experience. Each SAMPLE repeats the
+// module's SAMPLE of cycle k-1, so a peer that lost that one can still stage it (docs/protocol.md). A nibble
+// holds a level 0..kSampleMaxLevel, or kSampleNibbleNone: an absent input, or no previous sample (previous
+// output nibble, with all four previous input nibbles none too) when the module did not decide in cycle k-1.
 inline constexpr std::uint8_t kSampleLength = 8;
+inline constexpr std::uint8_t kSampleMaxLevel = 14;
+inline constexpr std::uint8_t kSampleNibbleNone = 0x0F;
 inline constexpr std::uint8_t kSampleNoRule = 0x01;        // no rule applied: the output was drawn at random
 inline constexpr std::uint8_t kSampleExploration = 0x02;   // exploration: random output despite a rule
 inline constexpr std::uint8_t kSampleSpecificRule = 0x04;  // the deciding rule was specific to this module
@@ -91,6 +97,10 @@ struct Sample {
   bool no_rule = false;        // kSampleNoRule
   bool exploration = false;    // kSampleExploration
   bool specific_rule = false;  // kSampleSpecificRule; never together with no_rule
+  // The module's SAMPLE of cycle `cycle - 1` (its output and inputs; the flags are not repeated), if it sent one.
+  bool has_previous = false;
+  std::uint8_t previous_output = 0;
+  std::array<std::uint8_t, kMaxInputs> previous_inputs = {kAbsentLevel, kAbsentLevel, kAbsentLevel, kAbsentLevel};
   friend constexpr bool operator==(const Sample&, const Sample&) = default;
 };
 

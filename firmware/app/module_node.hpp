@@ -149,6 +149,7 @@ class ModuleNode {
     decided_ = false;
     reward_in_ = false;
     feeder_reading_valid_ = false;
+    sent_any_ = false;
     horizon_.clear();
     // After a restart or a jump nothing heard before says who is alive now: every peer is, until silent.
     liveness_.restart();
@@ -295,14 +296,36 @@ class ModuleNode {
     }
     const auto j = static_cast<std::uint8_t>(s.node - 1);
     liveness_.heard(j);
-    core::Sample<Cap> sample;
-    sample.neuron = liveness_.role(j);  // the first live module's samples are the head's
-    sample.output = s.output;
-    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
-      sample.levels[k] = s.inputs[k] == protocol::kAbsentLevel ? core::kAbsent : s.inputs[k];
-    }
-    slot->samples[j] = sample;
+    slot->samples[j] = staged_sample(j, s.output, s.inputs);
     slot->present[j] = true;
+    if (s.has_previous) mend_sample(j, static_cast<std::uint16_t>(s.cycle - 1u), s);
+  }
+
+  // A peer's sample as this node stages it: the first live module's samples are the head's.
+  core::Sample<Cap> staged_sample(std::uint8_t j, std::uint8_t output,
+                                  const std::array<std::uint8_t, protocol::kMaxInputs>& inputs) const {
+    core::Sample<Cap> sample;
+    sample.neuron = liveness_.role(j);
+    sample.output = output;
+    for (std::size_t k = 0; k < Cap::kInputs; ++k) {
+      sample.levels[k] = inputs[k] == protocol::kAbsentLevel ? core::kAbsent : inputs[k];
+    }
+    return sample;
+  }
+
+  // Peer j's SAMPLE of cycle `cycle` (low bits), repeated by its next one: staged if this node lost it while the
+  // cycle still waits for its REWARD, or put into the cycle waiting for the rest of its reward horizon
+  // (mended_samples), so that this node's window gets the sample its peers' windows got.
+  void mend_sample(std::uint8_t j, std::uint16_t cycle, const protocol::Sample& s) {
+    const core::Sample<Cap> sample = staged_sample(j, s.previous_output, s.previous_inputs);
+    if (previous_.open && protocol::is_cycle(cycle, previous_.cycle)) {
+      if (previous_.present[j]) return;
+      previous_.samples[j] = sample;
+      previous_.present[j] = true;
+      ++counters_.mended_samples;
+      return;
+    }
+    if (horizon_.mend_sample(cycle, j, sample)) ++counters_.mended_samples;
   }
 
   void on_sensor(const protocol::CanFrame& frame, std::uint8_t node) {
@@ -431,7 +454,15 @@ class ModuleNode {
     out.no_rule = d.random && !d.explored;
     out.exploration = d.explored;
     out.specific_rule = !d.random && d.specific;
+    // It repeats this node's SAMPLE of the cycle before, if there was one, for a peer that lost it.
+    if (sent_any_ && protocol::cycle_low(current_.cycle - 1u) == last_sent_.cycle) {
+      out.has_previous = true;
+      out.previous_output = last_sent_.output;
+      out.previous_inputs = last_sent_.inputs;
+    }
     send(out);
+    last_sent_ = out;
+    sent_any_ = true;
 
     core::Sample<Cap> mine;
     mine.neuron = role_;
@@ -552,6 +583,9 @@ class ModuleNode {
   bool feeder_reading_valid_ = false;
   std::uint8_t last_output_ = 0;
   core::Decision<Cap> last_decision_{};
+  // The SAMPLE this node sent last, which the next one repeats (protocol/messages.hpp).
+  protocol::Sample last_sent_{};
+  bool sent_any_ = false;
 };
 
 }  // namespace vertebra::app

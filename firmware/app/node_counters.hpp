@@ -39,6 +39,7 @@ struct NodeCounters {
   std::uint32_t implied_syncs = 0;
   std::uint32_t estimated_phases = 0;
   std::uint32_t gapped_horizons = 0;  // cycles credited with fewer than H rewards (a REWARD in their horizon lost)
+  std::uint32_t mended_samples = 0;   // lost peer SAMPLEs taken from the next one's repeat (module_node.hpp)
   std::uint32_t mended_rewards = 0;   // lost rewards taken from the next REWARD's repeat (reward_horizon.hpp)
 };
 

@@ -101,6 +101,21 @@ class RewardHorizon {
     count_ = kept;
   }
 
+  // Neuron j's sample of cycle `cycle` (low bits), which the node lost and its sender repeated: it joins the
+  // waiting cycle that lacks it. False when no waiting cycle is that one, or it has j's sample already.
+  bool mend_sample(std::uint16_t cycle, std::uint8_t j, const core::Sample<Cap>& sample) {
+    if (j >= Cap::kNeurons) return false;
+    for (std::uint8_t i = 0; i < count_; ++i) {
+      Pending& p = pending_[i];
+      if (!protocol::is_cycle(cycle, p.cycle)) continue;
+      if (p.present[j]) return false;
+      p.samples[j] = sample;
+      p.present[j] = true;
+      return true;
+    }
+    return false;
+  }
+
  private:
   // A cycle waiting for the rest of its reward horizon.
   struct Pending {

@@ -42,6 +42,8 @@ namespace vertebra::app {
 
 using Cap = core::NodeCapacity;
 static_assert(Cap::kInputs <= protocol::kMaxInputs, "SAMPLE carries at most kMaxInputs levels");
+static_assert(Cap::kLevels - 1 <= protocol::kSampleMaxLevel && Cap::kOutputs - 1 <= protocol::kSampleMaxLevel,
+              "SAMPLE carries every level and output index in a nibble");
 static_assert(Cap::kNeurons <= protocol::kMaxModuleId, "every neuron needs a module id");
 
 enum class InputSource : std::uint8_t {

@@ -74,10 +74,9 @@ nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard)
 // The node counters that no STATUS page carries yet (the error pages are full): the liveness view's and those of
 // lost frames (docs/robustness.md). The in-process runner reads them off its nodes; over SocketCAN they are null,
 // so that both modes' module_stats have the same keys.
-inline constexpr const char* kNodeOnlyCounters[] = {"peers_lost",    "peers_back",       "rewirings",
-                                                    "role_changes",  "role_refusals",    "implied_syncs",
-                                                    "estimated_phases", "gapped_horizons", "mended_rewards",
-                                                    "feeder_module",    "plays_head"};
+inline constexpr const char* kNodeOnlyCounters[] = {
+    "peers_lost",       "peers_back",      "rewirings",      "role_changes",   "role_refusals", "implied_syncs",
+    "estimated_phases", "gapped_horizons", "mended_rewards", "mended_samples", "feeder_module", "plays_head"};
 
 // What a runner did with a module's learner image file before the first cycle: the one part of the report that
 // does not come from the frames. A node restores its image inside init(), before it is on the bus, and no

@@ -311,6 +311,54 @@ TEST(NodeExperience, ALostRewardIsMendedFromTheNextOnesRepeat) {
   EXPECT_EQ(h.node().learner().window_sample(20).reward, 9) << "cycle 4: (7 + 9 + 11) / 3";
 }
 
+// Each SAMPLE repeats its module's SAMPLE of the cycle before: a node that lost module 4's SAMPLE(2) stages it
+// from SAMPLE(3) (mended_samples), and its window is the one its peers got; its own SAMPLEs carry the repeat.
+TEST(NodeExperience, ALostPeerSampleIsMendedFromTheNextOnesRepeat) {
+  RobotProfile profile = test_snake();
+  profile.reward_horizon = 3;
+  Harness h(3);
+  h.start(profile, 3);
+  std::vector<protocol::Sample> mine;
+  for (std::uint32_t k = 0; k <= 7; ++k) {
+    h.sync(k, k == 0);
+    h.sensor(3, k, 0.0f);
+    if (k > 0) h.send(protocol::Reward{k - 1, 100, k >= 2 ? std::int16_t{100} : protocol::kNoPreviousReward});
+    h.poll();
+    const Sent sent = h.take();
+    mine.insert(mine.end(), sent.samples.begin(), sent.samples.end());
+    for (const std::uint8_t m : std::array<std::uint8_t, 4>{1, 2, 4, 5}) {
+      if (m == 4 && k == 2) continue;  // lost
+      protocol::Sample s;
+      s.node = m;
+      s.cycle = protocol::cycle_low(k);
+      s.output = static_cast<std::uint8_t>((k + m) % 5);
+      s.inputs = m == 1 ? snake_head_levels(kAbsent, 4) : snake_follower_levels(kAbsent);
+      s.no_rule = true;
+      if (k > 0) {
+        s.has_previous = true;
+        s.previous_output = static_cast<std::uint8_t>((k - 1 + m) % 5);
+        s.previous_inputs = s.inputs;
+      }
+      h.send(s);
+    }
+  }
+  EXPECT_EQ(h.node().counters().mended_samples, 1u);
+  EXPECT_EQ(h.node().counters().missing_samples, 0u);
+  // Cycles 0..4 have complete horizons by REWARD(6): 5 cycles of 5 samples, module 4's of cycle 2 among them.
+  ASSERT_EQ(h.node().learner().window_size(), 25u);
+  const core::Sample<Cap> mended = h.node().learner().window_sample(10 + 3);
+  EXPECT_EQ(mended.neuron, 3);
+  EXPECT_EQ(mended.output, (2 + 4) % 5);
+  // The node's own SAMPLE(k) repeats its SAMPLE(k-1); the first has nothing to repeat.
+  ASSERT_EQ(mine.size(), 8u);
+  EXPECT_FALSE(mine[0].has_previous);
+  for (std::size_t k = 1; k < mine.size(); ++k) {
+    ASSERT_TRUE(mine[k].has_previous) << k;
+    EXPECT_EQ(mine[k].previous_output, mine[k - 1].output) << k;
+    EXPECT_EQ(mine[k].previous_inputs, mine[k - 1].inputs) << k;
+  }
+}
+
 // With H = 1 a cycle whose REWARD was lost has nothing to be credited with: it is dropped.
 TEST(NodeExperience, ALostRewardDropsItsCycleWhenTheHorizonIsOne) {
   RobotProfile profile = test_snake();

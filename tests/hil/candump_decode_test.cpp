@@ -123,7 +123,7 @@ TEST(CandumpDecode, EveryMessageDecodesToTheCodecsFields) {
   EXPECT_EQ(sig(4, "cycle_low"), 513);
   EXPECT_EQ(sig(4, "output"), 3);
   EXPECT_EQ(sig(4, "input1"), 2);
-  EXPECT_EQ(sig(4, "input2"), 255);
+  EXPECT_EQ(sig(4, "input2"), 15);  // absent
   EXPECT_EQ(sig(4, "input3"), 7);
   EXPECT_EQ(sig(4, "exploration"), 1);
   EXPECT_EQ(sig(4, "no_rule"), 0);
@@ -162,7 +162,7 @@ TEST(CandumpDecode, FramesOutsideTheProtocolAreFlagged) {
   const std::vector<std::string> lines = {
       "(1.000000) vcan0 07E#010203",          // SYNC, wrong length
       "(1.000100) vcan0 1C1#00",              // reserved function: unknown identifier
-      "(1.000200) vcan0 144#050040FFFFFFFF00",// SAMPLE with output 64
+      "(1.000200) vcan0 144#0500FFFFFFFFFF00",// SAMPLE with output 15 (no output)
       "(1.000300) vcan0 12345678#11",         // extended identifier
   };
   int code = -1;
@@ -171,7 +171,7 @@ TEST(CandumpDecode, FramesOutsideTheProtocolAreFlagged) {
   ASSERT_EQ(out.size(), lines.size());
   EXPECT_NE(out[0]["problems"].dump().find("length 3"), std::string::npos) << out[0].dump();
   EXPECT_NE(out[1]["problems"].dump().find("unknown identifier"), std::string::npos) << out[1].dump();
-  EXPECT_NE(out[2]["problems"].dump().find("output=64 outside"), std::string::npos) << out[2].dump();
+  EXPECT_NE(out[2]["problems"].dump().find("output=15 outside"), std::string::npos) << out[2].dump();
   EXPECT_NE(out[3]["problems"].dump().find("extended"), std::string::npos) << out[3].dump();
   // Without --strict the same log is decoded with status 0.
   decode_log(dir, lines, &code);

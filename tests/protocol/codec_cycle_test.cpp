@@ -201,7 +201,7 @@ TEST(Sample, LayoutAndRoundTrip) {
   sample.node = 4;
   sample.cycle = 0x0102;
   sample.output = 3;
-  sample.inputs = {2, kAbsentLevel, 63, 0};
+  sample.inputs = {2, kAbsentLevel, kSampleMaxLevel, 0};
   sample.exploration = true;
   sample.specific_rule = true;
   CanFrame frame;
@@ -210,42 +210,70 @@ TEST(Sample, LayoutAndRoundTrip) {
   ASSERT_EQ(frame.length, kSampleLength);
   EXPECT_EQ(frame.data[0], 0x02);
   EXPECT_EQ(frame.data[1], 0x01);
-  EXPECT_EQ(frame.data[2], 3);
-  EXPECT_EQ(frame.data[3], 2);
-  EXPECT_EQ(frame.data[4], 0xFF);
-  EXPECT_EQ(frame.data[5], 63);
-  EXPECT_EQ(frame.data[6], 0);
+  EXPECT_EQ(frame.data[2], 0xF3);  // output 3, no previous sample
+  EXPECT_EQ(frame.data[3], 0xF2);  // input 1 = 2, input 2 absent
+  EXPECT_EQ(frame.data[4], 0x0E);  // input 3 = 14, input 4 = 0
+  EXPECT_EQ(frame.data[5], 0xFF);  // no previous inputs
+  EXPECT_EQ(frame.data[6], 0xFF);
   EXPECT_EQ(frame.data[7], kSampleExploration | kSampleSpecificRule);
   EXPECT_EQ(round_trip(sample), sample);
   sample.specific_rule = false;
   sample.no_rule = true;
-  sample.output = kMaxLevel;
+  sample.output = kSampleMaxLevel;
   EXPECT_EQ(round_trip(sample), sample);
+  // The previous cycle's sample, repeated.
+  sample.has_previous = true;
+  sample.previous_output = 6;
+  sample.previous_inputs = {kAbsentLevel, 1, 11, kAbsentLevel};
+  ASSERT_TRUE(encode(sample, frame).ok());
+  EXPECT_EQ(frame.data[2], 0x6E);
+  EXPECT_EQ(frame.data[5], 0x1F);
+  EXPECT_EQ(frame.data[6], 0xFB);
+  EXPECT_EQ(round_trip(sample), sample);
+  // A sample without a previous one ignores the previous fields: they are not sent.
+  sample.has_previous = false;
+  ASSERT_TRUE(encode(sample, frame).ok());
+  EXPECT_EQ(frame.data[2] >> 4, kSampleNibbleNone);
+  Sample back;
+  ASSERT_TRUE(decode(frame, back).ok());
+  EXPECT_FALSE(back.has_previous);
+  EXPECT_EQ(back.previous_inputs[2], kAbsentLevel);
 }
 
 TEST(Sample, RangeErrors) {
   Sample sample;
   sample.node = 1;
   CanFrame frame;
-  sample.output = kMaxLevel + 1;
+  sample.output = kSampleMaxLevel + 1;
   EXPECT_EQ(encode(sample, frame), CodecResult::failure(CodecStatus::kOutOfRange, 2));
   sample.output = kAbsentLevel;  // a module always has an output
   EXPECT_EQ(encode(sample, frame), CodecResult::failure(CodecStatus::kOutOfRange, 2));
   sample.output = 0;
-  sample.inputs[2] = 64;
-  EXPECT_EQ(encode(sample, frame), CodecResult::failure(CodecStatus::kOutOfRange, 5));
+  sample.inputs[2] = kSampleMaxLevel + 1;
+  EXPECT_EQ(encode(sample, frame), CodecResult::failure(CodecStatus::kOutOfRange, 4));
   sample.inputs[2] = 0;
+  sample.has_previous = true;
+  sample.previous_output = kSampleMaxLevel + 1;
+  EXPECT_EQ(encode(sample, frame), CodecResult::failure(CodecStatus::kOutOfRange, 2));
+  sample.previous_output = 0;
+  sample.previous_inputs[1] = 63;
+  EXPECT_EQ(encode(sample, frame), CodecResult::failure(CodecStatus::kOutOfRange, 5));
+  sample.previous_inputs[1] = 0;
   sample.no_rule = true;
   sample.specific_rule = true;
   EXPECT_EQ(encode(sample, frame), CodecResult::failure(CodecStatus::kOutOfRange, 7));
 
-  EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 64, 0, 0, 0, 0, 0})),
+  // Output nibble 15 is no output; with no previous sample its inputs must be none too.
+  EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 0xFF, 0, 0, 0xFF, 0xFF, 0})),
             CodecResult::failure(CodecStatus::kOutOfRange, 2));
-  EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 0, 0, 0, 0, 0xFE, 0})),
+  EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 0xF0, 0, 0, 0x0F, 0xFF, 0})),
+            CodecResult::failure(CodecStatus::kOutOfRange, 5));
+  EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 0xF0, 0, 0, 0xFF, 0xFE, 0})),
             CodecResult::failure(CodecStatus::kOutOfRange, 6));
-  EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 0, 0, 0, 0, 0, 0x08})),
+  EXPECT_TRUE(decode_as<Sample>(make_frame(0x141, {0, 0, 0x10, 0, 0, 0, 0, 0})).ok());  // a previous sample
+  EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 0xF0, 0, 0, 0xFF, 0xFF, 0x08})),
             CodecResult::failure(CodecStatus::kOutOfRange, 7));
-  EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 0, 0, 0, 0, 0, 0x05})),
+  EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 0xF0, 0, 0, 0xFF, 0xFF, 0x05})),
             CodecResult::failure(CodecStatus::kOutOfRange, 7));
   EXPECT_EQ(decode_as<Sample>(make_frame(0x141, {0, 0, 0, 0, 0, 0, 0})).status, CodecStatus::kWrongLength);
   EXPECT_EQ(decode_as<Sample>(make_frame(0x17F, {0, 0, 0, 0, 0, 0, 0, 0})).status, CodecStatus::kUnknownId);

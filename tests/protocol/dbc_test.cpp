@@ -264,24 +264,31 @@ TEST_F(DbcTest, CycleMessageSignals) {
     sample.node = j;
     sample.cycle = 0x2468;
     sample.output = 5;
-    sample.inputs = {1, 63, kAbsentLevel, 7};
+    sample.inputs = {1, kSampleMaxLevel, kAbsentLevel, 7};
     sample.exploration = true;
     sample.specific_rule = true;
     ASSERT_TRUE(encode(sample, frame).ok());
-    const double level_max = kAbsentLevel;
+    const double none = kSampleNibbleNone;
     check_signals(frame, -1,
-                  {{"cycle_low", plain(0x2468, kU16)}, {"output", plain(5, kMaxLevel)},
-                   {"input1", plain(1, level_max)}, {"input2", plain(63, level_max)},
-                   {"input3", plain(kAbsentLevel, level_max)}, {"input4", plain(7, level_max)},
+                  {{"cycle_low", plain(0x2468, kU16)}, {"output", plain(5, kSampleMaxLevel)},
+                   {"previous_output", plain(none, none)}, {"input1", plain(1, none)},
+                   {"input2", plain(kSampleMaxLevel, none)}, {"input3", plain(none, none)}, {"input4", plain(7, none)},
+                   {"previous_input1", plain(none, none)}, {"previous_input2", plain(none, none)},
+                   {"previous_input3", plain(none, none)}, {"previous_input4", plain(none, none)},
                    {"no_rule", flag(false)}, {"exploration", flag(true)}, {"specific_rule", flag(true)}});
     sample.no_rule = true;
     sample.exploration = false;
     sample.specific_rule = false;
+    sample.has_previous = true;
+    sample.previous_output = 2;
+    sample.previous_inputs = {0, kAbsentLevel, 11, 3};
     ASSERT_TRUE(encode(sample, frame).ok());
     check_signals(frame, -1,
-                  {{"cycle_low", plain(0x2468, kU16)}, {"output", plain(5, kMaxLevel)},
-                   {"input1", plain(1, level_max)}, {"input2", plain(63, level_max)},
-                   {"input3", plain(kAbsentLevel, level_max)}, {"input4", plain(7, level_max)},
+                  {{"cycle_low", plain(0x2468, kU16)}, {"output", plain(5, kSampleMaxLevel)},
+                   {"previous_output", plain(2, none)}, {"input1", plain(1, none)},
+                   {"input2", plain(kSampleMaxLevel, none)}, {"input3", plain(none, none)}, {"input4", plain(7, none)},
+                   {"previous_input1", plain(0, none)}, {"previous_input2", plain(none, none)},
+                   {"previous_input3", plain(11, none)}, {"previous_input4", plain(3, none)},
                    {"no_rule", flag(true)}, {"exploration", flag(false)}, {"specific_rule", flag(false)}});
   }
 }
