@@ -45,10 +45,11 @@ TEST(NodeBadFrames, MalformedFramesAreCountedAndIgnored) {
       frame(kSyncId, {2, 0, 0, 0, 0x01, 0}),                             // SYNC, DLC 6
       frame(kRewardId, {0, 0, 0, 0, 0x00, 0x80}),                        // REWARD of -32768 (not a speed)
       frame(kRewardId, {0, 0, 0, 0, 5}),                                 // REWARD, DLC 5
-      frame(id_of(protocol::MessageType::kSample, 2), {1, 0, 64, 1, 0xFF, 0xFF, 0xFF, 0}),  // output 64
-      frame(id_of(protocol::MessageType::kSample, 2), {1, 0, 1, 70, 0xFF, 0xFF, 0xFF, 0}),  // level 70
-      frame(id_of(protocol::MessageType::kSample, 2), {1, 0, 1, 1, 0xFF, 0xFF, 0xFF, 0x05}),  // no rule + specific
-      frame(id_of(protocol::MessageType::kSample, 2), {1, 0, 1, 1, 0xFF, 0xFF, 0xFF}),        // DLC 7
+      frame(id_of(protocol::MessageType::kSample, 2), {1, 0, 0xFF, 0xF1, 0xFF, 0xFF, 0xFF, 0}),  // no output
+      frame(id_of(protocol::MessageType::kSample, 2), {1, 0, 0xF1, 0xF1, 0xFF, 0x0F, 0xFF, 0}),  // previous inputs
+                                                                                                  // with no previous
+      frame(id_of(protocol::MessageType::kSample, 2), {1, 0, 0xF1, 0xF1, 0xFF, 0xFF, 0xFF, 0x05}),  // no rule + specific
+      frame(id_of(protocol::MessageType::kSample, 2), {1, 0, 0xF1, 0xF1, 0xFF, 0xFF, 0xFF}),        // DLC 7
       frame(id_of(protocol::MessageType::kSample, 4), {}),                                     // DLC 0
   };
   for (const protocol::CanFrame& f : malformed) h.send_frame(f);
