@@ -122,7 +122,7 @@ inline void check_counts_malformed_frames(hal::SocketCanPort& plant) {
       "0BE#04",              // REWARD, 1 byte instead of 6
       "0BE#040000000080",    // REWARD with reward -32768 (the one raw value outside the range)
       "07E#0500000080",      // SYNC with a reserved flag bit
-      "143#050040FFFFFFFF00",// SAMPLE from module 3 with output 64 (> 63)
+      "143#0500FFFFFFFFFF00",// SAMPLE from module 3 with no output (output nibble 15)
       "302#0201204E0000",    // service request to module 2: exploration 20000 (> 10000)
   };
   // Unknown: identifiers outside the message set.
