@@ -103,8 +103,8 @@ class Learner {
 
   // Makes this module's learner keep the rules of neuron `neuron` instead of its own (a module that takes over
   // another's role, the head's: docs/robustness.md). The window and its samples stay; rules that cannot apply to
-  // `neuron` are removed, the roots are kept, and the search starts its round again, so the new neuron's rules
-  // are found from the window as it is. False (nothing changed) when the learner is not a module's, not
+  // `neuron` are removed, the roots are kept, and the search starts its round again, so the rules of the role it
+  // now plays are found from the window as it is. False (nothing changed) when the learner is not a module's, not
   // configured, or `neuron` is outside the network, has another alphabet size, or would need more base rules
   // than the table holds.
   [[nodiscard]] bool set_own_neuron(std::uint8_t neuron) {

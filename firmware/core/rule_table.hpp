@@ -2,8 +2,8 @@
 // (RuleEntry). The search adds and drops rules, the decision reads them. Order is not meaningful, but it is
 // deterministic: a removal moves the last rule into the freed slot.
 //
-// Table full: a new rule replaces the stored non-base rule with the lowest estimate (ties: smaller support, then
-// the later slot) when the new rule is a base rule or its estimate is higher; otherwise it is not stored. Base
+// Table full: an incoming rule replaces the stored non-base rule with the lowest estimate (ties: smaller support,
+// then the later slot) when it is a base rule or its estimate is higher; otherwise it is not stored. Base
 // rules are never evicted. Estimates are compared exactly (cross-multiplied integers).
 #pragma once
 
