@@ -45,6 +45,14 @@ CodecResult encode(const StatusLearningErrors& message, CanFrame& out);
 CodecResult decode(const CanFrame& frame, StatusLearningErrors& out);
 CodecResult encode(const StatusIoErrors& message, CanFrame& out);
 CodecResult decode(const CanFrame& frame, StatusIoErrors& out);
+CodecResult encode(const StatusLiveness& message, CanFrame& out);
+CodecResult decode(const CanFrame& frame, StatusLiveness& out);
+CodecResult encode(const StatusHeadRole& message, CanFrame& out);
+CodecResult decode(const CanFrame& frame, StatusHeadRole& out);
+CodecResult encode(const StatusLostFrames& message, CanFrame& out);
+CodecResult decode(const CanFrame& frame, StatusLostFrames& out);
+CodecResult encode(const StatusMendedFrames& message, CanFrame& out);
+CodecResult decode(const CanFrame& frame, StatusMendedFrames& out);
 
 CodecResult encode(const ServiceRequest& message, CanFrame& out);
 CodecResult decode(const CanFrame& frame, ServiceRequest& out);

@@ -11,7 +11,8 @@ using detail::start_frame;
 
 namespace {
 
-// Every page: [0] page, [1] a byte (state on the summary page, 0 elsewhere), [2..7] three uint16.
+// Every page: [0] page, [1] a byte (the state on the summary page, the wiring on the liveness page, 0 elsewhere),
+// [2..7] three uint16.
 struct Page {
   std::uint8_t byte1 = 0;
   std::uint16_t values[3] = {};
@@ -28,7 +29,8 @@ CodecResult encode_page(std::uint8_t node, StatusPage page, const Page& content,
   return CodecResult::success();
 }
 
-// Decodes a frame of `page`; byte 1 must be 0 unless `byte1_limit` allows more (the summary's state).
+// Decodes a frame of `page`; byte 1 must be 0 unless `byte1_limit` allows more (the summary's state; the
+// liveness page checks its wiring byte itself).
 CodecResult decode_page(const CanFrame& frame, StatusPage page, std::uint8_t byte1_limit, std::uint8_t& node,
                         Page& content) {
   const CodecResult checked = check_frame(frame, MessageType::kStatus, kStatusLength, node);
@@ -106,6 +108,71 @@ CodecResult decode(const CanFrame& frame, StatusIoErrors& out) {
   const CodecResult result = decode_page(frame, StatusPage::kIoErrors, 0, node, page);
   if (!result.ok()) return result;
   out = StatusIoErrors{node, page.values[0], page.values[1], page.values[2]};
+  return CodecResult::success();
+}
+
+CodecResult encode(const StatusLiveness& message, CanFrame& out) {
+  if (!is_module_id(message.feeder_module)) return out_of_range(1);
+  const auto wiring =
+      static_cast<std::uint8_t>(message.feeder_module | (message.plays_head ? kWiringPlaysHead : 0u));
+  return encode_page(message.node, StatusPage::kLiveness,
+                     Page{wiring, {message.peers_lost, message.peers_back, message.rewirings}}, out);
+}
+
+CodecResult decode(const CanFrame& frame, StatusLiveness& out) {
+  std::uint8_t node = 0;
+  Page page;
+  const CodecResult result = decode_page(frame, StatusPage::kLiveness, 0xFF, node, page);
+  if (!result.ok()) return result;
+  const auto feeder = static_cast<std::uint8_t>(page.byte1 & kWiringFeederMask);
+  constexpr auto kWiringReserved = static_cast<std::uint8_t>(0xFFu ^ (kWiringFeederMask | kWiringPlaysHead));
+  const bool reserved = (page.byte1 & kWiringReserved) != 0;
+  if (reserved || !is_module_id(feeder)) return out_of_range(1);
+  out = StatusLiveness{node,           feeder,          (page.byte1 & kWiringPlaysHead) != 0,
+                       page.values[0], page.values[1], page.values[2]};
+  return CodecResult::success();
+}
+
+CodecResult encode(const StatusHeadRole& message, CanFrame& out) {
+  return encode_page(message.node, StatusPage::kHeadRole, Page{0, {message.role_changes, message.role_refusals, 0}},
+                     out);
+}
+
+CodecResult decode(const CanFrame& frame, StatusHeadRole& out) {
+  std::uint8_t node = 0;
+  Page page;
+  const CodecResult result = decode_page(frame, StatusPage::kHeadRole, 0, node, page);
+  if (!result.ok()) return result;
+  if (page.values[2] != 0) return out_of_range(6);  // reserved
+  out = StatusHeadRole{node, page.values[0], page.values[1]};
+  return CodecResult::success();
+}
+
+CodecResult encode(const StatusLostFrames& message, CanFrame& out) {
+  return encode_page(message.node, StatusPage::kLostFrames,
+                     Page{0, {message.implied_syncs, message.missing_sensors, message.estimated_phases}}, out);
+}
+
+CodecResult decode(const CanFrame& frame, StatusLostFrames& out) {
+  std::uint8_t node = 0;
+  Page page;
+  const CodecResult result = decode_page(frame, StatusPage::kLostFrames, 0, node, page);
+  if (!result.ok()) return result;
+  out = StatusLostFrames{node, page.values[0], page.values[1], page.values[2]};
+  return CodecResult::success();
+}
+
+CodecResult encode(const StatusMendedFrames& message, CanFrame& out) {
+  return encode_page(message.node, StatusPage::kMendedFrames,
+                     Page{0, {message.mended_samples, message.mended_rewards, message.gapped_horizons}}, out);
+}
+
+CodecResult decode(const CanFrame& frame, StatusMendedFrames& out) {
+  std::uint8_t node = 0;
+  Page page;
+  const CodecResult result = decode_page(frame, StatusPage::kMendedFrames, 0, node, page);
+  if (!result.ok()) return result;
+  out = StatusMendedFrames{node, page.values[0], page.values[1], page.values[2]};
   return CodecResult::success();
 }
 

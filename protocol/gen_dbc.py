@@ -66,7 +66,8 @@ PARAMS = read_params()
 RULE_RECORD_SEGMENTS = 5
 # protocol/messages.hpp
 NODE_STATES = [(0, "booting"), (1, "running"), (2, "learning_off"), (3, "error")]
-STATUS_PAGES = [(0, "summary"), (1, "frame_errors"), (2, "learning_errors"), (3, "io_errors")]
+STATUS_PAGES = [(0, "summary"), (1, "frame_errors"), (2, "learning_errors"), (3, "io_errors"), (4, "liveness"),
+                (5, "head_role"), (6, "lost_frames"), (7, "mended_frames")]
 ABSENT_LEVEL = 255
 MAX_LEVEL = 63
 SAMPLE_MAX_LEVEL = 14
@@ -161,14 +162,21 @@ def cycle_signals():
 
 
 def status_signals():
-    sig = [Signal("page", 0, 8, lo=0, hi=3, mux="M", comment="Page index.", values=STATUS_PAGES),
+    sig = [Signal("page", 0, 8, lo=0, hi=len(STATUS_PAGES) - 1, mux="M", comment="Page index.", values=STATUS_PAGES),
            Signal("state", 8, 8, lo=0, hi=3, mux="m0", values=NODE_STATES),
            Signal("common_rules", 16, 16, unit="rules", mux="m0", comment="Rules without P in the table."),
            Signal("specific_rules", 32, 16, unit="rules", mux="m0", comment="Rules with P = this module."),
            Signal("cycle_low", 48, 16, mux="m0", comment="Low 16 bits of the last SYNC seen.")]
     pages = {1: ["malformed_frames", "unknown_frames", "receive_overruns"],
              2: ["missing_rewards", "missing_samples", "table_overflows"],
-             3: ["send_failures", "storage_errors", "late_frames"]}
+             3: ["send_failures", "storage_errors", "late_frames"],
+             4: ["peers_lost", "peers_back", "rewirings"],
+             5: ["role_changes", "role_refusals"],
+             6: ["implied_syncs", "missing_sensors", "estimated_phases"],
+             7: ["mended_samples", "mended_rewards", "gapped_horizons"]}
+    sig += [Signal("feeder_module", 8, 6, lo=1, hi=MAX_MODULE_ID, mux="m4",
+                   comment="The module whose phase this one follows (its own id while it plays the head)."),
+            Signal("plays_head", 15, 1, mux="m4", comment="Set while the module plays the head.")]
     for page, names in pages.items():
         for i, name in enumerate(names):
             sig.append(Signal(name, 16 + 16 * i, 16, mux="m%d" % page,

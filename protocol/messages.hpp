@@ -112,8 +112,13 @@ enum class StatusPage : std::uint8_t {
   kFrameErrors = 1,     // [1] 0, [2..3] malformed frames, [4..5] unknown frames, [6..7] receive overruns
   kLearningErrors = 2,  // [1] 0, [2..3] missing rewards, [4..5] missing samples, [6..7] rule table overflows
   kIoErrors = 3,        // [1] 0, [2..3] send failures, [4..5] storage errors, [6..7] late frames
+  kLiveness = 4,        // [1] wiring, [2..3] peers lost, [4..5] peers back, [6..7] rewirings
+  kHeadRole = 5,        // [1] 0, [2..3] role changes, [4..5] role refusals, [6..7] 0 (reserved)
+  kLostFrames = 6,      // [1] 0, [2..3] implied SYNCs, [4..5] missing SENSORs, [6..7] estimated phases
+  kMendedFrames = 7,    // [1] 0, [2..3] mended SAMPLEs, [4..5] mended REWARDs, [6..7] gapped horizons
 };
-inline constexpr std::uint8_t kStatusPageCount = 4;
+inline constexpr std::uint8_t kStatusPageCount = 8;
+inline constexpr std::uint8_t kStatusErrorPageCount = kStatusPageCount - 1;  // every page but the summary
 
 enum class NodeState : std::uint8_t {
   kBooting = 0,
@@ -154,6 +159,45 @@ struct StatusIoErrors {
   std::uint16_t storage_errors = 0;  // failed save/load/erase of the rule table
   std::uint16_t late_frames = 0;     // frames for a cycle already closed
   friend constexpr bool operator==(const StatusIoErrors&, const StatusIoErrors&) = default;
+};
+
+// The liveness page's [1], the node's wiring now: bits 0..5 the module whose phase it follows (its feeder; its
+// own id while it plays the head), bit 6 reserved (0), bit 7 set while it plays the head.
+inline constexpr std::uint8_t kWiringFeederMask = 0x3F;
+inline constexpr std::uint8_t kWiringPlaysHead = 0x80;
+static_assert(kMaxModuleId <= kWiringFeederMask, "a module id must fit the wiring byte's feeder bits");
+
+struct StatusLiveness {
+  std::uint8_t node = 0;
+  std::uint8_t feeder_module = 0;  // 1..kMaxModuleId
+  bool plays_head = false;
+  std::uint16_t peers_lost = 0;    // peers taken for dead after two silent cycles
+  std::uint16_t peers_back = 0;    // of those, heard again
+  std::uint16_t rewirings = 0;     // changes of the feeder or of the role
+  friend constexpr bool operator==(const StatusLiveness&, const StatusLiveness&) = default;
+};
+
+struct StatusHeadRole {
+  std::uint8_t node = 0;
+  std::uint16_t role_changes = 0;   // took the head's role, or gave it back
+  std::uint16_t role_refusals = 0;  // role changes whose rules the learner could not take
+  friend constexpr bool operator==(const StatusHeadRole&, const StatusHeadRole&) = default;
+};
+
+struct StatusLostFrames {
+  std::uint8_t node = 0;
+  std::uint16_t implied_syncs = 0;     // cycles opened without their SYNC (by REWARD, or the joint's reading)
+  std::uint16_t missing_sensors = 0;   // decisions taken at the timeout without the cycle's SENSOR
+  std::uint16_t estimated_phases = 0;  // phase inputs estimated because the feeder's SAMPLE was not heard
+  friend constexpr bool operator==(const StatusLostFrames&, const StatusLostFrames&) = default;
+};
+
+struct StatusMendedFrames {
+  std::uint8_t node = 0;
+  std::uint16_t mended_samples = 0;   // lost peer SAMPLEs taken from the next SAMPLE's repeat
+  std::uint16_t mended_rewards = 0;   // lost REWARDs taken from the next REWARD's repeat
+  std::uint16_t gapped_horizons = 0;  // cycles credited with fewer rewards than the horizon
+  friend constexpr bool operator==(const StatusMendedFrames&, const StatusMendedFrames&) = default;
 };
 
 }  // namespace vertebra::protocol

@@ -497,7 +497,7 @@ class ModuleNode {
     s.cycle = protocol::cycle_low(current_.cycle);
     send(s);
     send_error_page(id_, current_.cycle, profile_.error_page_every, counters_, port_, learner_.counters(),
-                    [this](const auto& page) { this->send(page); });
+                    Wiring{feeder_, role_ == 0}, [this](const auto& page) { this->send(page); });
   }
 
   // --- Services -----------------------------------------------------------------------------------------------

@@ -221,9 +221,6 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
   Result<void> reported = files->report(facts, plant_node.failures(), cycle_stats, plan, readout);
   if (!reported) return reported.error();
   nlohmann::json& summary = files->summary();
-  for (nlohmann::json& module : summary["module_stats"]) {
-    for (const char* key : lockstep::kNodeOnlyCounters) module[key] = nullptr;
-  }
   const hal::CanPortCounters pc = port.counters();
   const double simulated_s = static_cast<double>(cycles_run) * period;
   summary["socketcan"] = {{"iface", options.iface},

@@ -233,8 +233,8 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
     };
   };
   ModuleReadout readout = read_out_modules(client, plant_node, plan, wait_for, [](const char*, int) {});
-  // The liveness and lost-frame counters are read off the nodes: no STATUS page carries them yet (the error
-  // pages are full), so these keys are the in-process run's alone (docs/robustness.md).
+  // The liveness and lost-frame counters are read off the nodes, exact at the run's end, in place of the
+  // STATUS pages' values (run_report.hpp, kNodeReadCounters).
   for (ModuleReport& report : readout.modules) {
     const Node& n = *modules[static_cast<std::size_t>(report.module - 1)].node;
     const app::NodeCounters& nc = n.counters();

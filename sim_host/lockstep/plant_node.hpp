@@ -56,6 +56,10 @@ struct ModuleHeard {
   std::optional<protocol::StatusFrameErrors> frame_errors;
   std::optional<protocol::StatusLearningErrors> learning_errors;
   std::optional<protocol::StatusIoErrors> io_errors;
+  std::optional<protocol::StatusLiveness> liveness;
+  std::optional<protocol::StatusHeadRole> head_role;
+  std::optional<protocol::StatusLostFrames> lost_frames;
+  std::optional<protocol::StatusMendedFrames> mended_frames;
 };
 
 struct FailureEvent {
@@ -291,6 +295,10 @@ class PlantNode {
           case protocol::StatusPage::kFrameErrors: keep_page(f, &ModuleHeard::frame_errors); return;
           case protocol::StatusPage::kLearningErrors: keep_page(f, &ModuleHeard::learning_errors); return;
           case protocol::StatusPage::kIoErrors: keep_page(f, &ModuleHeard::io_errors); return;
+          case protocol::StatusPage::kLiveness: keep_page(f, &ModuleHeard::liveness); return;
+          case protocol::StatusPage::kHeadRole: keep_page(f, &ModuleHeard::head_role); return;
+          case protocol::StatusPage::kLostFrames: keep_page(f, &ModuleHeard::lost_frames); return;
+          case protocol::StatusPage::kMendedFrames: keep_page(f, &ModuleHeard::mended_frames); return;
         }
         protocol::StatusSummary s;
         if (!protocol::decode(f, s).ok()) {

@@ -40,6 +40,10 @@ nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard)
   const auto& f = heard.frame_errors;
   const auto& l = heard.learning_errors;
   const auto& io = heard.io_errors;
+  const auto& live = heard.liveness;
+  const auto& role = heard.head_role;
+  const auto& lost = heard.lost_frames;
+  const auto& mended = heard.mended_frames;
   return {{"common_rules", view.common_rules},
           {"specific_rules", view.specific_rules},
           {"failed", view.failed},
@@ -53,7 +57,20 @@ nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard)
           {"table_overflows", field(l, &protocol::StatusLearningErrors::table_overflows)},
           {"send_failures", field(io, &protocol::StatusIoErrors::send_failures)},
           {"storage_errors", field(io, &protocol::StatusIoErrors::storage_errors)},
-          {"late_frames", field(io, &protocol::StatusIoErrors::late_frames)}};
+          {"late_frames", field(io, &protocol::StatusIoErrors::late_frames)},
+          {"peers_lost", field(live, &protocol::StatusLiveness::peers_lost)},
+          {"peers_back", field(live, &protocol::StatusLiveness::peers_back)},
+          {"rewirings", field(live, &protocol::StatusLiveness::rewirings)},
+          {"feeder_module", field(live, &protocol::StatusLiveness::feeder_module)},
+          {"plays_head", field(live, &protocol::StatusLiveness::plays_head)},
+          {"role_changes", field(role, &protocol::StatusHeadRole::role_changes)},
+          {"role_refusals", field(role, &protocol::StatusHeadRole::role_refusals)},
+          {"implied_syncs", field(lost, &protocol::StatusLostFrames::implied_syncs)},
+          {"missing_sensors", field(lost, &protocol::StatusLostFrames::missing_sensors)},
+          {"estimated_phases", field(lost, &protocol::StatusLostFrames::estimated_phases)},
+          {"mended_samples", field(mended, &protocol::StatusMendedFrames::mended_samples)},
+          {"mended_rewards", field(mended, &protocol::StatusMendedFrames::mended_rewards)},
+          {"gapped_horizons", field(mended, &protocol::StatusMendedFrames::gapped_horizons)}};
 }
 
 namespace report_detail {

@@ -65,16 +65,19 @@ nlohmann::json bus_summary(const hal::BusStats& stats, double seconds);
 
 // module_stats[i]'s counters, all from frames the plant node heard: `common_rules` and `specific_rules` (the
 // latest STATUS summary), `failed` (the plant's own verdict), `decisions` and `random_decisions` (the SAMPLE
-// frames: one per decision), and the counters of the latest STATUS error pages (`malformed_frames`,
-// `unknown_frames`, `receive_overruns`; `missing_rewards`, `missing_samples`, `table_overflows`;
-// `send_failures`, `storage_errors`, `late_frames`), null while no page of that kind was heard. The pages
-// rotate, one every `error_page_every` cycles, so their counters may be up to three rotations old.
+// frames: one per decision), and the counters of the latest STATUS error pages, null while no page of that kind
+// was heard: `malformed_frames`, `unknown_frames`, `receive_overruns`; `missing_rewards`, `missing_samples`,
+// `table_overflows`; `send_failures`, `storage_errors`, `late_frames`; the liveness page's `peers_lost`,
+// `peers_back`, `rewirings` and the wiring (`feeder_module`, `plays_head`); `role_changes`, `role_refusals`;
+// `implied_syncs`, `missing_sensors`, `estimated_phases`; `mended_samples`, `mended_rewards`,
+// `gapped_horizons`. The pages rotate, one every `error_page_every` cycles, so their counters may be up to
+// seven pages' time old.
 nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard);
 
-// The node counters that no STATUS page carries yet (the error pages are full): the liveness view's and those of
-// lost frames (docs/robustness.md). The in-process runner reads them off its nodes; over SocketCAN they are null,
-// so that both modes' module_stats have the same keys.
-inline constexpr const char* kNodeOnlyCounters[] = {
+// The counters of the liveness view and of lost frames that the in-process runner reads off its nodes once the
+// run is over, in place of the pages' values, which can be a rotation old (the other keys' staleness does not
+// matter to the fault benchmarks; these are what they look at). Over SocketCAN they are the pages' values.
+inline constexpr const char* kNodeReadCounters[] = {
     "peers_lost",       "peers_back",      "rewirings",      "role_changes",   "role_refusals", "implied_syncs",
     "estimated_phases", "gapped_horizons", "mended_rewards", "mended_samples", "feeder_module", "plays_head"};
 

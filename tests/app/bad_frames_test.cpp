@@ -255,7 +255,9 @@ TEST(NodeBadFrames, KeepsWorkingThroughARandomBurst) {
 
 TEST(NodeBadFrames, StatusErrorPagesCarryTheCounters) {
   RobotProfile profile = test_snake();
-  profile.error_page_every = 1;  // the page of cycle k is k % 3: frame errors, learning errors, I/O errors
+  // The page of cycle k is k % 7: frame errors, learning errors, I/O errors, liveness, head role, lost frames,
+  // mended frames.
+  profile.error_page_every = 1;
   Harness h(3, 64);
   h.start(profile, 3);
   const Sent s0 = h.cycle(3, 0, 0.0f, 0, true);
@@ -273,6 +275,10 @@ TEST(NodeBadFrames, StatusErrorPagesCarryTheCounters) {
   h.poll();
   const std::uint32_t overruns = h.node_port().counters().receive_overruns;
   EXPECT_EQ(overruns, 36u);
+  // Modules 1 and 2 speak once, then fall silent as module 4 does.
+  h.send(protocol::StatusSummary{1, protocol::NodeState::kRunning, 0, 0, 0});
+  h.send(protocol::StatusSummary{2, protocol::NodeState::kRunning, 0, 0, 0});
+  h.poll();
 
   // Cycle 1 gets no reward: the node acts at the timeout and the learning errors page says so.
   h.sync(1);
@@ -293,17 +299,44 @@ TEST(NodeBadFrames, StatusErrorPagesCarryTheCounters) {
   EXPECT_EQ(s2.io_errors[0], (protocol::StatusIoErrors{3, 0, 0, 1}));
   EXPECT_EQ(h.node().counters().missing_samples, 4u);
 
-  // Cycle 3: the frame errors page.
+  // Cycles 3 to 6: the liveness, head role, lost and mended frames pages. Modules 1, 2 and 4 were heard once and
+  // then silent for two cycles, so the node took them for dead (module 5, never heard, is presumed alive): with
+  // no live module before it, module 3 plays the head and follows its own phase.
   const Sent s3 = h.cycle(3, 3, 0.0f, 0);
-  ASSERT_EQ(s3.frame_errors.size(), 1u);
-  EXPECT_EQ(s3.frame_errors[0], (protocol::StatusFrameErrors{3, 3, 2, static_cast<std::uint16_t>(overruns)}));
-  EXPECT_EQ(h.node().counters().unknown_frames, 2u);
-  EXPECT_EQ(h.node().counters().malformed_frames, 3u);
-
-  // Cycle 4: the learning page again, now with 12 missing samples (cycles 1 to 3).
+  ASSERT_EQ(s3.liveness.size(), 1u);
+  EXPECT_TRUE(s3.frame_errors.empty());
+  const NodeCounters& c = h.node().counters();
+  EXPECT_EQ(s3.liveness[0], (protocol::StatusLiveness{3, 3, true, 3, 0, 1}));
+  EXPECT_EQ(c.peers_lost, 3u);
+  EXPECT_EQ(c.rewirings, 1u);
   const Sent s4 = h.cycle(3, 4, 0.0f, 0);
-  ASSERT_EQ(s4.learning_errors.size(), 1u);
-  EXPECT_EQ(s4.learning_errors[0], (protocol::StatusLearningErrors{3, 1, 12, 0}));
+  ASSERT_EQ(s4.head_role.size(), 1u);
+  EXPECT_EQ(s4.head_role[0], (protocol::StatusHeadRole{3, 1, 0}));
+  EXPECT_EQ(c.role_changes, 1u);
+  const Sent s5 = h.cycle(3, 5, 0.0f, 0);
+  ASSERT_EQ(s5.lost_frames.size(), 1u);
+  EXPECT_EQ(s5.lost_frames[0], (protocol::StatusLostFrames{3, static_cast<std::uint16_t>(c.implied_syncs),
+                                                           static_cast<std::uint16_t>(c.missing_sensors),
+                                                           static_cast<std::uint16_t>(c.estimated_phases)}));
+  EXPECT_EQ(c.missing_sensors, 0u) << "every cycle had its SENSOR";
+  const Sent s6 = h.cycle(3, 6, 0.0f, 0);
+  ASSERT_EQ(s6.mended_frames.size(), 1u);
+  EXPECT_EQ(s6.mended_frames[0], (protocol::StatusMendedFrames{3, 0, 0, static_cast<std::uint16_t>(c.gapped_horizons)}));
+
+  // Cycle 7: the frame errors page.
+  const Sent s7 = h.cycle(3, 7, 0.0f, 0);
+  ASSERT_EQ(s7.frame_errors.size(), 1u);
+  EXPECT_EQ(s7.frame_errors[0], (protocol::StatusFrameErrors{3, 3, 2, static_cast<std::uint16_t>(overruns)}));
+  EXPECT_EQ(c.unknown_frames, 2u);
+  EXPECT_EQ(c.malformed_frames, 3u);
+
+  // Cycle 8: the learning page again, now with the missing samples of cycles 1 to 7 (4 peers, then none once
+  // they were taken for dead).
+  const Sent s8 = h.cycle(3, 8, 0.0f, 0);
+  ASSERT_EQ(s8.learning_errors.size(), 1u);
+  EXPECT_EQ(s8.learning_errors[0],
+            (protocol::StatusLearningErrors{3, 1, static_cast<std::uint16_t>(c.missing_samples), 0}));
+  EXPECT_GE(c.missing_samples, 12u);
 }
 
 TEST(NodeBadFrames, ErrorPagesEveryNCycles) {
@@ -311,17 +344,30 @@ TEST(NodeBadFrames, ErrorPagesEveryNCycles) {
   profile.error_page_every = 4;
   Harness h(2);
   h.start(profile, 2);
-  std::vector<std::uint32_t> frame_pages, learning_pages, io_pages;
-  for (std::uint32_t k = 0; k < 24; ++k) {
+  std::vector<std::uint32_t> frame_pages, learning_pages, io_pages, liveness_pages, role_pages, lost_pages,
+      mended_pages;
+  for (std::uint32_t k = 0; k < 40; ++k) {
     const Sent s = h.cycle(2, k, 0.0f, 0, k == 0);
     ASSERT_EQ(s.summaries.size(), 1u);
+    const std::size_t pages = s.frame_errors.size() + s.learning_errors.size() + s.io_errors.size() +
+                              s.liveness.size() + s.head_role.size() + s.lost_frames.size() +
+                              s.mended_frames.size();
+    EXPECT_EQ(pages, k % 4 == 0 ? 1u : 0u) << "cycle " << k;
     if (!s.frame_errors.empty()) frame_pages.push_back(k);
     if (!s.learning_errors.empty()) learning_pages.push_back(k);
     if (!s.io_errors.empty()) io_pages.push_back(k);
+    if (!s.liveness.empty()) liveness_pages.push_back(k);
+    if (!s.head_role.empty()) role_pages.push_back(k);
+    if (!s.lost_frames.empty()) lost_pages.push_back(k);
+    if (!s.mended_frames.empty()) mended_pages.push_back(k);
   }
-  EXPECT_EQ(frame_pages, (std::vector<std::uint32_t>{0, 12}));
-  EXPECT_EQ(learning_pages, (std::vector<std::uint32_t>{4, 16}));
-  EXPECT_EQ(io_pages, (std::vector<std::uint32_t>{8, 20}));
+  EXPECT_EQ(frame_pages, (std::vector<std::uint32_t>{0, 28}));
+  EXPECT_EQ(learning_pages, (std::vector<std::uint32_t>{4, 32}));
+  EXPECT_EQ(io_pages, (std::vector<std::uint32_t>{8, 36}));
+  EXPECT_EQ(liveness_pages, (std::vector<std::uint32_t>{12}));
+  EXPECT_EQ(role_pages, (std::vector<std::uint32_t>{16}));
+  EXPECT_EQ(lost_pages, (std::vector<std::uint32_t>{20}));
+  EXPECT_EQ(mended_pages, (std::vector<std::uint32_t>{24}));
 }
 
 }  // namespace

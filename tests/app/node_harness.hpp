@@ -50,6 +50,10 @@ struct Sent {
   std::vector<protocol::StatusFrameErrors> frame_errors;
   std::vector<protocol::StatusLearningErrors> learning_errors;
   std::vector<protocol::StatusIoErrors> io_errors;
+  std::vector<protocol::StatusLiveness> liveness;
+  std::vector<protocol::StatusHeadRole> head_role;
+  std::vector<protocol::StatusLostFrames> lost_frames;
+  std::vector<protocol::StatusMendedFrames> mended_frames;
   std::vector<protocol::ServiceResponse> responses;
   std::vector<protocol::CanFrame> other;  // anything that did not decode as one of the above
 };
@@ -131,6 +135,10 @@ class Harness {
             case protocol::StatusPage::kFrameErrors: decoded = put(f, sent.frame_errors); break;
             case protocol::StatusPage::kLearningErrors: decoded = put(f, sent.learning_errors); break;
             case protocol::StatusPage::kIoErrors: decoded = put(f, sent.io_errors); break;
+            case protocol::StatusPage::kLiveness: decoded = put(f, sent.liveness); break;
+            case protocol::StatusPage::kHeadRole: decoded = put(f, sent.head_role); break;
+            case protocol::StatusPage::kLostFrames: decoded = put(f, sent.lost_frames); break;
+            case protocol::StatusPage::kMendedFrames: decoded = put(f, sent.mended_frames); break;
           }
           break;
         }

@@ -261,7 +261,7 @@ TEST(NodePersistence, TheIoErrorPageCarriesStorageErrors) {
   h.start(test_snake(), kModule);
   store.fail_next(hal::StorageStatus::kIoError);
   ASSERT_EQ(ask(h, ServiceRequest::save_rules(kModule)).status, ServiceError::kStorageFailed);
-  // Error pages rotate every error_page_every cycles (frame, learning, I/O): run until the I/O page comes.
+  // Error pages rotate every error_page_every cycles (frames, learning, I/O, ...): run until the I/O page comes.
   bool seen = false;
   for (std::uint32_t k = 0; k < 40 && !seen; ++k) {
     const Sent s = h.cycle(kModule, k, 0.0f, 0, k == 0);

@@ -123,7 +123,7 @@ TEST(NodePortFaults, TheIoPageCarriesEachRefusedSendOnce) {
   // On the in-process bus: the node's port is cut off the bus for one cycle (frames already queued stay
   // readable, its own sends are refused), then reconnected; the next I/O page reports what was refused.
   RobotProfile profile = test_snake();
-  profile.error_page_every = 1;  // cycle k carries page k % 3; cycle 2 the I/O page
+  profile.error_page_every = 1;  // cycle k carries page k % 7; cycle 2 the I/O page
   Harness h(3);
   h.start(profile, 3);
   h.cycle(3, 0, 0.0f, 0, true);

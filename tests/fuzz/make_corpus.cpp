@@ -93,6 +93,15 @@ void codecs() {
   StatusIoErrors io{};
   io.node = 1;
   write("fuzz_codecs", "status_io", frame_of(io));
+  StatusLiveness live{};
+  live.node = 4;
+  live.feeder_module = 2;
+  live.peers_lost = 1;
+  write("fuzz_codecs", "status_liveness", frame_of(live));
+  StatusMendedFrames mended{};
+  mended.node = 2;
+  mended.mended_samples = 3;
+  write("fuzz_codecs", "status_mended", frame_of(mended));
 }
 
 void rule_record() {

@@ -171,13 +171,9 @@ TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
     const nlohmann::json l_image = lm["image"];
     hm.erase("image");
     lm.erase("image");
-    // The counters no STATUS page carries: read off the nodes in process, null over SocketCAN.
-    for (const char* key : sim::lockstep::kNodeOnlyCounters) {
-      EXPECT_TRUE(hm[key].is_null()) << key;
-      EXPECT_FALSE(lm[key].is_null()) << key;
-      hm.erase(key);
-      lm.erase(key);
-    }
+    // The liveness and lost-frame counters: from the STATUS pages over SocketCAN, read off the nodes in process;
+    // a fault-free run has the same either way.
+    for (const char* key : sim::lockstep::kNodeReadCounters) EXPECT_FALSE(hm[key].is_null()) << key;
     EXPECT_EQ(hm, lm) << "module " << j + 1;
     EXPECT_EQ(hm["decisions"], 200) << "module " << j + 1;
     EXPECT_EQ(keys_of(h_image), (std::set<std::string>{"saved_rules", "saved_samples"})) << h_image.dump();
@@ -665,11 +661,12 @@ TEST(Hil, FrameLossAndJitterOnTheNodesPortsAreReported) {
 
 // --kill and --revive: the supervisor kills node 3 at 1 s of simulated time and starts it again at 1.5 s; the
 // simulator fails module 3 and takes it back, and the run ends ok (a kill asked for is no failure). A process
-// takes a second or two to start inside user-mode Linux on a loaded machine: the run leaves it 6.5 s.
+// takes a second or two to start inside user-mode Linux on a loaded machine: the run leaves it 6.5 s before
+// cycle 100, when the nodes' liveness pages go out the second time (one page every 10 cycles, seven in turn).
 TEST(Hil, AKilledAndRevivedNodeIsFailedAndTakenBack) {
   const std::string dir = work_dir("kill_revive");
   const std::string out = dir + "/run";
-  ASSERT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "8", "--seed", "6", "--out", out,
+  ASSERT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "11", "--seed", "6", "--out", out,
                  "--realtime", "--timeout-ms", "500", "--kill", "3@1", "--revive", "3@1.5"},
                 dir, "hil", 120s),
             0)
@@ -679,7 +676,7 @@ TEST(Hil, AKilledAndRevivedNodeIsFailedAndTakenBack) {
   EXPECT_NE(hil_out.find("hil: node 3 started again (pid "), std::string::npos) << hil_out;
   const nlohmann::json s = read_json(out + "/summary.json");
   ASSERT_TRUE(s.is_object()) << "no summary.json";
-  EXPECT_EQ(s["socketcan"]["cycles"], 80);
+  EXPECT_EQ(s["socketcan"]["cycles"], 110);
   // Module 3: failed once, from the kill on, then back after the revive. Any other module may only have
   // answered late once (failed and recovered in the same way on a loaded machine).
   std::vector<nlohmann::json> three;
@@ -693,6 +690,13 @@ TEST(Hil, AKilledAndRevivedNodeIsFailedAndTakenBack) {
   EXPECT_TRUE(three[1]["recovered"].get<bool>());
   EXPECT_GE(three[1]["cycle"].get<int>(), 15);
   EXPECT_FALSE(s["module_stats"][2]["failed"].get<bool>()) << "module 3 ends the run alive";
+  // The other nodes' liveness pages say it: module 4 lost its feeder, re-wired to module 2 and back again.
+  const nlohmann::json& four = s["module_stats"][3];
+  EXPECT_GE(four["peers_lost"].get<int>(), 1) << four;
+  EXPECT_GE(four["peers_back"].get<int>(), 1) << four;
+  EXPECT_GE(four["rewirings"].get<int>(), 2) << four;
+  EXPECT_EQ(four["feeder_module"], 3) << four;
+  EXPECT_FALSE(four["plays_head"].get<bool>()) << four;
   const nlohmann::json& faults = s["faults"];
   ASSERT_EQ(faults["kills"].size(), 1u) << faults;
   EXPECT_EQ(faults["kills"][0]["module"], 3);

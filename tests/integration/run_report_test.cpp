@@ -38,7 +38,10 @@ using Node = app::ModuleNode<Port, Joint, hal::ManualClock>;
 const std::set<std::string> kCounterKeys = {
     "common_rules",   "specific_rules",  "failed",           "decisions",       "random_decisions",
     "malformed_frames", "unknown_frames", "receive_overruns", "missing_rewards", "missing_samples",
-    "table_overflows", "send_failures",  "storage_errors",   "late_frames"};
+    "table_overflows", "send_failures",  "storage_errors",   "late_frames",     "peers_lost",
+    "peers_back",      "rewirings",      "feeder_module",    "plays_head",      "role_changes",
+    "role_refusals",   "implied_syncs",  "missing_sensors",  "estimated_phases", "mended_samples",
+    "mended_rewards",  "gapped_horizons"};
 
 std::set<std::string> keys_of(const nlohmann::json& object) {
   std::set<std::string> keys;
@@ -73,9 +76,9 @@ TEST(RunReport, TheCountersFromTheFramesAreTheNodesOwn) {
   short_reward.id = protocol::make_id(protocol::MessageType::kReward, protocol::kPlantNodeId);  // too short to decode
   short_reward.length = 1;
 
-  // 70 cycles: every disturbance is over by cycle 16, and the last pages of each kind go out at cycles 40
-  // (learning), 50 (I/O) and 60 (frames).
-  constexpr std::uint32_t kCycles = 70;
+  // 140 cycles: every disturbance is over by cycle 16, and the seven error pages go out twice, the second time
+  // at cycles 70 (frames) to 130 (mended frames).
+  constexpr std::uint32_t kCycles = 140;
   for (std::uint32_t k = 0; k < kCycles; ++k) {
     clock.set_us(static_cast<std::uint64_t>(std::llround(plant.time() * 1e6)));
     plant_node.begin_cycle(k, k == 0, true);
@@ -98,6 +101,8 @@ TEST(RunReport, TheCountersFromTheFramesAreTheNodesOwn) {
   long unknown_sum = 0;
   long malformed_sum = 0;
   long missing_samples_sum = 0;
+  long peers_lost_sum = 0;
+  long rewirings_sum = 0;
   for (std::size_t j = 0; j < nodes.size(); ++j) {
     const Node& n = *nodes[j];
     const app::NodeCounters& nc = n.counters();
@@ -119,6 +124,21 @@ TEST(RunReport, TheCountersFromTheFramesAreTheNodesOwn) {
     EXPECT_EQ(c["send_failures"], nc.send_failures);
     EXPECT_EQ(c["storage_errors"], nc.storage_errors);
     EXPECT_EQ(c["late_frames"], nc.late_frames);
+    EXPECT_EQ(c["peers_lost"], nc.peers_lost);
+    EXPECT_EQ(c["peers_back"], nc.peers_back);
+    EXPECT_EQ(c["rewirings"], nc.rewirings);
+    EXPECT_EQ(c["feeder_module"], n.feeder() + 1);
+    EXPECT_EQ(c["plays_head"], n.role() == 0);
+    EXPECT_EQ(c["role_changes"], nc.role_changes);
+    EXPECT_EQ(c["role_refusals"], nc.role_refusals);
+    EXPECT_EQ(c["implied_syncs"], nc.implied_syncs);
+    EXPECT_EQ(c["missing_sensors"], nc.missing_sensors);
+    EXPECT_EQ(c["estimated_phases"], nc.estimated_phases);
+    EXPECT_EQ(c["mended_samples"], nc.mended_samples);
+    EXPECT_EQ(c["mended_rewards"], nc.mended_rewards);
+    EXPECT_EQ(c["gapped_horizons"], nc.gapped_horizons);
+    peers_lost_sum += c["peers_lost"].get<long>();
+    rewirings_sum += c["rewirings"].get<long>();
     unknown_sum += c["unknown_frames"].get<long>();
     malformed_sum += c["malformed_frames"].get<long>();
     missing_samples_sum += c["missing_samples"].get<long>();
@@ -127,24 +147,28 @@ TEST(RunReport, TheCountersFromTheFramesAreTheNodesOwn) {
   EXPECT_EQ(unknown_sum, 5 * 3);
   EXPECT_EQ(malformed_sum, 5 * 3);
   EXPECT_GT(missing_samples_sum, 0);
+  EXPECT_EQ(peers_lost_sum, 4) << "every other module took module 3 for dead once";
+  EXPECT_GT(rewirings_sum, 0) << "module 4 followed module 2 while module 3 was silent";
   EXPECT_EQ(plant_node.heard()[2].samples, kCycles - 3) << "module 3 was silent in three cycles";
 }
 
 TEST(RunReport, EveryModuleEntryHasTheSameKeysWhateverTheRunsLength) {
-  // 1 s: only the frame-errors page of cycle 0 was heard, so the other pages' counters are null; 4 s: all.
-  for (const double seconds : {1.0, 4.0}) {
+  // 1 s: only the frame-errors page of cycle 0 was heard, so the other pages' counters are null; 7 s: all.
+  for (const double seconds : {1.0, 7.0}) {
     SCOPED_TRACE(std::to_string(seconds) + " s");
     const nlohmann::json s = learn("snake6", seconds, 2, scratch_dir(std::to_string(static_cast<int>(seconds))));
     ASSERT_EQ(s.value("module_stats", nlohmann::json::array()).size(), 5u) << s.dump(2);
     for (const nlohmann::json& m : s["module_stats"]) {
       std::set<std::string> expected = kCounterKeys;
       expected.insert({"module", "rule_table_size", "laws"});
-      for (const char* key : kNodeOnlyCounters) expected.insert(key);  // the in-process run's, from the nodes
       EXPECT_EQ(keys_of(m), expected) << m.dump();
+      // The counters the in-process runner reads off its nodes are there whatever the pages said.
+      for (const char* key : kNodeReadCounters) EXPECT_FALSE(m[key].is_null()) << key;
       EXPECT_EQ(m["decisions"].get<long>(), std::lround(seconds * 10)) << m.dump();
       EXPECT_TRUE(m["unknown_frames"].is_number()) << m.dump();
       EXPECT_EQ(m["missing_samples"].is_null(), seconds < 2.0) << m.dump();
       EXPECT_EQ(m["late_frames"].is_null(), seconds < 3.0) << m.dump();
+      EXPECT_EQ(m["missing_sensors"].is_null(), seconds < 6.0) << m.dump();
     }
   }
 }

@@ -67,6 +67,78 @@ TEST(Status, CounterPagesRoundTrip) {
   EXPECT_EQ(page, StatusPage::kIoErrors);
 }
 
+TEST(Status, LivenessPageLayoutAndRoundTrip) {
+  // Module 5 follows module 3 (4 is dead), and does not play the head.
+  const StatusLiveness live{5, 3, false, 0x0102, 7, 0xFFFF};
+  CanFrame frame;
+  ASSERT_TRUE(encode(live, frame).ok());
+  EXPECT_EQ(frame.id, 0x785u);
+  const std::uint8_t expected[8] = {4, 3, 0x02, 0x01, 7, 0, 0xFF, 0xFF};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(frame.data[i], expected[i]) << "byte " << i;
+  StatusLiveness out;
+  ASSERT_TRUE(decode(frame, out).ok());
+  EXPECT_EQ(out, live);
+  // A stand-in head follows its own phase: bit 7 set, its own id in the feeder bits.
+  const StatusLiveness head{kMaxModuleId, kMaxModuleId, true, 1, 0, 2};
+  ASSERT_TRUE(encode(head, frame).ok());
+  EXPECT_EQ(frame.data[1], 0x80 | kMaxModuleId);
+  ASSERT_TRUE(decode(frame, out).ok());
+  EXPECT_EQ(out, head);
+  // The feeder must be a module id.
+  EXPECT_EQ(encode(StatusLiveness{5, 0, false, 0, 0, 0}, frame), CodecResult::failure(CodecStatus::kOutOfRange, 1));
+  EXPECT_EQ(encode(StatusLiveness{5, kMaxModuleId + 1, false, 0, 0, 0}, frame),
+            CodecResult::failure(CodecStatus::kOutOfRange, 1));
+}
+
+TEST(Status, HeadRoleAndLostFramePagesRoundTrip) {
+  CanFrame frame;
+  const StatusHeadRole role{2, 3, 1};
+  ASSERT_TRUE(encode(role, frame).ok());
+  const std::uint8_t role_bytes[8] = {5, 0, 3, 0, 1, 0, 0, 0};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(frame.data[i], role_bytes[i]) << "byte " << i;
+  StatusHeadRole r;
+  ASSERT_TRUE(decode(frame, r).ok());
+  EXPECT_EQ(r, role);
+
+  const StatusLostFrames lost{2, 10, 11, 65535};
+  ASSERT_TRUE(encode(lost, frame).ok());
+  EXPECT_EQ(frame.data[0], 6);
+  StatusLostFrames l;
+  ASSERT_TRUE(decode(frame, l).ok());
+  EXPECT_EQ(l, lost);
+
+  const StatusMendedFrames mended{2, 12, 13, 14};
+  ASSERT_TRUE(encode(mended, frame).ok());
+  const std::uint8_t mended_bytes[8] = {7, 0, 12, 0, 13, 0, 14, 0};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(frame.data[i], mended_bytes[i]) << "byte " << i;
+  StatusMendedFrames m;
+  ASSERT_TRUE(decode(frame, m).ok());
+  EXPECT_EQ(m, mended);
+  StatusPage page = StatusPage::kSummary;
+  ASSERT_TRUE(status_page(frame, page).ok());
+  EXPECT_EQ(page, StatusPage::kMendedFrames);
+}
+
+TEST(Status, NewPagesDecodeErrors) {
+  const std::uint32_t id = 0x781;
+  StatusLiveness live;
+  // Feeder 0, feeder above kMaxModuleId, the reserved bit 6.
+  EXPECT_EQ(decode(make_frame(id, {4, 0x80, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 1));
+  EXPECT_EQ(decode(make_frame(id, {4, 61, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 1));
+  EXPECT_EQ(decode(make_frame(id, {4, 0x41, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 1));
+  EXPECT_EQ(decode(make_frame(id, {5, 1, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 0));
+  // The head role page's reserved byte 1 and field [6..7].
+  StatusHeadRole role;
+  EXPECT_EQ(decode(make_frame(id, {5, 1, 0, 0, 0, 0, 0, 0}), role), CodecResult::failure(CodecStatus::kOutOfRange, 1));
+  EXPECT_EQ(decode(make_frame(id, {5, 0, 0, 0, 0, 0, 0, 1}), role), CodecResult::failure(CodecStatus::kOutOfRange, 6));
+  StatusLostFrames lost;
+  EXPECT_EQ(decode(make_frame(id, {6, 2, 0, 0, 0, 0, 0, 0}), lost), CodecResult::failure(CodecStatus::kOutOfRange, 1));
+  StatusMendedFrames mended;
+  EXPECT_EQ(decode(make_frame(id, {6, 0, 0, 0, 0, 0, 0, 0}), mended),
+            CodecResult::failure(CodecStatus::kOutOfRange, 0));
+  EXPECT_EQ(decode(make_frame(id, {7, 0, 0, 0, 0, 0, 0}), mended).status, CodecStatus::kWrongLength);
+}
+
 TEST(Status, DecodeErrors) {
   const std::uint32_t id = 0x781;
   // A page decoder given another page.
@@ -80,7 +152,7 @@ TEST(Status, DecodeErrors) {
             CodecResult::failure(CodecStatus::kOutOfRange, 1));
   // An unknown page.
   StatusPage page;
-  EXPECT_EQ(status_page(make_frame(id, {4, 0, 0, 0, 0, 0, 0, 0}), page),
+  EXPECT_EQ(status_page(make_frame(id, {8, 0, 0, 0, 0, 0, 0, 0}), page),
             CodecResult::failure(CodecStatus::kOutOfRange, 0));
   EXPECT_EQ(status_page(make_frame(id, {0, 0, 0, 0, 0, 0, 0}), page).status, CodecStatus::kWrongLength);
   EXPECT_EQ(status_page(make_frame(0x141, {0, 0, 0, 0, 0, 0, 0, 0}), page).status, CodecStatus::kWrongType);

@@ -314,6 +314,22 @@ TEST_F(DbcTest, StatusPages) {
     check_signals(frame, 3,
                   {{"page", plain(3, page_max)}, {"send_failures", counter(77)}, {"storage_errors", counter(88)},
                    {"late_frames", counter(65535)}});
+    const std::uint8_t feeder = j == 1 ? 1 : static_cast<std::uint8_t>(j - 1);
+    ASSERT_TRUE(encode(StatusLiveness{j, feeder, j == 1, 1, 2, 3}, frame).ok());
+    check_signals(frame, 4,
+                  {{"page", plain(4, page_max)}, {"feeder_module", {static_cast<double>(feeder), 1, kMaxModuleId, ""}},
+                   {"plays_head", flag(j == 1)}, {"peers_lost", counter(1)}, {"peers_back", counter(2)},
+                   {"rewirings", counter(3)}});
+    ASSERT_TRUE(encode(StatusHeadRole{j, 4, 5}, frame).ok());
+    check_signals(frame, 5, {{"page", plain(5, page_max)}, {"role_changes", counter(4)}, {"role_refusals", counter(5)}});
+    ASSERT_TRUE(encode(StatusLostFrames{j, 6, 7, 8}, frame).ok());
+    check_signals(frame, 6,
+                  {{"page", plain(6, page_max)}, {"implied_syncs", counter(6)}, {"missing_sensors", counter(7)},
+                   {"estimated_phases", counter(8)}});
+    ASSERT_TRUE(encode(StatusMendedFrames{j, 9, 10, 65535}, frame).ok());
+    check_signals(frame, 7,
+                  {{"page", plain(7, page_max)}, {"mended_samples", counter(9)}, {"mended_rewards", counter(10)},
+                   {"gapped_horizons", counter(65535)}});
   }
 }
 
