@@ -77,7 +77,7 @@ inline CycleSeen drive_cycle(hal::SocketCanPort& plant, std::uint32_t k, bool ep
       }
     }
   }
-  // Every 10th cycle an error page follows the summary (the frame-errors page on cycles 0, 30, 60, ...).
+  // Every 10th cycle an error page follows the summary (the frame-errors page on cycles 0, 70, 140, ...).
   const bool page_due = k % 10 == 0;
   bool page_in = !page_due;
   const auto page_deadline = std::chrono::steady_clock::now() + (page_due ? 5s : 20ms);
@@ -113,7 +113,7 @@ inline bool ping(hal::SocketCanPort& plant) {
 }
 
 // Sends malformed, unknown and foreign frames at module kNode (which must be answering), then drives it for
-// cycles 5..30 and checks that it kept deciding and that its frame-errors STATUS page counts exactly the
+// cycles 5..70 and checks that it kept deciding and that its frame-errors STATUS page counts exactly the
 // malformed and unknown ones.
 inline void check_counts_malformed_frames(hal::SocketCanPort& plant) {
   // Malformed: known identifiers whose frames do not decode (wrong length, values out of range).
@@ -148,14 +148,14 @@ inline void check_counts_malformed_frames(hal::SocketCanPort& plant) {
   }
   EXPECT_TRUE(refused);
 
-  // The node keeps deciding; its frame-errors STATUS page (every 30th cycle, from cycle 30 on) shows the counts.
+  // The node keeps deciding; its frame-errors STATUS page (every 70th cycle, from cycle 70 on) shows the counts.
   std::optional<protocol::StatusFrameErrors> errors;
-  for (std::uint32_t k = 5; k <= 30; ++k) {
+  for (std::uint32_t k = 5; k <= 70; ++k) {
     const CycleSeen seen = drive_cycle(plant, k, false, true);
     ASSERT_TRUE(seen.motor) << "no MOTOR for cycle " << k << " after the malformed frames";
     if (seen.frame_errors) errors = seen.frame_errors;
   }
-  ASSERT_TRUE(errors.has_value()) << "no frame-errors STATUS page by cycle 30";
+  ASSERT_TRUE(errors.has_value()) << "no frame-errors STATUS page by cycle 70";
   EXPECT_EQ(errors->node, kNode);
   EXPECT_EQ(errors->malformed_frames, malformed.size());
   EXPECT_EQ(errors->unknown_frames, unknown.size());
