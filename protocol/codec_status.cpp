@@ -133,18 +133,17 @@ CodecResult decode(const CanFrame& frame, StatusLiveness& out) {
   return CodecResult::success();
 }
 
-CodecResult encode(const StatusHeadRole& message, CanFrame& out) {
-  return encode_page(message.node, StatusPage::kHeadRole, Page{0, {message.role_changes, message.role_refusals, 0}},
+CodecResult encode(const StatusRoleAndJoint& message, CanFrame& out) {
+  return encode_page(message.node, StatusPage::kRoleAndJoint, Page{0, {message.role_changes, message.role_refusals, message.joint_stalls}},
                      out);
 }
 
-CodecResult decode(const CanFrame& frame, StatusHeadRole& out) {
+CodecResult decode(const CanFrame& frame, StatusRoleAndJoint& out) {
   std::uint8_t node = 0;
   Page page;
-  const CodecResult result = decode_page(frame, StatusPage::kHeadRole, 0, node, page);
+  const CodecResult result = decode_page(frame, StatusPage::kRoleAndJoint, 0, node, page);
   if (!result.ok()) return result;
-  if (page.values[2] != 0) return out_of_range(6);  // reserved
-  out = StatusHeadRole{node, page.values[0], page.values[1]};
+  out = StatusRoleAndJoint{node, page.values[0], page.values[1], page.values[2]};
   return CodecResult::success();
 }
 

@@ -67,7 +67,7 @@ RULE_RECORD_SEGMENTS = 5
 # protocol/messages.hpp
 NODE_STATES = [(0, "booting"), (1, "running"), (2, "learning_off"), (3, "error")]
 STATUS_PAGES = [(0, "summary"), (1, "frame_errors"), (2, "learning_errors"), (3, "io_errors"), (4, "liveness"),
-                (5, "head_role"), (6, "lost_frames"), (7, "mended_frames")]
+                (5, "role_and_joint"), (6, "lost_frames"), (7, "mended_frames")]
 ABSENT_LEVEL = 255
 MAX_LEVEL = 63
 SAMPLE_MAX_LEVEL = 14
@@ -171,7 +171,7 @@ def status_signals():
              2: ["missing_rewards", "missing_samples", "table_overflows"],
              3: ["send_failures", "storage_errors", "late_frames"],
              4: ["peers_lost", "peers_back", "rewirings"],
-             5: ["role_changes", "role_refusals"],
+             5: ["role_changes", "role_refusals", "joint_stalls"],
              6: ["implied_syncs", "missing_sensors", "estimated_phases"],
              7: ["mended_samples", "mended_rewards", "gapped_horizons"]}
     sig += [Signal("feeder_module", 8, 6, lo=1, hi=MAX_MODULE_ID, mux="m4",

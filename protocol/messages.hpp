@@ -113,7 +113,7 @@ enum class StatusPage : std::uint8_t {
   kLearningErrors = 2,  // [1] 0, [2..3] missing rewards, [4..5] missing samples, [6..7] rule table overflows
   kIoErrors = 3,        // [1] 0, [2..3] send failures, [4..5] storage errors, [6..7] late frames
   kLiveness = 4,        // [1] wiring, [2..3] peers lost, [4..5] peers back, [6..7] rewirings
-  kHeadRole = 5,        // [1] 0, [2..3] role changes, [4..5] role refusals, [6..7] 0 (reserved)
+  kRoleAndJoint = 5,    // [1] 0, [2..3] role changes, [4..5] role refusals, [6..7] joint stalls
   kLostFrames = 6,      // [1] 0, [2..3] implied SYNCs, [4..5] missing SENSORs, [6..7] estimated phases
   kMendedFrames = 7,    // [1] 0, [2..3] mended SAMPLEs, [4..5] mended REWARDs, [6..7] gapped horizons
 };
@@ -177,11 +177,12 @@ struct StatusLiveness {
   friend constexpr bool operator==(const StatusLiveness&, const StatusLiveness&) = default;
 };
 
-struct StatusHeadRole {
+struct StatusRoleAndJoint {
   std::uint8_t node = 0;
   std::uint16_t role_changes = 0;   // took the head's role, or gave it back
   std::uint16_t role_refusals = 0;  // role changes whose rules the learner could not take
-  friend constexpr bool operator==(const StatusHeadRole&, const StatusHeadRole&) = default;
+  std::uint16_t joint_stalls = 0;   // decisions whose previous targets the joint did not follow
+  friend constexpr bool operator==(const StatusRoleAndJoint&, const StatusRoleAndJoint&) = default;
 };
 
 struct StatusLostFrames {

@@ -25,6 +25,7 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/app/joint_stall.hpp"
 #include "firmware/app/learner_image.hpp"
 #include "firmware/app/neighbour_liveness.hpp"
 #include "firmware/app/node_counters.hpp"
@@ -151,6 +152,7 @@ class ModuleNode {
     feeder_reading_valid_ = false;
     sent_any_ = false;
     horizon_.clear();
+    stall_.reset();
     // After a restart or a jump nothing heard before says who is alive now: every peer is, until silent.
     liveness_.restart();
     rewire();
@@ -440,9 +442,10 @@ class ModuleNode {
     const core::Levels<Cap> levels = inputs();
     const core::Decision<Cap> d = learner_.decide(role_, levels, rng_);
     const std::uint8_t y = d.valid ? d.output : std::uint8_t{0};
-    const hal::JointStatus js =
-        joint_.set_targets(profile_.alphabet[profile_.target_index(role_, y, levels)], current_.cycle);
+    const hal::JointTargets& targets = profile_.alphabet[profile_.target_index(role_, y, levels)];
+    const hal::JointStatus js = joint_.set_targets(targets, current_.cycle);
     if (js == hal::JointStatus::kSendFailed) ++counters_.send_failures;
+    if (stall_.on_decision(current_.cycle, own_sensor_in(), own_reading_, targets)) ++counters_.joint_stalls;
 
     protocol::Sample out;
     out.node = id_;
@@ -578,6 +581,7 @@ class ModuleNode {
   bool episode_start_ = false;
   std::uint64_t sync_time_us_ = 0;
   hal::JointReading own_reading_{};
+  JointStallCheck stall_{};
   bool current_implied_ = false;  // the current cycle was opened without its SYNC (open_implied_cycle)
   hal::JointReading feeder_reading_{};
   bool feeder_reading_valid_ = false;

@@ -27,6 +27,7 @@ struct NodeCounters {
   std::uint32_t service_errors = 0;    // service responses with an error status
   std::uint32_t storage_errors = 0;    // saves, erases and start-up restores of the learner image that failed
   std::uint32_t learn_units = 0;       // learner work units spent (wraps)
+  std::uint32_t joint_stalls = 0;      // decisions whose previous targets the joint did not follow (joint_stall.hpp)
   // Liveness (neighbour_liveness.hpp): peers taken for dead after two silent cycles, peers heard again, and the
   // cycles at which this node's wiring (its feeder, or whether it plays the head) changed because of them.
   std::uint32_t peers_lost = 0;

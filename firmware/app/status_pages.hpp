@@ -1,5 +1,5 @@
 // The node's STATUS frames (docs/protocol.md, "STATUS"): the summary page every cycle, and one of the seven error
-// pages (frames, learning, I/O, liveness, head role, lost and mended frames) every `error_page_every`
+// pages (frames, learning, I/O, liveness, role and joint, lost and mended frames) every `error_page_every`
 // cycles, in turn. Counters saturate at 65535.
 #pragma once
 
@@ -83,11 +83,12 @@ void send_error_page(std::uint8_t node, std::uint32_t cycle, std::uint8_t every,
       send(e);
       return;
     }
-    case protocol::StatusPage::kHeadRole: {
-      protocol::StatusHeadRole e;
+    case protocol::StatusPage::kRoleAndJoint: {
+      protocol::StatusRoleAndJoint e;
       e.node = node;
       e.role_changes = sat(counters.role_changes);
       e.role_refusals = sat(counters.role_refusals);
+      e.joint_stalls = sat(counters.joint_stalls);
       send(e);
       return;
     }

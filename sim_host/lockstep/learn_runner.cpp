@@ -248,6 +248,7 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
     report.stats["gapped_horizons"] = nc.gapped_horizons;
     report.stats["mended_rewards"] = nc.mended_rewards;
     report.stats["mended_samples"] = nc.mended_samples;
+    report.stats["joint_stalls"] = nc.joint_stalls;
     report.stats["feeder_module"] = n.feeder() + 1;
     report.stats["plays_head"] = n.role() == 0;
   }

@@ -57,7 +57,7 @@ struct ModuleHeard {
   std::optional<protocol::StatusLearningErrors> learning_errors;
   std::optional<protocol::StatusIoErrors> io_errors;
   std::optional<protocol::StatusLiveness> liveness;
-  std::optional<protocol::StatusHeadRole> head_role;
+  std::optional<protocol::StatusRoleAndJoint> role_and_joint;
   std::optional<protocol::StatusLostFrames> lost_frames;
   std::optional<protocol::StatusMendedFrames> mended_frames;
 };
@@ -296,7 +296,7 @@ class PlantNode {
           case protocol::StatusPage::kLearningErrors: keep_page(f, &ModuleHeard::learning_errors); return;
           case protocol::StatusPage::kIoErrors: keep_page(f, &ModuleHeard::io_errors); return;
           case protocol::StatusPage::kLiveness: keep_page(f, &ModuleHeard::liveness); return;
-          case protocol::StatusPage::kHeadRole: keep_page(f, &ModuleHeard::head_role); return;
+          case protocol::StatusPage::kRoleAndJoint: keep_page(f, &ModuleHeard::role_and_joint); return;
           case protocol::StatusPage::kLostFrames: keep_page(f, &ModuleHeard::lost_frames); return;
           case protocol::StatusPage::kMendedFrames: keep_page(f, &ModuleHeard::mended_frames); return;
         }

@@ -41,7 +41,7 @@ nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard)
   const auto& l = heard.learning_errors;
   const auto& io = heard.io_errors;
   const auto& live = heard.liveness;
-  const auto& role = heard.head_role;
+  const auto& role = heard.role_and_joint;
   const auto& lost = heard.lost_frames;
   const auto& mended = heard.mended_frames;
   return {{"common_rules", view.common_rules},
@@ -63,8 +63,9 @@ nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard)
           {"rewirings", field(live, &protocol::StatusLiveness::rewirings)},
           {"feeder_module", field(live, &protocol::StatusLiveness::feeder_module)},
           {"plays_head", field(live, &protocol::StatusLiveness::plays_head)},
-          {"role_changes", field(role, &protocol::StatusHeadRole::role_changes)},
-          {"role_refusals", field(role, &protocol::StatusHeadRole::role_refusals)},
+          {"role_changes", field(role, &protocol::StatusRoleAndJoint::role_changes)},
+          {"role_refusals", field(role, &protocol::StatusRoleAndJoint::role_refusals)},
+          {"joint_stalls", field(role, &protocol::StatusRoleAndJoint::joint_stalls)},
           {"implied_syncs", field(lost, &protocol::StatusLostFrames::implied_syncs)},
           {"missing_sensors", field(lost, &protocol::StatusLostFrames::missing_sensors)},
           {"estimated_phases", field(lost, &protocol::StatusLostFrames::estimated_phases)},

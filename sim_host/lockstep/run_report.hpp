@@ -68,18 +68,21 @@ nlohmann::json bus_summary(const hal::BusStats& stats, double seconds);
 // frames: one per decision), and the counters of the latest STATUS error pages, null while no page of that kind
 // was heard: `malformed_frames`, `unknown_frames`, `receive_overruns`; `missing_rewards`, `missing_samples`,
 // `table_overflows`; `send_failures`, `storage_errors`, `late_frames`; the liveness page's `peers_lost`,
-// `peers_back`, `rewirings` and the wiring (`feeder_module`, `plays_head`); `role_changes`, `role_refusals`;
+// `peers_back`, `rewirings` and the wiring (`feeder_module`, `plays_head`); `role_changes`, `role_refusals`,
+// `joint_stalls`;
 // `implied_syncs`, `missing_sensors`, `estimated_phases`; `mended_samples`, `mended_rewards`,
 // `gapped_horizons`. The pages rotate, one every `error_page_every` cycles, so their counters may be up to
 // seven pages' time old.
 nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard);
 
-// The counters of the liveness view and of lost frames that the in-process runner reads off its nodes once the
-// run is over, in place of the pages' values, which can be a rotation old (the other keys' staleness does not
-// matter to the fault benchmarks; these are what they look at). Over SocketCAN they are the pages' values.
+// The counters of the liveness view, of lost frames and of joint stalls that the in-process runner reads off its
+// nodes once the run is over, in place of the pages' values, which can be a rotation old (the other keys'
+// staleness does not matter to the fault benchmarks; these are what they look at). Over SocketCAN they are the
+// pages' values.
 inline constexpr const char* kNodeReadCounters[] = {
     "peers_lost",       "peers_back",      "rewirings",      "role_changes",   "role_refusals", "implied_syncs",
-    "estimated_phases", "gapped_horizons", "mended_rewards", "mended_samples", "feeder_module", "plays_head"};
+    "estimated_phases", "gapped_horizons", "mended_rewards", "mended_samples", "feeder_module", "plays_head",
+    "joint_stalls"};
 
 // What a runner did with a module's learner image file before the first cycle: the one part of the report that
 // does not come from the frames. A node restores its image inside init(), before it is on the bus, and no

@@ -14,6 +14,7 @@ add_executable(app_tests
   persistence_test.cpp
   learner_image_test.cpp
   liveness_test.cpp
+  joint_stall_test.cpp
   provisioning_test.cpp
   provisioning_file_test.cpp)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR})

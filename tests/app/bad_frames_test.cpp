@@ -255,7 +255,7 @@ TEST(NodeBadFrames, KeepsWorkingThroughARandomBurst) {
 
 TEST(NodeBadFrames, StatusErrorPagesCarryTheCounters) {
   RobotProfile profile = test_snake();
-  // The page of cycle k is k % 7: frame errors, learning errors, I/O errors, liveness, head role, lost frames,
+  // The page of cycle k is k % 7: frame errors, learning errors, I/O errors, liveness, role and joint, lost frames,
   // mended frames.
   profile.error_page_every = 1;
   Harness h(3, 64);
@@ -299,7 +299,7 @@ TEST(NodeBadFrames, StatusErrorPagesCarryTheCounters) {
   EXPECT_EQ(s2.io_errors[0], (protocol::StatusIoErrors{3, 0, 0, 1}));
   EXPECT_EQ(h.node().counters().missing_samples, 4u);
 
-  // Cycles 3 to 6: the liveness, head role, lost and mended frames pages. Modules 1, 2 and 4 were heard once and
+  // Cycles 3 to 6: the liveness, role and joint, lost and mended frames pages. Modules 1, 2 and 4 were heard once and
   // then silent for two cycles, so the node took them for dead (module 5, never heard, is presumed alive): with
   // no live module before it, module 3 plays the head and follows its own phase.
   const Sent s3 = h.cycle(3, 3, 0.0f, 0);
@@ -310,8 +310,10 @@ TEST(NodeBadFrames, StatusErrorPagesCarryTheCounters) {
   EXPECT_EQ(c.peers_lost, 3u);
   EXPECT_EQ(c.rewirings, 1u);
   const Sent s4 = h.cycle(3, 4, 0.0f, 0);
-  ASSERT_EQ(s4.head_role.size(), 1u);
-  EXPECT_EQ(s4.head_role[0], (protocol::StatusHeadRole{3, 1, 0}));
+  ASSERT_EQ(s4.role_and_joint.size(), 1u);
+  EXPECT_EQ(s4.role_and_joint[0],
+            (protocol::StatusRoleAndJoint{3, 1, 0, static_cast<std::uint16_t>(c.joint_stalls)}));
+  EXPECT_GT(c.joint_stalls, 0u) << "the test's SENSOR frames say 0 rad whatever the targets: the joint stalls";
   EXPECT_EQ(c.role_changes, 1u);
   const Sent s5 = h.cycle(3, 5, 0.0f, 0);
   ASSERT_EQ(s5.lost_frames.size(), 1u);
@@ -350,14 +352,14 @@ TEST(NodeBadFrames, ErrorPagesEveryNCycles) {
     const Sent s = h.cycle(2, k, 0.0f, 0, k == 0);
     ASSERT_EQ(s.summaries.size(), 1u);
     const std::size_t pages = s.frame_errors.size() + s.learning_errors.size() + s.io_errors.size() +
-                              s.liveness.size() + s.head_role.size() + s.lost_frames.size() +
+                              s.liveness.size() + s.role_and_joint.size() + s.lost_frames.size() +
                               s.mended_frames.size();
     EXPECT_EQ(pages, k % 4 == 0 ? 1u : 0u) << "cycle " << k;
     if (!s.frame_errors.empty()) frame_pages.push_back(k);
     if (!s.learning_errors.empty()) learning_pages.push_back(k);
     if (!s.io_errors.empty()) io_pages.push_back(k);
     if (!s.liveness.empty()) liveness_pages.push_back(k);
-    if (!s.head_role.empty()) role_pages.push_back(k);
+    if (!s.role_and_joint.empty()) role_pages.push_back(k);
     if (!s.lost_frames.empty()) lost_pages.push_back(k);
     if (!s.mended_frames.empty()) mended_pages.push_back(k);
   }

@@ -51,7 +51,7 @@ struct Sent {
   std::vector<protocol::StatusLearningErrors> learning_errors;
   std::vector<protocol::StatusIoErrors> io_errors;
   std::vector<protocol::StatusLiveness> liveness;
-  std::vector<protocol::StatusHeadRole> head_role;
+  std::vector<protocol::StatusRoleAndJoint> role_and_joint;
   std::vector<protocol::StatusLostFrames> lost_frames;
   std::vector<protocol::StatusMendedFrames> mended_frames;
   std::vector<protocol::ServiceResponse> responses;
@@ -136,7 +136,7 @@ class Harness {
             case protocol::StatusPage::kLearningErrors: decoded = put(f, sent.learning_errors); break;
             case protocol::StatusPage::kIoErrors: decoded = put(f, sent.io_errors); break;
             case protocol::StatusPage::kLiveness: decoded = put(f, sent.liveness); break;
-            case protocol::StatusPage::kHeadRole: decoded = put(f, sent.head_role); break;
+            case protocol::StatusPage::kRoleAndJoint: decoded = put(f, sent.role_and_joint); break;
             case protocol::StatusPage::kLostFrames: decoded = put(f, sent.lost_frames); break;
             case protocol::StatusPage::kMendedFrames: decoded = put(f, sent.mended_frames); break;
           }

@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   decoded += check<StatusLearningErrors>(frame);
   decoded += check<StatusIoErrors>(frame);
   decoded += check<StatusLiveness>(frame);
-  decoded += check<StatusHeadRole>(frame);
+  decoded += check<StatusRoleAndJoint>(frame);
   decoded += check<StatusLostFrames>(frame);
   decoded += check<StatusMendedFrames>(frame);
   decoded += check<ServiceRequest>(frame);

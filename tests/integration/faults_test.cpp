@@ -126,6 +126,10 @@ TEST(Faults, AStuckMotorHoldsItsAngleWhileItsNodeRuns) {
   EXPECT_LT(worst, 0.1) << "the stuck joint stays at 0.4 rad";
   EXPECT_GT(hi2 - lo2, 1.0) << "its neighbour still swings";
   EXPECT_EQ(module(s, 3)["decisions"], 150) << "the node keeps deciding";
+  // Its node notices, though: most of its decisions after the stick were not followed (joint_stall.hpp); the
+  // other joints follow theirs.
+  EXPECT_GT(module(s, 3)["joint_stalls"].get<int>(), 50) << module(s, 3);
+  for (int m : {1, 2, 4, 5}) EXPECT_LE(module(s, m)["joint_stalls"].get<int>(), 2) << module(s, m);
   EXPECT_EQ(s["faults"]["stuck_cycles"], 100);
   // Without an angle it holds the one it had when it stuck.
   const std::string out2 = scratch_dir("here") + "/run";

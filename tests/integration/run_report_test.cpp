@@ -40,7 +40,7 @@ const std::set<std::string> kCounterKeys = {
     "malformed_frames", "unknown_frames", "receive_overruns", "missing_rewards", "missing_samples",
     "table_overflows", "send_failures",  "storage_errors",   "late_frames",     "peers_lost",
     "peers_back",      "rewirings",      "feeder_module",    "plays_head",      "role_changes",
-    "role_refusals",   "implied_syncs",  "missing_sensors",  "estimated_phases", "mended_samples",
+    "role_refusals",   "joint_stalls",   "implied_syncs",  "missing_sensors",  "estimated_phases", "mended_samples",
     "mended_rewards",  "gapped_horizons"};
 
 std::set<std::string> keys_of(const nlohmann::json& object) {
@@ -131,6 +131,7 @@ TEST(RunReport, TheCountersFromTheFramesAreTheNodesOwn) {
     EXPECT_EQ(c["plays_head"], n.role() == 0);
     EXPECT_EQ(c["role_changes"], nc.role_changes);
     EXPECT_EQ(c["role_refusals"], nc.role_refusals);
+    EXPECT_EQ(c["joint_stalls"], nc.joint_stalls);
     EXPECT_EQ(c["implied_syncs"], nc.implied_syncs);
     EXPECT_EQ(c["missing_sensors"], nc.missing_sensors);
     EXPECT_EQ(c["estimated_phases"], nc.estimated_phases);

@@ -92,11 +92,11 @@ TEST(Status, LivenessPageLayoutAndRoundTrip) {
 
 TEST(Status, HeadRoleAndLostFramePagesRoundTrip) {
   CanFrame frame;
-  const StatusHeadRole role{2, 3, 1};
+  const StatusRoleAndJoint role{2, 3, 1, 0x0201};
   ASSERT_TRUE(encode(role, frame).ok());
-  const std::uint8_t role_bytes[8] = {5, 0, 3, 0, 1, 0, 0, 0};
+  const std::uint8_t role_bytes[8] = {5, 0, 3, 0, 1, 0, 0x01, 0x02};
   for (int i = 0; i < 8; ++i) EXPECT_EQ(frame.data[i], role_bytes[i]) << "byte " << i;
-  StatusHeadRole r;
+  StatusRoleAndJoint r;
   ASSERT_TRUE(decode(frame, r).ok());
   EXPECT_EQ(r, role);
 
@@ -127,10 +127,9 @@ TEST(Status, NewPagesDecodeErrors) {
   EXPECT_EQ(decode(make_frame(id, {4, 61, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 1));
   EXPECT_EQ(decode(make_frame(id, {4, 0x41, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 1));
   EXPECT_EQ(decode(make_frame(id, {5, 1, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 0));
-  // The head role page's reserved byte 1 and field [6..7].
-  StatusHeadRole role;
+  // The role and joint page's reserved byte 1.
+  StatusRoleAndJoint role;
   EXPECT_EQ(decode(make_frame(id, {5, 1, 0, 0, 0, 0, 0, 0}), role), CodecResult::failure(CodecStatus::kOutOfRange, 1));
-  EXPECT_EQ(decode(make_frame(id, {5, 0, 0, 0, 0, 0, 0, 1}), role), CodecResult::failure(CodecStatus::kOutOfRange, 6));
   StatusLostFrames lost;
   EXPECT_EQ(decode(make_frame(id, {6, 2, 0, 0, 0, 0, 0, 0}), lost), CodecResult::failure(CodecStatus::kOutOfRange, 1));
   StatusMendedFrames mended;

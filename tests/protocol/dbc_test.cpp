@@ -320,8 +320,10 @@ TEST_F(DbcTest, StatusPages) {
                   {{"page", plain(4, page_max)}, {"feeder_module", {static_cast<double>(feeder), 1, kMaxModuleId, ""}},
                    {"plays_head", flag(j == 1)}, {"peers_lost", counter(1)}, {"peers_back", counter(2)},
                    {"rewirings", counter(3)}});
-    ASSERT_TRUE(encode(StatusHeadRole{j, 4, 5}, frame).ok());
-    check_signals(frame, 5, {{"page", plain(5, page_max)}, {"role_changes", counter(4)}, {"role_refusals", counter(5)}});
+    ASSERT_TRUE(encode(StatusRoleAndJoint{j, 4, 5, 500}, frame).ok());
+    check_signals(frame, 5,
+                  {{"page", plain(5, page_max)}, {"role_changes", counter(4)}, {"role_refusals", counter(5)},
+                   {"joint_stalls", counter(500)}});
     ASSERT_TRUE(encode(StatusLostFrames{j, 6, 7, 8}, frame).ok());
     check_signals(frame, 6,
                   {{"page", plain(6, page_max)}, {"implied_syncs", counter(6)}, {"missing_sensors", counter(7)},

@@ -49,7 +49,7 @@ void check_all(const CanFrame& frame, Tally& tally) {
   check_decoder<StatusLearningErrors>(frame, tally);
   check_decoder<StatusIoErrors>(frame, tally);
   check_decoder<StatusLiveness>(frame, tally);
-  check_decoder<StatusHeadRole>(frame, tally);
+  check_decoder<StatusRoleAndJoint>(frame, tally);
   check_decoder<StatusLostFrames>(frame, tally);
   check_decoder<StatusMendedFrames>(frame, tally);
   check_decoder<ServiceRequest>(frame, tally);
