@@ -262,10 +262,6 @@ class ModuleNode {
     counters_.peers_lost += change.lost;
     counters_.peers_back += change.back;
     rewire();
-    // The body changed (a module died or came back): the modules' decisions judge each rule by the samples of
-    // the body as it is now once it has enough of them (core::Learner::begin_epoch). Every node sees the change
-    // at the same cycle, so their windows and rules stay alike.
-    if (change.lost + change.back > 0) learner_.begin_epoch();
   }
 
   void on_reward(const protocol::CanFrame& frame) {

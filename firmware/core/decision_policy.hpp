@@ -10,9 +10,6 @@
 // order the search's insertions and removals shuffle, so no output is favoured; docs/learning.md). With no
 // candidate, or with probability `exploration`, a uniformly random output. Draws one number for exploration
 // and one more when the output is random. Cost: one pass over the table.
-// Every estimate here is a rule's decision_stats(): while the learner has an epoch open (the body changed,
-// Learner::begin_epoch()), the rule's samples since then once it has min_support of them, otherwise (and always
-// when no epoch is open) all its samples in the window.
 #pragma once
 
 #include <cstdint>
@@ -28,28 +25,20 @@
 
 namespace vertebra::core {
 
-// The statistics a decision judges rule e by (see the top): its epoch's once there are enough of them.
-template <class Cap>
-constexpr const Stats& decision_stats(const RuleEntry<Cap>& e, const LearnerParams& params) {
-  return e.recent.n >= params.min_support ? e.recent : e.own;
-}
-
 // May rule e decide at all? kBestLaw: a law with samples; kOptimistic: a law or a base rule. Both: long enough,
 // with enough input predicates.
 template <class Cap>
 bool may_decide(const RuleEntry<Cap>& e, const LearnerParams& params, bool optimistic) {
-  const bool candidate = e.law() ? (optimistic || decision_stats(e, params).n > 0) : (optimistic && e.base());
+  const bool candidate = e.law() ? (optimistic || e.own.n > 0) : (optimistic && e.base());
   return candidate && e.length() >= params.min_decision_length && e.inputs() >= params.min_decision_inputs;
 }
 
 // kBestLaw's order: higher estimate, then larger support, then lower output, then smaller premise bytes.
 template <class Cap>
-bool better_law(const RuleEntry<Cap>& a, const RuleEntry<Cap>& b, const LearnerParams& params) {
-  const Stats& sa = decision_stats(a, params);
-  const Stats& sb = decision_stats(b, params);
-  const int c = compare_means(sa, sb);
+bool better_law(const RuleEntry<Cap>& a, const RuleEntry<Cap>& b) {
+  const int c = compare_means(a.own, b.own);
   if (c != 0) return c > 0;
-  if (sa.n != sb.n) return sa.n > sb.n;
+  if (a.own.n != b.own.n) return a.own.n > b.own.n;
   if (a.output != b.output) return a.output < b.output;
   return a.key < b.key;
 }
@@ -66,14 +55,13 @@ std::uint16_t choose_rule(const RuleTable<Cap>& table, const LearnerParams& para
     const RuleEntry<Cap>& e = table[i];
     if (!may_decide(e, params, optimistic) || !e.applies_to(j, levels, outputs)) continue;
     if (!optimistic) {
-      if (best == kNoRule || better_law(e, table[best], params)) best = i;
+      if (best == kNoRule || better_law(e, table[best])) best = i;
       continue;
     }
     // Fewer than 2 samples: no spread to bound, so the rule is tried before any rule that has one. Among
     // equals the earlier rule stays.
-    const Stats& s = decision_stats(e, params);
-    const bool untried = s.n < 2;
-    const float bound = untried ? 0.0f : upper_bound_raw(s, params.optimism);
+    const bool untried = e.own.n < 2;
+    const float bound = untried ? 0.0f : upper_bound_raw(e.own, params.optimism);
     const bool wins = best == kNoRule || (untried ? !best_untried : (!best_untried && bound > best_bound));
     if (!wins) continue;
     best = i;
@@ -109,7 +97,7 @@ Decision<Cap> decide_by_rules(const RuleTable<Cap>& table, const LearnerParams& 
   d.output = e.output;
   d.rule = best;
   d.premise = e.premise();
-  d.stats = decision_stats(e, params);
+  d.stats = e.own;
   d.specific = e.key[0] != kNone;
   d.law = e.law();
   if (d.specific) {

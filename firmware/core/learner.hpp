@@ -89,8 +89,6 @@ class Learner {
     table_.clear();
     search_.restart(0);
     pending_sample_units_ = 0;
-    epoch_open_ = false;
-    epoch_seq_ = 0;
     for (std::uint8_t c = 0; c < scope_.max_outputs(); ++c) {
       Entry root;
       root.output = c;
@@ -181,32 +179,12 @@ class Learner {
     return insert(s, true, is_high);
   }
 
-  // Opens an epoch: from the next sample on, every rule also keeps the statistics of the samples that entered
-  // since (RuleEntry::recent), and a decision estimates a rule on those once it has min_support of them, on the
-  // whole window until then (decision_policy.hpp). For a body that changed (a module died or came back:
-  // docs/robustness.md): the window's older samples describe the body as it was, and an output the modules
-  // rarely chose keeps their estimate long after the body changed, while the estimate of the output they chose
-  // most is soon the new body's. The window, the rules and their law tests stay as they were. The epoch closes
-  // by itself once the window holds only its samples (recent is then the whole window again). Cost: one pass
-  // over the table; the batch in progress is abandoned (its candidates come round again).
-  void begin_epoch() {
-    if (!configured_) return;
-    epoch_open_ = true;
-    epoch_seq_ = window_.end_seq();
-    for (std::uint16_t i = 0; i < table_.size(); ++i) table_[i].recent = Stats{};
-    search_.restart(1);
-  }
-  // An epoch is open (begin_epoch()), and the window still holds samples from before it.
-  bool epoch_open() const { return epoch_open_; }
-
   // One bounded piece of the search. Returns the units spent (< slice_budget + max_step_units(); see the top).
   std::uint32_t learn_slice() {
     if (!configured_) return 0;
     const std::uint32_t budget = slice_budget_now();
     pending_sample_units_ = 0;
-    close_epoch_if_done();
-    const std::uint32_t units =
-        search_.run({table_, counters_, scope_, params_, law_, window_, global_, epoch_open_, epoch_seq_}, budget);
+    const std::uint32_t units = search_.run({table_, counters_, scope_, params_, law_, window_, global_}, budget);
     ++counters_.slices;
     counters_.units += units;
     return units;
@@ -344,20 +322,14 @@ class Learner {
     const std::uint32_t position = window_.position(seq);
     const Slot& slot = window_.slot_at(position);
     const bool is_high = window_.high_at(position);
-    const bool epoch = in_epoch(epoch_open_, epoch_seq_, seq);
     global_.remove(slot.reward, is_high);
     std::uint32_t units = 0;
-    units += apply_to_all<-1>(table_.data(), table_.size(), slot, is_high, epoch);
-    units += search_.sample_leaving(seq, slot, is_high, epoch);
+    units += apply_to_all<-1>(table_.data(), table_.size(), slot, is_high);
+    units += search_.sample_leaving(seq, slot, is_high);
     window_.pop();
     counters_.sample_units += units;
     note_sample_work(units);
     ++counters_.samples_evicted;
-  }
-
-  // The epoch is over once its first sample is the window's oldest (or older): every sample is the epoch's.
-  void close_epoch_if_done() {
-    if (epoch_open_ && in_epoch(true, epoch_seq_, window_.oldest_seq())) epoch_open_ = false;
   }
 
   // Saturating: samples added while no slice runs (learning off) must not wrap the sum.
@@ -383,8 +355,6 @@ class Learner {
   RuleTable<Cap> table_{};
   Search<Cap> search_{};
   std::uint32_t pending_sample_units_ = 0;  // add_sample() work since the last slice
-  bool epoch_open_ = false;                 // begin_epoch()
-  std::uint32_t epoch_seq_ = 0;             // the epoch's first sample
   Counters counters_{};
 };
 

@@ -31,9 +31,6 @@ struct RuleEntry {
   static constexpr std::uint8_t kBase = 0x02;  // brute-force rule (length < d0, or a root (y=c)): never dropped
 
   Stats own;
-  // The samples the rule covers that entered since the learner's epoch began (Learner::begin_epoch(): the body
-  // changed); equal to `own` while no epoch is open. Decisions use them once they are enough (decision_policy.hpp).
-  Stats recent;
   std::array<Stats, Cap::kSubRules> sub{};  // in the order of the premise's removable predicates (P, x1, x2..)
   std::array<std::uint8_t, Cap::kAttributes> key = none_key();  // [0] neuron, [1 + k] input k; kNone = none
   std::uint8_t output = 0;
@@ -73,11 +70,10 @@ struct RuleEntry {
     return true;
   }
 
-  // Adds (Sign = +1) or removes (Sign = -1) one window sample from the statistics it belongs to; `recent` too
-  // when the sample belongs to the epoch (in_epoch). Returns the work in units (work_units.hpp): Y rejecting the
-  // sample, or the predicate check plus each update.
+  // Adds (Sign = +1) or removes (Sign = -1) one window sample from the statistics it belongs to. Returns the
+  // work in units (work_units.hpp): Y rejecting the sample, or the predicate check plus each update.
   template <int Sign>
-  constexpr std::uint32_t apply(const typename Window<Cap>::Slot& s, bool is_high, bool in_epoch = true) {
+  constexpr std::uint32_t apply(const typename Window<Cap>::Slot& s, bool is_high) {
     static_assert(Sign == 1 || Sign == -1);
     if (s.output != output) return kUnitsRejectedByY;
     std::uint8_t fails = 0;
@@ -94,7 +90,6 @@ struct RuleEntry {
     }
     if (fails == 0) {
       update<Sign>(own, s.reward, is_high);
-      if (in_epoch) update<Sign>(recent, s.reward, is_high);
       for (std::uint8_t i = 0; i < index; ++i) update<Sign>(sub[i], s.reward, is_high);
       return kUnitsPredicateCheck + kUnitsPerStatsUpdate * (1u + index);
     }
@@ -133,11 +128,11 @@ struct RuleEntry {
 // because it rejects most rules.
 template <int Sign, class Cap>
 constexpr std::uint32_t apply_to_all(RuleEntry<Cap>* entries, std::size_t count,
-                                     const typename Window<Cap>::Slot& slot, bool is_high, bool in_epoch = true) {
+                                     const typename Window<Cap>::Slot& slot, bool is_high) {
   std::uint32_t units = 0;
   const std::uint8_t output = slot.output;
   for (RuleEntry<Cap>* e = entries; e != entries + count; ++e) {
-    units += e->output != output ? kUnitsRejectedByY : e->template apply<Sign>(slot, is_high, in_epoch);
+    units += e->output != output ? kUnitsRejectedByY : e->template apply<Sign>(slot, is_high);
   }
   return units;
 }

@@ -41,15 +41,7 @@ struct SearchContext {
   const LawTest& law;
   const Window<Cap>& window;
   const Stats& global;  // the whole window's statistics (the empty rule's)
-  // Learner::begin_epoch(): while an epoch is open, the samples from epoch_seq on also count in RuleEntry::recent.
-  bool epoch_open;
-  std::uint32_t epoch_seq;
 };
-
-// Does the window sample `seq` belong to the epoch (every sample does while none is open)?
-constexpr bool in_epoch(bool open, std::uint32_t epoch_seq, std::uint32_t seq) {
-  return !open || static_cast<std::int32_t>(seq - epoch_seq) >= 0;
-}
 
 // Runs the law test on a rule's current statistics: R against S \ R for every immediate sub-rule S (for a root,
 // against the rest of the window).
@@ -103,7 +95,7 @@ class Search {
 
   // The sample with sequence number `seq` is about to leave the window: the candidates lose it if the scan had
   // counted it; otherwise the scan moves past it.
-  std::uint32_t sample_leaving(std::uint32_t seq, const Slot& slot, bool is_high, bool epoch) {
+  std::uint32_t sample_leaving(std::uint32_t seq, const Slot& slot, bool is_high) {
     if (!batch_live()) return 0;
     const bool counted = static_cast<std::int32_t>(seq - scan_next_) < 0 ||
                          static_cast<std::int32_t>(seq - scan_end_) >= 0;
@@ -111,7 +103,7 @@ class Search {
       scan_next_ = seq + 1u;  // the scan had not reached it: it simply never counts
       return 0;
     }
-    return apply_to_all<-1>(live_batch(), batch_pending(), slot, is_high, epoch);
+    return apply_to_all<-1>(live_batch(), batch_pending(), slot, is_high);
   }
 
   // Searches until `budget` units are spent; returns the units spent (< budget + max_step_units()).
@@ -279,8 +271,7 @@ class Search {
       const std::uint32_t position = c.window.position(scan_next_);
       const Slot& slot = c.window.slot_at(position);
       const bool is_high = c.window.high_at(position);
-      units += kUnitsPerScannedSample + apply_to_all<+1>(batch_.data(), batch_size_, slot, is_high,
-                                                         in_epoch(c.epoch_open, c.epoch_seq, scan_next_));
+      units += kUnitsPerScannedSample + apply_to_all<+1>(batch_.data(), batch_size_, slot, is_high);
       ++scan_next_;
       ++c.counters.scanned_samples;
     }
