@@ -67,6 +67,9 @@ struct Mission {
   // course, in control periods. kHeading pays none.
   double turn_credit_m = 0.0;
   int turn_window_periods = 6;
+  // How much of the turn credit's potential is the body's heading rather than its course (turn_credit.hpp):
+  // w in [0, 1], 0 the course alone.
+  double turn_credit_heading = 0.0;
   // When set, replaces the plant's reward (StepResult::reward_mps) every control period, and with it what the
   // modules are paid; under kGoal the turn credit is still added on top, under kHeading none. A value that is
   // not finite counts as 0. summary.json then records the reward as "custom", and custom_reward_name as

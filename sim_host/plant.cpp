@@ -145,7 +145,7 @@ void Plant::set_mission(const Mission& mission) {
   impl_->goal = resolve_goal(mission.goal, impl_->start_com, impl_->start_heading);
   impl_->reward = mission.reward;
   impl_->turn_credit = TurnCredit(mission.reward == RewardKind::kGoal ? mission.turn_credit_m : 0.0,
-                                  mission.turn_window_periods);
+                                  mission.turn_window_periods, mission.turn_credit_heading);
   impl_->turn_credit.reset(impl_->com());
   impl_->custom_reward = mission.custom_reward;
   impl_->custom_reward_name = mission.custom_reward_name;
@@ -179,7 +179,7 @@ StepResult Plant::advance(double control_period) {
   StepResult result = period_result(start, start_heading, steps * step);
   if (impl_->turn_credit.length_m() > 0.0) {
     const Vec3 towards = goal_direction(impl_->goal, result.com, result.heading);
-    result.paid_mps += impl_->turn_credit.period(result.com, towards, result.period);
+    result.paid_mps += impl_->turn_credit.period(result.com, towards, impl_->heading(), result.period);
   }
   return result;
 }

@@ -4,8 +4,10 @@
 
 namespace vertebra::sim {
 
-TurnCredit::TurnCredit(double length_m, int window_periods)
-    : length_m_(length_m), ring_(static_cast<std::size_t>(std::max(1, window_periods))) {}
+TurnCredit::TurnCredit(double length_m, int window_periods, double heading_weight)
+    : length_m_(length_m),
+      heading_weight_(std::clamp(heading_weight, 0.0, 1.0)),
+      ring_(static_cast<std::size_t>(std::max(1, window_periods))) {}
 
 void TurnCredit::reset(Vec3 com) {
   std::fill(ring_.begin(), ring_.end(), com);
@@ -16,6 +18,10 @@ void TurnCredit::reset(Vec3 com) {
 }
 
 double TurnCredit::period(Vec3 com, Vec3 goal_direction, double period_s) {
+  return period(com, goal_direction, Vec3{}, period_s);
+}
+
+double TurnCredit::period(Vec3 com, Vec3 goal_direction, Vec3 heading, double period_s) {
   if (!started_) reset(com);
   const Vec3 oldest = ring_[next_];  // window_periods ago, or the start
   ring_[next_] = com;
@@ -24,7 +30,14 @@ double TurnCredit::period(Vec3 com, Vec3 goal_direction, double period_s) {
   Vec3 travel = com - oldest;
   travel.z = 0.0;
   const double distance = norm(travel);
-  const double potential = length_m_ * dot(travel, goal_direction) / std::max(distance, kMinTravelM);
+  const double course = dot(travel, goal_direction) / std::max(distance, kMinTravelM);
+  double potential = length_m_ * course;
+  if (heading_weight_ > 0.0) {
+    heading.z = 0.0;
+    const double length = norm(heading);
+    const double facing = length > 1e-9 ? dot(heading, goal_direction) / length : 0.0;
+    potential = length_m_ * ((1.0 - heading_weight_) * course + heading_weight_ * facing);
+  }
   const double before = potential_;
   potential_ = potential;
   if (periods_ < ring_.size()) {

@@ -15,6 +15,14 @@
 // the course towards the goal by a small angle is paid what travelling L metres more along it would be. Summed
 // over a whole run it telescopes to L (phi_end - phi_start) / run length, so it does not change which gait is
 // best, only how soon a turn is credited. L = 0 turns it off.
+//
+// The course cannot pay turning the body round while it walks backwards towards the goal: its travel already
+// points at the goal. So the potential can also weigh the body's heading (its unit horizontal direction, the
+// plant's):
+//   phi(t) = L ((1 - w) cos(travel, goal) + w cos(heading, goal)),   w = heading_weight in [0, 1].
+// It is potential-based shaping for any w, so it telescopes as well. A multiped, whose trunk is rigid, so that its
+// heading does not sway with the wave, takes w = 1 by default: with the course alone a multiped whose head died
+// turned away from the goal and walked backwards towards it at half its speed, for good (docs/robustness.md).
 #pragma once
 
 #include <cstddef>
@@ -29,11 +37,17 @@ namespace vertebra::sim {
 // it helps most (docs/learning.md, "Steering"), none for a snake, which did better without it.
 inline constexpr double kMultipedTurnCreditM = 0.25;
 constexpr double default_turn_credit_m(RobotKind kind) { return kind == RobotKind::kMultiped ? kMultipedTurnCreditM : 0.0; }
+// The heading's weight in the potential by default: 1 for a multiped, 0 (the course alone) otherwise.
+inline constexpr double kMultipedTurnCreditHeading = 1.0;
+constexpr double default_turn_credit_heading(RobotKind kind) {
+  return kind == RobotKind::kMultiped ? kMultipedTurnCreditHeading : 0.0;
+}
 
 class TurnCredit {
  public:
-  // `length_m` L >= 0; `window_periods` >= 1 control periods of travel define the course.
-  TurnCredit(double length_m, int window_periods);
+  // `length_m` L >= 0; `window_periods` >= 1 control periods of travel define the course; `heading_weight` w
+  // (clamped to [0, 1]) is the heading's share of the potential.
+  TurnCredit(double length_m, int window_periods, double heading_weight = 0.0);
 
   // Forget the travel so far; the course is then measured from `com`.
   void reset(Vec3 com);
@@ -43,8 +57,11 @@ class TurnCredit {
   // reset() pay nothing: until then there is no course to compare with (and paying the first potential, against
   // none, would be a bonus for starting).
   double period(Vec3 com, Vec3 goal_direction, double period_s);
+  // The same with the body's horizontal heading at the end of the period (used when heading_weight > 0).
+  double period(Vec3 com, Vec3 goal_direction, Vec3 heading, double period_s);
 
   double length_m() const { return length_m_; }
+  double heading_weight() const { return heading_weight_; }
   // The last potential, for tests.
   double potential() const { return potential_; }
 
@@ -54,6 +71,7 @@ class TurnCredit {
   static constexpr double kMinTravelM = 0.01;
 
   double length_m_ = 0.0;
+  double heading_weight_ = 0.0;
   std::vector<Vec3> ring_;  // the last window_periods positions (the start's until then)
   std::size_t next_ = 0;    // the oldest position, where the next one goes
   std::size_t periods_ = 0;  // since reset(), up to the window

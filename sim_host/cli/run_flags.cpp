@@ -81,7 +81,8 @@ void add_mission_flags(CLI::App& command, MissionFlags& flags) {
       command.add_option("--turn-credit", flags.turn_credit_m,
                          "Goal reward only: pay a change of course towards the goal when it is made, as much as "
                          "travelling L metres more along the new course would earn (0: none; default 0.25 for a "
-                         "multiped, 0 for a snake; learning runs only; docs/learning.md)")
+                         "multiped, 0 for a snake; learning runs only; docs/learning.md). A multiped's course is its heading "
+                         "(docs/robustness.md)")
           ->check(cli_checks::finite_range(0.0, 100.0))
           ->type_name("L");
 }
@@ -99,6 +100,7 @@ Mission mission_from_flags(const MissionFlags& flags, RobotKind kind) {
   }
   m.reward = parse_reward_kind(flags.reward).value_or(RewardKind::kGoal);
   m.turn_credit_m = flags.turn_credit_option->count() > 0 ? flags.turn_credit_m : default_turn_credit_m(kind);
+  m.turn_credit_heading = default_turn_credit_heading(kind);
   return m;
 }
 
