@@ -159,6 +159,7 @@ std::string_view Plant::reward_name() const {
   return impl_->custom_reward ? std::string_view("custom") : to_string(impl_->reward);
 }
 double Plant::turn_credit_m() const { return impl_->turn_credit.length_m(); }
+double Plant::turn_credit_heading() const { return impl_->turn_credit.heading_weight(); }
 double Plant::goal_bearing() const { return sim::goal_bearing(impl_->goal, impl_->com(), impl_->heading()); }
 
 void Plant::physics_step() {

@@ -74,6 +74,7 @@ class Plant {
   double goal_bearing() const;
   // The turn credit's L in m that advance() pays (turn_credit.hpp): 0 without one, and under kHeading.
   double turn_credit_m() const;
+  double turn_credit_heading() const;  // the heading's weight in the turn credit's potential (turn_credit.hpp)
 
   // Steps the physics for `control_period` (rounded to whole steps, at least one) and returns the reward.
   StepResult advance(double control_period);

@@ -151,6 +151,7 @@ nlohmann::json RunRecorder::summary_now() const {
       {"net_window_s", net.window_s},
       {"reward", std::string(plant_.reward_name())},
       {"turn_credit_m", plant_.turn_credit_m()},
+      {"turn_credit_heading", plant_.turn_credit_heading()},
       {"goal", goal_json},
       {"final_com", {com.x, com.y, com.z}},
       {"wall_seconds", wall},

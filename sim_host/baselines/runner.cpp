@@ -73,6 +73,7 @@ Result<nlohmann::json> run_baseline(const LoadedConfig& config, const app::Robot
                             {"config", config.robot.source},
                             {"reward", std::string(reward_name(options.mission))},
                             {"turn_credit_m", options.mission.reward == RewardKind::kGoal ? options.mission.turn_credit_m : 0.0},
+                            {"turn_credit_heading", options.mission.turn_credit_heading},
                             {"command_line", options.command_line},
                             {"version", kVersion}};
   if (options.mission.custom_reward && !options.mission.custom_reward_name.empty()) {

@@ -89,6 +89,7 @@ inline nlohmann::json run(const std::string& robot, Method method, const std::ve
   options.seed = seed;
   options.out = out;
   options.mission.turn_credit_m = default_turn_credit_m(loaded->robot.kind);
+  options.mission.turn_credit_heading = default_turn_credit_heading(loaded->robot.kind);
   auto summary = run_baseline(*loaded, *profile, s, options);
   EXPECT_TRUE(summary.ok()) << (summary.ok() ? "" : summary.error().message);
   return summary.ok() ? summary.value() : nlohmann::json{};
