@@ -46,7 +46,7 @@ class NeighbourLiveness {
 
   // A frame from neuron j (0-based) was heard.
   void heard(std::uint8_t j) {
-    if (j >= modules_) return;
+    if (!in_robot(j)) return;
     silent_[j] = 0;
     heard_ever_[j] = true;
   }
@@ -69,12 +69,12 @@ class NeighbourLiveness {
     return c;
   }
 
-  bool alive(std::uint8_t j) const { return j < modules_ && alive_[j]; }
+  bool alive(std::uint8_t j) const { return in_robot(j) && alive_[j]; }
   std::uint8_t modules() const { return modules_; }
 
   // The nearest live neuron before j, or j itself when there is none (j then plays the head).
   std::uint8_t feeder(std::uint8_t j) const {
-    if (j >= modules_) return j;
+    if (!in_robot(j)) return j;
     for (std::uint8_t i = j; i > 0; --i) {
       if (alive_[i - 1u]) return static_cast<std::uint8_t>(i - 1u);
     }
@@ -85,6 +85,10 @@ class NeighbourLiveness {
   std::uint8_t role(std::uint8_t j) const { return feeder(j) == j ? std::uint8_t{0} : j; }
 
  private:
+  // modules_ never exceeds kMaxModules (reset() clamps it); the second test is for the compiler, which cannot
+  // see that through a call with a constant index and would warn of a read past the arrays.
+  bool in_robot(std::uint8_t j) const { return j < modules_ && j < kMaxModules; }
+
   std::array<std::uint8_t, kMaxModules> silent_{};
   std::array<bool, kMaxModules> alive_{};
   std::array<bool, kMaxModules> heard_ever_{};
