@@ -90,7 +90,7 @@ TEST(Status, LivenessPageLayoutAndRoundTrip) {
             CodecResult::failure(CodecStatus::kOutOfRange, 1));
 }
 
-TEST(Status, HeadRoleAndLostFramePagesRoundTrip) {
+TEST(Status, RoleAndJointAndLostFramePagesRoundTrip) {
   CanFrame frame;
   const StatusRoleAndJoint role{2, 3, 1, 0x0201};
   ASSERT_TRUE(encode(role, frame).ok());
