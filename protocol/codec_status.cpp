@@ -134,8 +134,8 @@ CodecResult decode(const CanFrame& frame, StatusLiveness& out) {
 }
 
 CodecResult encode(const StatusRoleAndJoint& message, CanFrame& out) {
-  return encode_page(message.node, StatusPage::kRoleAndJoint, Page{0, {message.role_changes, message.role_refusals, message.joint_stalls}},
-                     out);
+  return encode_page(message.node, StatusPage::kRoleAndJoint,
+                     Page{0, {message.role_changes, message.role_refusals, message.joint_stalls}}, out);
 }
 
 CodecResult decode(const CanFrame& frame, StatusRoleAndJoint& out) {

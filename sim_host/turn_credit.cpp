@@ -30,14 +30,14 @@ double TurnCredit::period(Vec3 com, Vec3 goal_direction, Vec3 heading, double pe
   Vec3 travel = com - oldest;
   travel.z = 0.0;
   const double distance = norm(travel);
-  const double course = dot(travel, goal_direction) / std::max(distance, kMinTravelM);
-  double potential = length_m_ * course;
+  double cosine = dot(travel, goal_direction) / std::max(distance, kMinTravelM);  // the course's
   if (heading_weight_ > 0.0) {
     heading.z = 0.0;
     const double length = norm(heading);
     const double facing = length > 1e-9 ? dot(heading, goal_direction) / length : 0.0;
-    potential = length_m_ * ((1.0 - heading_weight_) * course + heading_weight_ * facing);
+    cosine = (1.0 - heading_weight_) * cosine + heading_weight_ * facing;
   }
+  const double potential = length_m_ * cosine;
   const double before = potential_;
   potential_ = potential;
   if (periods_ < ring_.size()) {

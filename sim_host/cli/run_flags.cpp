@@ -81,8 +81,8 @@ void add_mission_flags(CLI::App& command, MissionFlags& flags) {
       command.add_option("--turn-credit", flags.turn_credit_m,
                          "Goal reward only: pay a change of course towards the goal when it is made, as much as "
                          "travelling L metres more along the new course would earn (0: none; default 0.25 for a "
-                         "multiped, 0 for a snake; learning runs only; docs/learning.md). A multiped's course is its heading "
-                         "(docs/robustness.md)")
+                         "multiped, 0 for a snake; learning runs only; docs/learning.md). A multiped's course is "
+                         "taken as its heading, a snake's as its centre of mass's travel")
           ->check(cli_checks::finite_range(0.0, 100.0))
           ->type_name("L");
 }

@@ -69,8 +69,7 @@ nlohmann::json bus_summary(const hal::BusStats& stats, double seconds);
 // was heard: `malformed_frames`, `unknown_frames`, `receive_overruns`; `missing_rewards`, `missing_samples`,
 // `table_overflows`; `send_failures`, `storage_errors`, `late_frames`; the liveness page's `peers_lost`,
 // `peers_back`, `rewirings` and the wiring (`feeder_module`, `plays_head`); `role_changes`, `role_refusals`,
-// `joint_stalls`;
-// `implied_syncs`, `missing_sensors`, `estimated_phases`; `mended_samples`, `mended_rewards`,
+// `joint_stalls`; `implied_syncs`, `missing_sensors`, `estimated_phases`; `mended_samples`, `mended_rewards`,
 // `gapped_horizons`. The pages rotate, one every `error_page_every` cycles, so their counters may be up to
 // seven pages' time old.
 nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard);

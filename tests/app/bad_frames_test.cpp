@@ -299,8 +299,8 @@ TEST(NodeBadFrames, StatusErrorPagesCarryTheCounters) {
   EXPECT_EQ(s2.io_errors[0], (protocol::StatusIoErrors{3, 0, 0, 1}));
   EXPECT_EQ(h.node().counters().missing_samples, 4u);
 
-  // Cycles 3 to 6: the liveness, role and joint, lost and mended frames pages. Modules 1, 2 and 4 were heard once and
-  // then silent for two cycles, so the node took them for dead (module 5, never heard, is presumed alive): with
+  // Cycles 3 to 6: the liveness, role and joint, lost and mended frames pages. Modules 1, 2 and 4 were heard once
+  // and then silent for two cycles, so the node took them for dead (module 5, never heard, is presumed alive): with
   // no live module before it, module 3 plays the head and follows its own phase.
   const Sent s3 = h.cycle(3, 3, 0.0f, 0);
   ASSERT_EQ(s3.liveness.size(), 1u);
@@ -323,7 +323,8 @@ TEST(NodeBadFrames, StatusErrorPagesCarryTheCounters) {
   EXPECT_EQ(c.missing_sensors, 0u) << "every cycle had its SENSOR";
   const Sent s6 = h.cycle(3, 6, 0.0f, 0);
   ASSERT_EQ(s6.mended_frames.size(), 1u);
-  EXPECT_EQ(s6.mended_frames[0], (protocol::StatusMendedFrames{3, 0, 0, static_cast<std::uint16_t>(c.gapped_horizons)}));
+  EXPECT_EQ(s6.mended_frames[0],
+            (protocol::StatusMendedFrames{3, 0, 0, static_cast<std::uint16_t>(c.gapped_horizons)}));
 
   // Cycle 7: the frame errors page.
   const Sent s7 = h.cycle(3, 7, 0.0f, 0);
@@ -332,8 +333,7 @@ TEST(NodeBadFrames, StatusErrorPagesCarryTheCounters) {
   EXPECT_EQ(c.unknown_frames, 2u);
   EXPECT_EQ(c.malformed_frames, 3u);
 
-  // Cycle 8: the learning page again, now with the missing samples of cycles 1 to 7 (4 peers, then none once
-  // they were taken for dead).
+  // Cycle 8: the learning page again, now with the missing samples of cycles 1 to 7.
   const Sent s8 = h.cycle(3, 8, 0.0f, 0);
   ASSERT_EQ(s8.learning_errors.size(), 1u);
   EXPECT_EQ(s8.learning_errors[0],

@@ -122,10 +122,11 @@ TEST(Status, RoleAndJointAndLostFramePagesRoundTrip) {
 TEST(Status, NewPagesDecodeErrors) {
   const std::uint32_t id = 0x781;
   StatusLiveness live;
+  const CodecResult wiring_error = CodecResult::failure(CodecStatus::kOutOfRange, 1);
   // Feeder 0, feeder above kMaxModuleId, the reserved bit 6.
-  EXPECT_EQ(decode(make_frame(id, {4, 0x80, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 1));
-  EXPECT_EQ(decode(make_frame(id, {4, 61, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 1));
-  EXPECT_EQ(decode(make_frame(id, {4, 0x41, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 1));
+  EXPECT_EQ(decode(make_frame(id, {4, 0x80, 0, 0, 0, 0, 0, 0}), live), wiring_error);
+  EXPECT_EQ(decode(make_frame(id, {4, 61, 0, 0, 0, 0, 0, 0}), live), wiring_error);
+  EXPECT_EQ(decode(make_frame(id, {4, 0x41, 0, 0, 0, 0, 0, 0}), live), wiring_error);
   EXPECT_EQ(decode(make_frame(id, {5, 1, 0, 0, 0, 0, 0, 0}), live), CodecResult::failure(CodecStatus::kOutOfRange, 0));
   // The role and joint page's reserved byte 1.
   StatusRoleAndJoint role;
