@@ -106,9 +106,15 @@ class ModuleNode {
     const hal::JointReading r = joint_.read();
     if (r.valid) own_reading_ = r;
     if (r.valid && r.fresh && current_.open && r.cycle == protocol::cycle_low(current_.cycle + 1)) {
-      // The joint measured cycle k+1, which the plant does only after SYNC(k+1): that SYNC was lost (or is late).
-      // Cycle k+1 opens now, as it would have, with the last SYNC's flags; a late SYNC(k+1) then repeats it.
-      // Without this a node that lost both SYNC(k+1) and REWARD(k), which would have implied it, misses the cycle.
+      // The joint measured cycle k+1, which the plant does only after SYNC(k+1). The joint may have its own
+      // receive queue (a second socket on the host), and both frames may have come in after the port was
+      // drained: the SYNC sent first is then queued on the port now. Drain it again before calling it lost.
+      while (port_.receive(frame)) handle(frame);
+    }
+    if (r.valid && r.fresh && current_.open && r.cycle == protocol::cycle_low(current_.cycle + 1)) {
+      // That SYNC was lost (or is late). Cycle k+1 opens now, as it would have, with the last SYNC's flags; a late
+      // SYNC(k+1) then repeats it. Without this a node that lost both SYNC(k+1) and REWARD(k), which would have
+      // implied it, misses the cycle.
       open_implied_cycle();
     }
     if (state_ != protocol::NodeState::kError) try_act();

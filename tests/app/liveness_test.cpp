@@ -252,6 +252,30 @@ TEST(NodeLiveness, ALostSyncIsOpenedByTheJointsNextMeasurement) {
   EXPECT_EQ(h.node().counters().implied_syncs, 1u);
 }
 
+// On a host the joint has a socket of its own: SYNC(4) and SENSOR(4) can both come in after the node drained its
+// port and before it reads its joint. The SENSOR then says nothing was lost: SYNC(4) is queued on the port, and
+// the node opens cycle 4 with it rather than implying it.
+TEST(NodeLiveness, ASyncThatCameInWhileTheJointWasReadIsNotCalledLost) {
+  Harness h(3);
+  h.start(step_snake(), 3);
+  for (std::uint32_t k = 0; k < 4; ++k) play(h, 3, k, {true, true, true, true, true});
+  h.joint().before_next_read([&h] {
+    h.sync(4);
+    h.sensor(3, 4, 0.0f);
+  });
+  h.poll();
+  EXPECT_EQ(h.node().cycle(), 4u);
+  EXPECT_EQ(h.node().counters().implied_syncs, 0u);
+  EXPECT_EQ(h.node().counters().cycle_jumps, 0u);
+  h.reward(3, 100);
+  h.poll();
+  const Sent sent = h.take();
+  ASSERT_EQ(sent.motors.size(), 1u);
+  EXPECT_EQ(sent.motors[0].cycle, 4);
+  EXPECT_EQ(h.node().counters().implied_syncs, 0u);
+  EXPECT_EQ(h.node().counters().missing_sensors, 0u);
+}
+
 TEST(NodeLiveness, ALostFeederSampleIsReplacedByThePhaseTheWaveBrings) {
   const RobotProfile p = step_snake();
   Harness h(3);

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -20,7 +21,32 @@
 namespace vertebra::app::test {
 
 using Port = hal::InProcessPort;
-using Joint = hal::SimulatedJointIo<Port>;
+
+// The simulated joint, with a hook the test may set to run just before the node's next read: frames the test
+// sends from it reach the bus between the node draining its port and reading its joint, as they can on a host
+// where the joint has its own socket.
+class Joint {
+ public:
+  Joint(Port& port, std::uint8_t module) : io_(port, module) {}
+  hal::JointReading read() {
+    if (before_next_read_) {
+      const std::function<void()> hook = std::move(before_next_read_);
+      before_next_read_ = nullptr;
+      hook();
+    }
+    return io_.read();
+  }
+  hal::JointStatus set_targets(const hal::JointTargets& targets, std::uint32_t cycle) {
+    return io_.set_targets(targets, cycle);
+  }
+  void before_next_read(std::function<void()> hook) { before_next_read_ = std::move(hook); }
+
+ private:
+  hal::SimulatedJointIo<Port> io_;
+  std::function<void()> before_next_read_;
+};
+static_assert(hal::JointIo<Joint>);
+
 using Node = ModuleNode<Port, Joint, hal::ManualClock, hal::MemoryStorage>;
 using Levels = std::array<std::uint8_t, protocol::kMaxInputs>;
 
@@ -75,6 +101,7 @@ class Harness {
   hal::ManualClock& clock() { return clock_; }
   hal::InProcessBus& bus() { return bus_; }
   Port& node_port() { return node_port_; }
+  Joint& joint() { return joint_; }
 
   // init() that must succeed.
   void start(const RobotProfile& profile, std::uint8_t module_id, std::uint64_t seed = 1) {
