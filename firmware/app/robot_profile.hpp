@@ -571,15 +571,21 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // So from kLongSnakeJoints joints on the default is P = 8 (1.25 Hz, 0.79 rad per joint) with 0.7 rad bends and
 // no turn outputs: on tuning seeds snake12, 16 and 24 then made 63%, 54% and 35% of their reference gaits,
 // against 55%, 22% and 9% with the short snake's wave (docs/learning.md, "A long snake's wave").
+// A long snake also keeps a window of 4,096 samples instead of 2,048. The window is pooled, one sample per module
+// and cycle, so 2,048 samples hold 41 s of snake6 but 9 s of snake24: a deviation the modules have not chosen for
+// 9 s leaves it, its rule has fewer than two samples again, and the optimistic decision makes every module try it
+// at once, which breaks the wave. With 4,096, snake12, 16 and 24 made 74%, 64% and 49% on tuning seeds instead of
+// 63%, 54% and 35%.
 struct SnakeStepWave {
   std::uint8_t steps;
   float amplitude;
   bool turns;
+  std::uint32_t window;  // core::LearnerParams::window
 };
 inline constexpr std::uint8_t kLongSnakeJoints = 10;
 constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
-  if (joints >= kLongSnakeJoints) return {8, 0.7f, false};
-  return {6, 1.0f, true};
+  if (joints >= kLongSnakeJoints) return {8, 0.7f, false, 4096};
+  return {6, 1.0f, true, 2048};
 }
 
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs

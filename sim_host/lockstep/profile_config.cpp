@@ -71,6 +71,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     const auto bb = static_cast<std::uint8_t>(bearing_bins);
     profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns(wave.turns))
                    : app::snake_cycle_profile(n, s, a, ab, bb);
+    if (step) profile.learner.window = wave.window;  // the [learner] table, read next, may set another
     read_bearing_scope(profile);
   } else if (robot.kind == RobotKind::kSnake) {
     int levels = 3;

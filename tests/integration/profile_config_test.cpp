@@ -155,15 +155,26 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
   // From 10 joints on: 8 phases of 0.7 rad, five deviations and no turns.
   const Loaded long_snake = load("[robot]\nkind = \"snake\"\nsegments = 11\n");
   ASSERT_TRUE(long_snake.ok) << long_snake.error;
-  expect_same(long_snake.profile, app::snake_step_profile(10, 8, 5, 0.7f, 0, 5, false));
+  // A long snake's step profile: its window is 4,096 samples (robot_profile.hpp, snake_step_wave).
+  const auto long_step_profile = [](app::RobotProfile p) {
+    p.learner.window = 4096;
+    return p;
+  };
+  expect_same(long_snake.profile, long_step_profile(app::snake_step_profile(10, 8, 5, 0.7f, 0, 5, false)));
   EXPECT_EQ(long_snake.profile.phases, 8);
   EXPECT_EQ(long_snake.profile.turn_outputs, 0);
   EXPECT_NEAR(long_snake.profile.alphabet[2].horizontal, 0.7f, 1e-5f);  // phase 2 of 8: 0.7 sin(pi / 2)
+  // And a window of 4,096 samples where the short snake keeps 2,048; [learner] window still wins.
+  EXPECT_EQ(short_snake.profile.learner.window, 2048u);
+  EXPECT_EQ(long_snake.profile.learner.window, 4096u);
+  const Loaded windowed = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nwindow = 1024\n");
+  ASSERT_TRUE(windowed.ok) << windowed.error;
+  EXPECT_EQ(windowed.profile.learner.window, 1024u);
   // The file's own keys still win, and the cycle alphabet keeps the short snake's wave.
   const Loaded keyed = load("[robot]\nkind = \"snake\"\nsegments = 12\n[neurons]\ncycle_steps = 6\n"
                             "output_amplitude = 1.0\nturns = true\n");
   ASSERT_TRUE(keyed.ok) << keyed.error;
-  expect_same(keyed.profile, app::snake_step_profile(11, 6, 5, 1.0f, 0, 5, true));
+  expect_same(keyed.profile, long_step_profile(app::snake_step_profile(11, 6, 5, 1.0f, 0, 5, true)));
   const Loaded cycle = load("[robot]\nkind = \"snake\"\nsegments = 12\n[neurons]\nalphabet = \"cycle\"\n");
   ASSERT_TRUE(cycle.ok) << cycle.error;
   expect_same(cycle.profile, app::snake_cycle_profile(11, 6, 1.0f, 3, 0));
