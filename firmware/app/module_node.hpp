@@ -105,17 +105,15 @@ class ModuleNode {
     while (port_.receive(frame)) handle(frame);
     const hal::JointReading r = joint_.read();
     if (r.valid) own_reading_ = r;
-    if (r.valid && r.fresh && current_.open && r.cycle == protocol::cycle_low(current_.cycle + 1)) {
+    if (r.valid && r.fresh && measures_next_cycle(r)) {
       // The joint measured cycle k+1, which the plant does only after SYNC(k+1). The joint may have its own
       // receive queue (a second socket on the host), and both frames may have come in after the port was
       // drained: the SYNC sent first is then queued on the port now. Drain it again before calling it lost.
       while (port_.receive(frame)) handle(frame);
-    }
-    if (r.valid && r.fresh && current_.open && r.cycle == protocol::cycle_low(current_.cycle + 1)) {
-      // That SYNC was lost (or is late). Cycle k+1 opens now, as it would have, with the last SYNC's flags; a late
-      // SYNC(k+1) then repeats it. Without this a node that lost both SYNC(k+1) and REWARD(k), which would have
-      // implied it, misses the cycle.
-      open_implied_cycle();
+      // Still no SYNC(k+1): it was lost (or is late). Cycle k+1 opens now, as it would have, with the last SYNC's
+      // flags; a late SYNC(k+1) then repeats it. Without this a node that lost both SYNC(k+1) and REWARD(k),
+      // which would have implied it, misses the cycle.
+      if (measures_next_cycle(r)) open_implied_cycle();
     }
     if (state_ != protocol::NodeState::kError) try_act();
   }
@@ -218,6 +216,11 @@ class ModuleNode {
     protocol::Sync sync;
     if (!decoded(protocol::decode(frame, sync))) return;
     open_cycle(sync);
+  }
+
+  // Whether `reading` is of the cycle after the open one.
+  bool measures_next_cycle(const hal::JointReading& reading) const {
+    return current_.open && reading.cycle == protocol::cycle_low(current_.cycle + 1);
   }
 
   // Opens cycle k+1 whose SYNC was not heard, with the last SYNC's flags (counted in implied_syncs).

@@ -574,8 +574,8 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // A long snake also keeps a window of 4,096 samples instead of 2,048. The window is pooled, one sample per module
 // and cycle, so 2,048 samples hold 41 s of snake6 but 9 s of snake24: a deviation the modules have not chosen for
 // 9 s leaves it, its rule has fewer than two samples again, and the optimistic decision makes every module try it
-// at once, which breaks the wave. With 4,096, snake12, 16 and 24 made 74%, 64% and 49% on tuning seeds instead of
-// 63%, 54% and 35%.
+// at once, which breaks the wave. With 4,096, snake16 and 24 made 64% and 49% on tuning seeds 1001-1020 instead of
+// 47% and 34%, snake12 74% instead of 63% on 1001-1010.
 struct SnakeStepWave {
   std::uint8_t steps;
   float amplitude;
