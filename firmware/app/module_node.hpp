@@ -101,15 +101,14 @@ class ModuleNode {
 
   // Drains the port, then acts if cycle k is ready (or timed out). Call often: every frame, or every tick.
   void poll() {
-    protocol::CanFrame frame;
-    while (port_.receive(frame)) handle(frame);
+    drain_port();
     const hal::JointReading r = joint_.read();
     if (r.valid) own_reading_ = r;
     if (r.valid && r.fresh && measures_next_cycle(r)) {
       // The joint measured cycle k+1, which the plant does only after SYNC(k+1). The joint may have its own
       // receive queue (a second socket on the host), and both frames may have come in after the port was
       // drained: the SYNC sent first is then queued on the port now. Drain it again before calling it lost.
-      while (port_.receive(frame)) handle(frame);
+      drain_port();
       // Still no SYNC(k+1): it was lost (or is late). Cycle k+1 opens now, as it would have, with the last SYNC's
       // flags; a late SYNC(k+1) then repeats it. Without this a node that lost both SYNC(k+1) and REWARD(k),
       // which would have implied it, misses the cycle.
@@ -216,6 +215,12 @@ class ModuleNode {
     protocol::Sync sync;
     if (!decoded(protocol::decode(frame, sync))) return;
     open_cycle(sync);
+  }
+
+  // Handles every frame queued on the port.
+  void drain_port() {
+    protocol::CanFrame frame;
+    while (port_.receive(frame)) handle(frame);
   }
 
   // Whether `reading` is of the cycle after the open one.

@@ -155,9 +155,9 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
   // From 10 joints on: 8 phases of 0.7 rad, five deviations and no turns.
   const Loaded long_snake = load("[robot]\nkind = \"snake\"\nsegments = 11\n");
   ASSERT_TRUE(long_snake.ok) << long_snake.error;
-  // A long snake's step profile: its window is 4,096 samples (robot_profile.hpp, snake_step_wave).
+  // A long snake's step profile, with the long snake's window (robot_profile.hpp, snake_step_wave).
   const auto long_step_profile = [](app::RobotProfile p) {
-    p.learner.window = 4096;
+    p.learner.window = app::snake_step_wave(app::kLongSnakeJoints).window;
     return p;
   };
   expect_same(long_snake.profile, long_step_profile(app::snake_step_profile(10, 8, 5, 0.7f, 0, 5, false)));
