@@ -414,7 +414,7 @@ class ModuleNode {
   }
 
   // The phase input from a feeder that is not the module just before this one (a dead one was skipped): with a
-  // step alphabet, the feeder's phase moved back one step per skipped module, the phase the wave would have
+  // step alphabet, the feeder's phase moved back the wave's lag per skipped module, the phase the wave would have
   // reached the module before this one with. The travelling wave then keeps its phase at every live joint, and
   // the dead joint lies where its own phase would have been. Other alphabets take the feeder's output as it is.
   std::uint8_t wave_phase_input(std::uint8_t phase) const {
@@ -424,19 +424,19 @@ class ModuleNode {
     }
     const int p = profile_.phases;
     const int skipped = neuron_ - feeder_ - 1;
-    return static_cast<std::uint8_t>(((phase - skipped) % p + p) % p);
+    return static_cast<std::uint8_t>(((phase - skipped * profile_.phase_lag) % p + p) % p);
   }
 
   // The feeder's phase input; with a step alphabet, when the feeder's SAMPLE of cycle k-1 was not heard (a lost
   // frame, a feeder that just went silent) but this module's own phase of k-1 is known, the phase the wave
-  // brings: its own last phase + 1 (a follower's phase is its feeder's of the cycle before). Counted.
+  // brings: its own last phase + the wave's lag (RobotProfile::phase_lag). Counted.
   std::uint8_t feeder_phase_input() {
     const std::uint8_t heard = wave_phase_input(delayed_output(feeder_));
     if (heard != core::kAbsent || profile_.alphabet_kind != AlphabetKind::kStep || profile_.phases == 0) return heard;
     const std::uint8_t own = delayed_output(neuron_);
     if (own == core::kAbsent) return heard;
     ++counters_.estimated_phases;
-    return static_cast<std::uint8_t>((own + 1u) % profile_.phases);
+    return static_cast<std::uint8_t>((own + profile_.phase_lag) % profile_.phases);
   }
 
   // What neuron `j` commanded in cycle k-1 (from its SAMPLE, or this node's own): its output index, or with a

@@ -11,7 +11,7 @@
 //     [0..3]   magic "VTPR"
 //     [4]      format version (kProvisioningVersion)
 //     [5]      A, [6] K, [7] T: a record written for another capacity is refused
-//     [8..9]   total length in bytes, the CRC included (kProvisioningBytes: 357)
+//     [8..9]   total length in bytes, the CRC included (kProvisioningBytes: 359)
 //   identity, 9 bytes:
 //     [10]     module id (1..modules)
 //     [11..18] the node's seed (u64): the seed its node is initialised with, not the run's
@@ -24,8 +24,9 @@
 //     [314..345] learner (core::LearnerParams, 32 bytes): alpha f32, min_support u16, d0, d_max, test,
 //                exploration f32, min_decision_length, min_decision_inputs, decision, optimism f32,
 //                slice_budget u32, sample_work_in_budget (0/1), window u32, fixed_threshold (0/1), threshold i16
-//     [346..349] cycle_timeout_us u32, [350] reward_horizon, [351] error_page_every, [352] experience
-//   trailer, 4 bytes: [353..356] CRC-32 (hal/crc32.hpp) of every byte before it
+//     [346..349] cycle_timeout_us u32, [350] reward_horizon, [351] error_page_every, [352] experience,
+//     [353] phase_advance, [354] phase_lag
+//   trailer, 4 bytes: [355..358] CRC-32 (hal/crc32.hpp) of every byte before it
 // Enums are their underlying values. A quantizer is stored as its kind, levels, lo, hi and thresholds; a
 // decoded one is rebuilt with Quantizer's own factories, so only the states they make are accepted (an absent
 // quantizer is all zeroes, a uniform one has zero thresholds, a thresholds one zero lo/hi and zero thresholds
@@ -56,7 +57,7 @@ struct Provisioning {
 };
 
 inline constexpr std::array<std::uint8_t, 4> kProvisioningMagic = {'V', 'T', 'P', 'R'};
-inline constexpr std::uint8_t kProvisioningVersion = 1;
+inline constexpr std::uint8_t kProvisioningVersion = 2;
 
 inline constexpr std::size_t kProvisioningHeaderBytes = 10;
 inline constexpr std::size_t kProvisioningIdentityBytes = 9;
@@ -64,7 +65,7 @@ inline constexpr std::size_t kProvisioningThresholds = Cap::kLevels - 1;
 inline constexpr std::size_t kProvisioningInputBytes = 4 + 4 * (kProvisioningThresholds + 2);
 inline constexpr std::size_t kProvisioningLearnerBytes = 32;
 inline constexpr std::size_t kProvisioningProfileBytes =
-    7 + 8 * Cap::kOutputs + Cap::kInputs * kProvisioningInputBytes + kProvisioningLearnerBytes + 7;
+    7 + 8 * Cap::kOutputs + Cap::kInputs * kProvisioningInputBytes + kProvisioningLearnerBytes + 9;
 inline constexpr std::size_t kProvisioningTrailerBytes = 4;
 // Every record of this format and capacity has this size.
 inline constexpr std::size_t kProvisioningBytes =
@@ -334,7 +335,8 @@ constexpr std::size_t encode_provisioning(const Provisioning& p, std::uint8_t* o
   w.u64(p.node_seed);
 
   const auto& [modules, outputs, alphabet_kind, phases, turn_outputs, turn_deviation, left_sign, alphabet, inputs,
-               learner, cycle_timeout_us, reward_horizon, error_page_every, experience] = p.profile;
+               learner, cycle_timeout_us, reward_horizon, error_page_every, experience, phase_advance,
+               phase_lag] = p.profile;
   w.u8(modules);
   w.u8(outputs);
   w.e8(alphabet_kind);
@@ -358,6 +360,8 @@ constexpr std::size_t encode_provisioning(const Provisioning& p, std::uint8_t* o
   w.u8(reward_horizon);
   w.u8(error_page_every);
   w.e8(experience);
+  w.u8(phase_advance);
+  w.u8(phase_lag);
 
   w.u32(hal::crc32(out, w.size()));
   return w.size();
@@ -408,6 +412,8 @@ constexpr ProvisioningError decode_provisioning(const std::uint8_t* in, std::siz
   f.reward_horizon = r.u8();
   f.error_page_every = r.u8();
   f.experience = r.e8(Experience::kOwn);
+  f.phase_advance = r.u8();
+  f.phase_lag = r.u8();
 
   // The layout above reads exactly the body: anything else is a bug here, reported rather than trusted.
   if (r.overrun() || r.at() != body) return ProvisioningError::kBadLength;

@@ -96,8 +96,9 @@ constexpr const char* to_string(ProfileError e) {
     case ProfileError::kBadTimeout: return "the cycle timeout must be positive";
     case ProfileError::kBadRewardHorizon: return "the reward horizon must be 1..kMaxRewardHorizon periods";
     case ProfileError::kBadPhases:
-      return "a step alphabet needs 2 to the output capacity phases, no more outputs than phases, and a phase input "
-             "(an output source) for every neuron";
+      return "a step alphabet needs 2 to the output capacity phases, no more outputs than phases, a phase input "
+             "(an output source) for every neuron, and a phase advance of 1 and a phase lag of 0 to below the "
+             "phases";
   }
   return "invalid profile error";
 }
@@ -152,6 +153,13 @@ struct RobotProfile {
   // A STATUS summary goes out every cycle; one of the error pages every `error_page_every` cycles.
   std::uint8_t error_page_every = 10;
   Experience experience = Experience::kPooled;
+  // kStep: how the wave goes on. A head that continues it moves on `phase_advance` phases a period; a follower
+  // that continues it takes its feeder's last phase + phase_advance - phase_lag, so that it lags its feeder by
+  // `phase_lag` phases. The wave is then one of phase_advance / (P T) Hz and 2 pi phase_lag / P rad per joint
+  // (T the control period). With the defaults, 1 and 1, a phase step is one period in time and one joint along
+  // the body, which ties the frequency to the lag; other values set them apart (snake_step_wave).
+  std::uint8_t phase_advance = 1;
+  std::uint8_t phase_lag = 1;
 
   // The feeder of neuron `neuron` (0-based).
   static constexpr std::uint8_t feeder(std::uint8_t neuron) {
@@ -209,16 +217,17 @@ struct RobotProfile {
   }
 
   // The alphabet entry neuron `neuron` commands with output y seeing `levels`: y itself, or with kStep its phase
-  // input (phase 0 when unheard), plus one for a neuron whose phase input is its own output (the head), plus
-  // step_deviation(y), modulo the phases.
+  // input (phase 0 when unheard), plus the wave's own step (phase_advance for a neuron whose phase input is its
+  // own output, the head; phase_advance - phase_lag for a follower), plus step_deviation(y), modulo the phases.
   constexpr std::uint8_t target_index(std::uint8_t neuron, std::uint8_t y, const core::Levels<Cap>& levels) const {
     if (alphabet_kind != AlphabetKind::kStep || phases == 0) return y;
     const std::size_t k = phase_slot(neuron);
     const std::uint8_t from = k == kNoSlot || levels[k] == core::kAbsent ? std::uint8_t{0} : levels[k];
-    const int own = k != kNoSlot && inputs[k].source == InputSource::kOwnOutput ? 1 : 0;
+    const bool own = k != kNoSlot && inputs[k].source == InputSource::kOwnOutput;
+    const int wave = own ? phase_advance : phase_advance - phase_lag;
     const int deviation = y < deviations() ? step_deviation(y) : turn_step(y - deviations(), from);
     const int p = phases;
-    return static_cast<std::uint8_t>(((from + own + deviation) % p + p) % p);
+    return static_cast<std::uint8_t>(((from + wave + deviation) % p + p) % p);
   }
 
   // kStep: the outputs that are deviations (the rest are turns).
@@ -267,7 +276,8 @@ struct RobotProfile {
     if (outputs > Cap::kOutputs) return ProfileError::kTooManyOutputs;
     if (alphabet_kind == AlphabetKind::kStep) {
       if (phases < 2 || phases > Cap::kOutputs || turn_outputs > outputs || deviations() > phases ||
-          (turn_outputs != 0 && turn_outputs != 2) || turn_deviation < -1 || turn_deviation > 1) {
+          (turn_outputs != 0 && turn_outputs != 2) || turn_deviation < -1 || turn_deviation > 1 ||
+          phase_advance < 1 || phase_advance >= phases || phase_lag >= phases) {
         return ProfileError::kBadPhases;
       }
       for (std::uint8_t j = 0; j < modules; ++j) {
@@ -306,6 +316,10 @@ struct RobotProfile {
     crc.add_u8(outputs);
     crc.add_u8(static_cast<std::uint8_t>(alphabet_kind));
     crc.add_u8(phases);
+    if (alphabet_kind == AlphabetKind::kStep) {
+      crc.add_u8(phase_advance);
+      crc.add_u8(phase_lag);
+    }
     for (std::uint8_t y = 0; y < target_count() && y < Cap::kOutputs; ++y) {
       crc.add_f32(alphabet[y].horizontal);
       crc.add_f32(alphabet[y].vertical);
@@ -378,7 +392,7 @@ constexpr bool same_profile(const RobotProfile& a, const RobotProfile& b) {
   }
   return same_learner_params(a.learner, b.learner) && a.cycle_timeout_us == b.cycle_timeout_us &&
          a.reward_horizon == b.reward_horizon && a.error_page_every == b.error_page_every &&
-         a.experience == b.experience;
+         a.experience == b.experience && a.phase_advance == b.phase_advance && a.phase_lag == b.phase_lag;
 }
 
 // The learner settings both robots start from (docs/learning.md has the measurements behind them):
@@ -581,11 +595,13 @@ struct SnakeStepWave {
   float amplitude;
   bool turns;
   std::uint32_t window;  // core::LearnerParams::window
+  std::uint8_t advance;  // RobotProfile::phase_advance
+  std::uint8_t lag;      // RobotProfile::phase_lag
 };
 inline constexpr std::uint8_t kLongSnakeJoints = 10;
 constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
-  if (joints >= kLongSnakeJoints) return {8, 0.7f, false, 4096};
-  return {6, 1.0f, true, 2048};
+  if (joints >= kLongSnakeJoints) return {8, 0.7f, false, 4096, 1, 1};
+  return {6, 1.0f, true, 2048, 1, 1};
 }
 
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs

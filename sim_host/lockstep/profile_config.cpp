@@ -46,6 +46,15 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     t.boolean("turns", turns);
     return turns;
   };
+  // The step alphabet's wave step (robot_profile.hpp, RobotProfile::phase_advance and phase_lag): how many
+  // phases the head moves on a period, and how many a follower lags its feeder by.
+  const auto read_wave_step = [&t](app::RobotProfile& p, int advance, int lag) {
+    const int last = static_cast<int>(p.phases) - 1;
+    t.integer("phase_advance", advance, 1, last);
+    t.integer("phase_lag", lag, 0, last);
+    p.phase_advance = static_cast<std::uint8_t>(std::clamp(advance, 1, last));
+    p.phase_lag = static_cast<std::uint8_t>(std::clamp(lag, 0, last));
+  };
   // Who reads the goal bearing (robot_profile.hpp, wire_goal_bearing): every module, or the head alone.
   const auto read_bearing_scope = [&t](app::RobotProfile& p) {
     std::string scope = "all";
@@ -71,7 +80,10 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     const auto bb = static_cast<std::uint8_t>(bearing_bins);
     profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns(wave.turns))
                    : app::snake_cycle_profile(n, s, a, ab, bb);
-    if (step) profile.learner.window = wave.window;  // the [learner] table, read next, may set another
+    if (step) {
+      profile.learner.window = wave.window;  // the [learner] table, read next, may set another
+      read_wave_step(profile, wave.advance, wave.lag);
+    }
     read_bearing_scope(profile);
   } else if (robot.kind == RobotKind::kSnake) {
     int levels = 3;
@@ -103,6 +115,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
       profile = app::multiped_step_profile(n, s, read_deviations(steps), static_cast<float>(swing),
                                            static_cast<float>(lift), static_cast<float>(lift_phase),
                                            static_cast<std::uint8_t>(bearing_bins), read_turns(true));
+      read_wave_step(profile, 1, 1);
       read_bearing_scope(profile);
     } else {
       int swing_bins = 3;
@@ -248,6 +261,10 @@ nlohmann::json profile_summary(const app::RobotProfile& profile) {
             {"inputs", inputs}}}};
   // Only when not the default, so that a default run's summary is what it was before the key existed.
   if (profile.experience == app::Experience::kOwn) summary["learner"]["experience"] = "own";
+  if (profile.alphabet_kind == app::AlphabetKind::kStep) {
+    summary["neurons"]["phase_advance"] = profile.phase_advance;
+    summary["neurons"]["phase_lag"] = profile.phase_lag;
+  }
   return summary;
 }
 

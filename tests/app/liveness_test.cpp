@@ -85,9 +85,11 @@ std::uint8_t back(std::uint8_t phase, int steps) {
   return static_cast<std::uint8_t>(((phase - steps) % kPhases + kPhases) % kPhases);
 }
 
-TEST(NodeLiveness, AFollowerOfADeadModuleTakesTheModuleBeforeItAndTakesItBackWhenItSpeaksAgain) {
+// Module 4 loses module 3, re-wires to module 2 and reads its phase moved back by the wave's lag, then takes
+// module 3 back.
+void expect_a_dead_feeder_skipped(const RobotProfile& p) {
   Harness h(4);
-  h.start(step_snake(), 4);
+  h.start(p, 4);
   std::array<bool, 5> alive{true, true, true, true, true};
   for (std::uint32_t k = 0; k < 10; ++k) {
     const Cycle c = play(h, 4, k, alive);
@@ -104,9 +106,8 @@ TEST(NodeLiveness, AFollowerOfADeadModuleTakesTheModuleBeforeItAndTakesItBackWhe
   for (std::uint32_t k = 12; k < 20; ++k) {
     const Cycle c = play(h, 4, k, alive);
     EXPECT_EQ(h.node().feeder(), 1) << "module 2, cycle " << k;
-    // Module 2's last phase, one step back for the module skipped: the wave's phase at module 3's place.
-    EXPECT_EQ(c.sample.inputs[0], back(scripted_phase(2, k - 1), 1)) << "cycle " << k;
-    const RobotProfile p = step_snake();
+    // Module 2's last phase, the wave's lag back for the module skipped: the wave's phase at module 3's place.
+    EXPECT_EQ(c.sample.inputs[0], back(scripted_phase(2, k - 1), p.phase_lag)) << "cycle " << k;
     const std::uint8_t phase = p.target_index(3, c.sample.output, {c.sample.inputs[0], kAbsent, kAbsent, kAbsent});
     EXPECT_EQ(c.motor.horizontal, protocol::angle_to_raw(p.alphabet[phase].horizontal).raw) << "cycle " << k;
   }
@@ -121,6 +122,20 @@ TEST(NodeLiveness, AFollowerOfADeadModuleTakesTheModuleBeforeItAndTakesItBackWhe
   EXPECT_EQ(c.sample.inputs[0], scripted_phase(3, 20));
   EXPECT_EQ(h.node().counters().rewirings, 2u);
   EXPECT_EQ(h.node().counters().peers_back, 1u);
+}
+
+TEST(NodeLiveness, AFollowerOfADeadModuleTakesTheModuleBeforeItAndTakesItBackWhenItSpeaksAgain) {
+  expect_a_dead_feeder_skipped(step_snake());
+}
+
+// With a wave step of its own the skipped module's phase is the lag back. Advance and lag are equal, so that a
+// follower still commands its input and the scripted peers stay right.
+TEST(NodeLiveness, ADeadFeedersPhaseIsMovedBackByTheWavesLag) {
+  RobotProfile p = step_snake();
+  p.phase_advance = 2;
+  p.phase_lag = 2;
+  ASSERT_EQ(p.validate(), ProfileError::kOk);
+  expect_a_dead_feeder_skipped(p);
 }
 
 TEST(NodeLiveness, HeartbeatsAloneKeepAPeerAlive) {
@@ -276,8 +291,8 @@ TEST(NodeLiveness, ASyncThatCameInWhileTheJointWasReadIsNotCalledLost) {
   EXPECT_EQ(h.node().counters().missing_sensors, 0u);
 }
 
-TEST(NodeLiveness, ALostFeederSampleIsReplacedByThePhaseTheWaveBrings) {
-  const RobotProfile p = step_snake();
+// Module 3 loses its feeder's SAMPLE of cycle 5 and estimates it as its own last phase + the wave's lag.
+void expect_a_lost_sample_replaced(const RobotProfile& p) {
   Harness h(3);
   h.start(p, 3);
   for (std::uint32_t k = 0; k < 5; ++k) play(h, 3, k, {true, true, true, true, true});
@@ -289,11 +304,23 @@ TEST(NodeLiveness, ALostFeederSampleIsReplacedByThePhaseTheWaveBrings) {
   h.send(s);
   const Cycle c6 = play(h, 3, 6, {true, true, true, true, true});
   const std::uint8_t own5 = p.target_index(2, c5.sample.output, {c5.sample.inputs[0], kAbsent, kAbsent, kAbsent});
-  EXPECT_EQ(c6.sample.inputs[0], (own5 + 1) % kPhases) << "its own last phase + 1";
+  EXPECT_EQ(c6.sample.inputs[0], (own5 + p.phase_lag) % kPhases) << "its own last phase + the lag";
   EXPECT_EQ(h.node().counters().estimated_phases, 1u);
   EXPECT_EQ(h.node().counters().rewirings, 0u);
   const Cycle c7 = play(h, 3, 7, {true, true, true, true, true});
   EXPECT_EQ(c7.sample.inputs[0], scripted_phase(2, 6)) << "heard again";
+}
+
+TEST(NodeLiveness, ALostFeederSampleIsReplacedByThePhaseTheWaveBrings) { expect_a_lost_sample_replaced(step_snake()); }
+
+// With a wave step of its own (RobotProfile::phase_advance, phase_lag) the estimate follows the lag. Advance and
+// lag are equal here, so that a follower still commands its input and the scripted peers stay right.
+TEST(NodeLiveness, ALostFeederSampleIsEstimatedWithTheWavesLag) {
+  RobotProfile p = step_snake();
+  p.phase_advance = 2;
+  p.phase_lag = 2;
+  ASSERT_EQ(p.validate(), ProfileError::kOk);
+  expect_a_lost_sample_replaced(p);
 }
 
 // A module's learner that takes the head's role keeps the head's rules: its window stays, rules on inputs the

@@ -108,6 +108,48 @@ TEST(Profile, StepProfilesGiveEveryModuleTheBearing) {
   for (std::uint8_t j = 0; j < none.modules; ++j) EXPECT_FALSE(none.input_present(j, 3)) << int{j};
 }
 
+// phase_advance and phase_lag set the wave's frequency apart from its lag: with 2 and 1 a head that continues
+// moves on two phases a period and a follower that continues lags its feeder by one.
+TEST(Profile, AWaveStepSetsTheFrequencyApartFromTheLag) {
+  RobotProfile p = snake_step_profile(5, 8, 5, 0.6f, 0, 0, false);
+  const RobotProfile plain = p;
+  using Levels = core::Levels<Cap>;
+  constexpr std::uint8_t kAbsent = core::kAbsent;
+  const Levels head = {kAbsent, 3, kAbsent, kAbsent};      // the head's own last phase
+  const Levels follower = {3, kAbsent, kAbsent, kAbsent};  // the feeder's last phase
+  // The default wave: head +1, a follower takes its feeder's phase.
+  EXPECT_EQ(p.target_index(0, 0, head), 4);
+  EXPECT_EQ(p.target_index(2, 0, follower), 3);
+  p.phase_advance = 2;
+  p.phase_lag = 1;
+  EXPECT_EQ(p.validate(), ProfileError::kOk);
+  EXPECT_EQ(p.target_index(0, 0, head), 5) << "the head moves on two phases";
+  EXPECT_EQ(p.target_index(2, 0, follower), 4) << "the feeder is now at 5: one phase behind it";
+  EXPECT_EQ(p.target_index(0, 1, head), 6) << "deviation +1";
+  EXPECT_EQ(p.target_index(2, 2, follower), 3) << "deviation -1";
+  EXPECT_EQ(p.target_index(2, 4, Levels{7, kAbsent, kAbsent, kAbsent}), 6) << "deviation -2, modulo the phases";
+  // A lag of 0 is a standing wave, every joint in phase: allowed.
+  p.phase_lag = 0;
+  EXPECT_EQ(p.validate(), ProfileError::kOk);
+  EXPECT_EQ(p.target_index(2, 0, follower), 5);
+  // A saved rule means another thing under another wave step.
+  EXPECT_NE(p.fingerprint(), plain.fingerprint());
+  EXPECT_FALSE(same_profile(p, plain));
+  // Out of range: no advance, a whole turn, a lag of a whole turn.
+  for (const auto& [advance, lag] : {std::pair{0, 1}, std::pair{8, 1}, std::pair{1, 8}, std::pair{200, 1}}) {
+    RobotProfile bad = plain;
+    bad.phase_advance = static_cast<std::uint8_t>(advance);
+    bad.phase_lag = static_cast<std::uint8_t>(lag);
+    EXPECT_EQ(bad.validate(), ProfileError::kBadPhases) << advance << " " << lag;
+  }
+  // Other alphabets do not read them.
+  RobotProfile cycle = snake_cycle_profile(5);
+  const std::uint32_t before = cycle.fingerprint();
+  cycle.phase_advance = 0;
+  EXPECT_EQ(cycle.validate(), ProfileError::kOk);
+  EXPECT_EQ(cycle.fingerprint(), before);
+}
+
 TEST(Profile, CycleAlphabetBeyondTheCapacityIsRefused) {
   const RobotProfile p = snake_cycle_profile(5, static_cast<std::uint8_t>(Cap::kOutputs + 1), 1.0f, 3);
   EXPECT_EQ(p.validate(), ProfileError::kTooManyOutputs);

@@ -31,7 +31,7 @@ constexpr std::size_t kAlphabetAt = 26;
 constexpr std::size_t kInputsAt = 90;
 constexpr std::size_t kLearnerAt = 314;
 constexpr std::size_t kTimeoutAt = 346;
-constexpr std::size_t kCrcAt = 353;
+constexpr std::size_t kCrcAt = 355;
 
 std::uint32_t get_u32(const Bytes& b, std::size_t at) {
   return std::uint32_t{b[at]} | (std::uint32_t{b[at + 1]} << 8) | (std::uint32_t{b[at + 2]} << 16) |
@@ -67,6 +67,8 @@ RobotProfile every_feature_profile() {
   p.reward_horizon = 4;
   p.error_page_every = 3;
   p.experience = Experience::kOwn;
+  p.phase_advance = 2;
+  p.phase_lag = 3;
   return p;
 }
 
@@ -88,7 +90,7 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   const Provisioning p{3, 0x0123456789ABCDEFull, snake_step_profile(6)};
   const Bytes b = encoded(p);
   ASSERT_EQ(b.size(), kProvisioningBytes);
-  EXPECT_EQ(kProvisioningBytes, 357u);
+  EXPECT_EQ(kProvisioningBytes, 359u);
   EXPECT_LE(kProvisioningBytes, kMaxProvisioningBytes);
   EXPECT_EQ(b[0], 'V');
   EXPECT_EQ(b[1], 'T');
@@ -98,7 +100,7 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   EXPECT_EQ(b[5], Cap::kOutputs);
   EXPECT_EQ(b[6], Cap::kInputs);
   EXPECT_EQ(b[7], Cap::kLevels - 1);
-  EXPECT_EQ(b[8] | (b[9] << 8), 357);
+  EXPECT_EQ(b[8] | (b[9] << 8), 359);
   EXPECT_EQ(b[kModuleAt], 3);
   for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(b[kSeedAt + i], (0x0123456789ABCDEFull >> (8 * i)) & 0xFFu);
   EXPECT_EQ(b[kProfileAt], 6);                      // modules
@@ -121,6 +123,8 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   EXPECT_EQ(b[kTimeoutAt + 4], p.profile.reward_horizon);
   EXPECT_EQ(b[kTimeoutAt + 5], p.profile.error_page_every);
   EXPECT_EQ(b[kTimeoutAt + 6], static_cast<int>(Experience::kPooled));
+  EXPECT_EQ(b[kTimeoutAt + 7], p.profile.phase_advance);
+  EXPECT_EQ(b[kTimeoutAt + 8], p.profile.phase_lag);
   EXPECT_EQ(get_u32(b, kCrcAt), hal::crc32(b.data(), kCrcAt));
 }
 
@@ -396,10 +400,13 @@ TEST(Provisioning, AProfileItsOwnValidationRefusesIsRefusedWithItsReason) {
   bad_target.alphabet[0].horizontal = 4.0f;
   RobotProfile bad_learner = snake_step_profile(6);
   bad_learner.learner.alpha = 0.0f;
+  RobotProfile bad_wave = snake_step_profile(6);
+  bad_wave.phase_advance = bad_wave.phases;  // a whole turn a period
   const std::vector<Case> cases = {
       {ProfileError::kBadTimeout, no_timeout}, {ProfileError::kBadRewardHorizon, no_horizon},
       {ProfileError::kNoModules, no_modules},  {ProfileError::kTooManyModules, too_many},
       {ProfileError::kBadTarget, bad_target},  {ProfileError::kBadLearnerParams, bad_learner},
+      {ProfileError::kBadPhases, bad_wave},
   };
   for (const Case& c : cases) {
     ASSERT_EQ(c.profile.validate(), c.why);

@@ -61,6 +61,8 @@ void expect_same(const app::RobotProfile& got, const app::RobotProfile& expected
   EXPECT_EQ(got.turn_outputs, expected.turn_outputs);
   EXPECT_EQ(got.turn_deviation, expected.turn_deviation);
   EXPECT_EQ(got.left_sign, expected.left_sign);
+  EXPECT_EQ(got.phase_advance, expected.phase_advance);
+  EXPECT_EQ(got.phase_lag, expected.phase_lag);
   for (std::size_t y = 0; y < expected.target_count(); ++y) {
     EXPECT_FLOAT_EQ(got.alphabet[y].horizontal, expected.alphabet[y].horizontal) << y;
     EXPECT_FLOAT_EQ(got.alphabet[y].vertical, expected.alphabet[y].vertical) << y;
@@ -108,6 +110,30 @@ TEST(ProfileConfig, StepAlphabetKeys) {
   // More deviations than phases, and keys of another alphabet, are errors.
   expect_error_at(load(kSnake + "[neurons]\ncycle_steps = 4\ndeviations = 5\n"), 6, "neurons.deviations");
   EXPECT_FALSE(load(kMultiped + "[neurons]\nswing_bins = 3\n").ok);
+}
+
+// The wave step (RobotProfile::phase_advance, phase_lag): 1 and 1 by default, each within the phases.
+TEST(ProfileConfig, TheWaveStepKeys) {
+  const Loaded plain = load(kSnake);
+  ASSERT_TRUE(plain.ok) << plain.error;
+  EXPECT_EQ(plain.profile.phase_advance, 1);
+  EXPECT_EQ(plain.profile.phase_lag, 1);
+  const Loaded fast = load(kSnake + "[neurons]\ncycle_steps = 8\nphase_advance = 2\nphase_lag = 1\n");
+  ASSERT_TRUE(fast.ok) << fast.error;
+  app::RobotProfile want = app::snake_step_profile(5, 8);
+  want.phase_advance = 2;
+  expect_same(fast.profile, want);
+  const Loaded multiped = load(kMultiped + "[neurons]\nphase_advance = 3\nphase_lag = 0\n");
+  ASSERT_TRUE(multiped.ok) << multiped.error;
+  EXPECT_EQ(multiped.profile.phase_advance, 3);
+  EXPECT_EQ(multiped.profile.phase_lag, 0);
+  // Each below the phases: 6 by default.
+  const Loaded bad = load(kSnake + "[neurons]\nphase_advance = 6\nphase_lag = -1\n");
+  expect_error_at(bad, 5, "neurons.phase_advance", "out of range");
+  expect_error_at(bad, 6, "neurons.phase_lag", "out of range");
+  expect_error_at(load(kSnake + "[neurons]\nphase_advance = 0\n"), 5, "neurons.phase_advance", "out of range");
+  // The cycle alphabet has no wave to step.
+  EXPECT_FALSE(load(kSnake + "[neurons]\nalphabet = \"cycle\"\nphase_advance = 2\n").ok);
 }
 
 TEST(ProfileConfig, BearingScopeChoosesWhoReadsTheBearing) {
