@@ -55,8 +55,11 @@ TEST(QemuHil, Snake6RunIsByteForByteTheInProcessRun) {
   const std::string learn_out = dir + "/learn";
   const std::string seconds = "20";
   const std::string seed = "8";
+  // Generous timeouts, node and simulator: five emulated modules and the bus's kernel share two host cores, and a
+  // QEMU held off a core for over a second would otherwise time a cycle out, and a node that acts without its
+  // REWARD learns other rules than the in-process run (it did, in about one run of three, with the 1 s defaults).
   const int hil = run({kExe, "hil", "--nodes", "qemu", "--node-image", kImage, "--robot", kSnake6, "--seconds", seconds,
-                       "--seed", seed, "--out", hil_out},
+                       "--seed", seed, "--timeout-ms", "30000", "--node-cycle-timeout-ms", "30000", "--out", hil_out},
                       dir, "hil", 600s);
   ASSERT_EQ(hil, 0) << read_file(dir + "/hil.out") << read_file(dir + "/hil.err")
                     << read_file(hil_out + "/qemu/module_1.log");
