@@ -97,8 +97,8 @@ constexpr const char* to_string(ProfileError e) {
     case ProfileError::kBadRewardHorizon: return "the reward horizon must be 1..kMaxRewardHorizon periods";
     case ProfileError::kBadPhases:
       return "a step alphabet needs 2 to the output capacity phases, no more outputs than phases, a phase input "
-             "(an output source) for every neuron, and a phase advance of 1 and a phase lag of 0 to below the "
-             "phases";
+             "(an output source) for every neuron, a phase advance of at least 1 and a phase lag of at least 0, "
+             "both below the phases";
   }
   return "invalid profile error";
 }
@@ -316,7 +316,8 @@ struct RobotProfile {
     crc.add_u8(outputs);
     crc.add_u8(static_cast<std::uint8_t>(alphabet_kind));
     crc.add_u8(phases);
-    if (alphabet_kind == AlphabetKind::kStep) {
+    // Only when not the defaults, so that an image saved before the wave step existed still matches its profile.
+    if (alphabet_kind == AlphabetKind::kStep && (phase_advance != 1 || phase_lag != 1)) {
       crc.add_u8(phase_advance);
       crc.add_u8(phase_lag);
     }

@@ -27,6 +27,16 @@ RobotProfile step_snake() {
   return p;
 }
 
+// step_snake() with a wave step of its own (RobotProfile::phase_advance, phase_lag): the head moves on two phases
+// a period and a follower lags its feeder by two. Advance and lag are equal, so that a follower that continues
+// still commands its input and the scripted peers below stay right.
+RobotProfile lagging_snake() {
+  RobotProfile p = step_snake();
+  p.phase_advance = 2;
+  p.phase_lag = 2;
+  return p;
+}
+
 Levels follower_levels(std::uint8_t x1) { return {x1, kAbsent, kAbsent, kAbsent}; }
 Levels head_levels(std::uint8_t x2, std::uint8_t x4) { return {kAbsent, x2, kAbsent, x4}; }
 
@@ -88,6 +98,7 @@ std::uint8_t back(std::uint8_t phase, int steps) {
 // Module 4 loses module 3, re-wires to module 2 and reads its phase moved back by the wave's lag, then takes
 // module 3 back.
 void expect_a_dead_feeder_skipped(const RobotProfile& p) {
+  ASSERT_EQ(p.validate(), ProfileError::kOk);
   Harness h(4);
   h.start(p, 4);
   std::array<bool, 5> alive{true, true, true, true, true};
@@ -128,15 +139,8 @@ TEST(NodeLiveness, AFollowerOfADeadModuleTakesTheModuleBeforeItAndTakesItBackWhe
   expect_a_dead_feeder_skipped(step_snake());
 }
 
-// With a wave step of its own the skipped module's phase is the lag back. Advance and lag are equal, so that a
-// follower still commands its input and the scripted peers stay right.
-TEST(NodeLiveness, ADeadFeedersPhaseIsMovedBackByTheWavesLag) {
-  RobotProfile p = step_snake();
-  p.phase_advance = 2;
-  p.phase_lag = 2;
-  ASSERT_EQ(p.validate(), ProfileError::kOk);
-  expect_a_dead_feeder_skipped(p);
-}
+// With a wave step of its own the skipped module's phase is the lag back.
+TEST(NodeLiveness, ADeadFeedersPhaseIsMovedBackByTheWavesLag) { expect_a_dead_feeder_skipped(lagging_snake()); }
 
 TEST(NodeLiveness, HeartbeatsAloneKeepAPeerAlive) {
   Harness h(3);
@@ -293,6 +297,7 @@ TEST(NodeLiveness, ASyncThatCameInWhileTheJointWasReadIsNotCalledLost) {
 
 // Module 3 loses its feeder's SAMPLE of cycle 5 and estimates it as its own last phase + the wave's lag.
 void expect_a_lost_sample_replaced(const RobotProfile& p) {
+  ASSERT_EQ(p.validate(), ProfileError::kOk);
   Harness h(3);
   h.start(p, 3);
   for (std::uint32_t k = 0; k < 5; ++k) play(h, 3, k, {true, true, true, true, true});
@@ -313,15 +318,8 @@ void expect_a_lost_sample_replaced(const RobotProfile& p) {
 
 TEST(NodeLiveness, ALostFeederSampleIsReplacedByThePhaseTheWaveBrings) { expect_a_lost_sample_replaced(step_snake()); }
 
-// With a wave step of its own (RobotProfile::phase_advance, phase_lag) the estimate follows the lag. Advance and
-// lag are equal here, so that a follower still commands its input and the scripted peers stay right.
-TEST(NodeLiveness, ALostFeederSampleIsEstimatedWithTheWavesLag) {
-  RobotProfile p = step_snake();
-  p.phase_advance = 2;
-  p.phase_lag = 2;
-  ASSERT_EQ(p.validate(), ProfileError::kOk);
-  expect_a_lost_sample_replaced(p);
-}
+// With a wave step of its own the estimate follows the lag.
+TEST(NodeLiveness, ALostFeederSampleIsEstimatedWithTheWavesLag) { expect_a_lost_sample_replaced(lagging_snake()); }
 
 // A module's learner that takes the head's role keeps the head's rules: its window stays, rules on inputs the
 // head lacks go, and the search finds rules on the head's own inputs; given back, the head's rules go.
