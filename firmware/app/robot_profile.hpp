@@ -591,21 +591,20 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // 9 s leaves it, its rule has fewer than two samples again, and the optimistic decision makes every module try it
 // at once, which breaks the wave. With 4,096, snake16 and 24 made 64% and 49% on tuning seeds 1001-1020 instead of
 // 47% and 34%, snake12 74% instead of 63% on 1001-1010.
-// The wave step stays 1 and 1 (RobotProfile::phase_advance, phase_lag). The faster wave that 2 and 1 make (2.5 Hz,
-// 0.79 rad per joint) is 95-99% of snake24's reference scripted, but learned towards a goal snake24 made 14% of
-// it towards the goal against 27% with this wave, on tuning seeds (docs/learning.md, "A faster wave").
+// The wave step keeps RobotProfile's defaults (phase_advance and phase_lag 1). The faster wave that 2 and 1 make
+// (2.5 Hz, 0.79 rad per joint) is 95-99% of snake24's reference scripted, but learned towards a goal snake24 made
+// 14% of it towards the goal against 27% with this wave, on tuning seeds (docs/learning.md, "A faster wave for a
+// long snake: the wave step").
 struct SnakeStepWave {
   std::uint8_t steps;
   float amplitude;
   bool turns;
   std::uint32_t window;  // core::LearnerParams::window
-  std::uint8_t advance;  // RobotProfile::phase_advance
-  std::uint8_t lag;      // RobotProfile::phase_lag
 };
 inline constexpr std::uint8_t kLongSnakeJoints = 10;
 constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
-  if (joints >= kLongSnakeJoints) return {8, 0.7f, false, 4096, 1, 1};
-  return {6, 1.0f, true, 2048, 1, 1};
+  if (joints >= kLongSnakeJoints) return {8, 0.7f, false, 4096};
+  return {6, 1.0f, true, 2048};
 }
 
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs

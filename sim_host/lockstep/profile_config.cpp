@@ -47,8 +47,10 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     return turns;
   };
   // The step alphabet's wave step (robot_profile.hpp, RobotProfile::phase_advance and phase_lag): how many
-  // phases the head moves on a period, and how many a follower lags its feeder by.
-  const auto read_wave_step = [&t](app::RobotProfile& p, int advance, int lag) {
+  // phases the head moves on a period, and how many a follower lags its feeder by; the profile's own by default.
+  const auto read_wave_step = [&t](app::RobotProfile& p) {
+    int advance = p.phase_advance;
+    int lag = p.phase_lag;
     const int last = static_cast<int>(p.phases) - 1;
     t.integer("phase_advance", advance, 1, last);
     t.integer("phase_lag", lag, 0, last);
@@ -82,7 +84,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
                    : app::snake_cycle_profile(n, s, a, ab, bb);
     if (step) {
       profile.learner.window = wave.window;  // the [learner] table, read next, may set another
-      read_wave_step(profile, wave.advance, wave.lag);
+      read_wave_step(profile);
     }
     read_bearing_scope(profile);
   } else if (robot.kind == RobotKind::kSnake) {
@@ -115,7 +117,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
       profile = app::multiped_step_profile(n, s, read_deviations(steps), static_cast<float>(swing),
                                            static_cast<float>(lift), static_cast<float>(lift_phase),
                                            static_cast<std::uint8_t>(bearing_bins), read_turns(true));
-      read_wave_step(profile, 1, 1);
+      read_wave_step(profile);
       read_bearing_scope(profile);
     } else {
       int swing_bins = 3;
