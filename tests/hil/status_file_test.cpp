@@ -128,11 +128,12 @@ TEST(StatusFile, TheReaderListsAStuckProcessFirstWithWhatTheKernelSays) {
     std::fprintf(f, "node 2 pid=2147483646 cycle=20 state=deciding since_ms=1 until_ms=0 detail=\n");
     std::fclose(f);
   }
-  // The kernel needs a moment to show the child asleep in ppoll.
+  // The kernel needs a moment to show the child asleep in ppoll: until then it may show it running in ppoll,
+  // still on its way in, so wait for "sleeping" itself.
   std::string report;
   for (int attempt = 0; attempt < 200; ++attempt) {
     report = describe_status_dir(dir);
-    if (report.find("ppoll") != std::string::npos) break;
+    if (report.find("sleeping in system call ppoll") != std::string::npos) break;
     std::this_thread::sleep_for(10ms);
   }
   ::kill(child, SIGKILL);
