@@ -238,19 +238,9 @@ Result<nlohmann::json> run_learn(const LoadedConfig& config, const app::RobotPro
   for (ModuleReport& report : readout.modules) {
     const Node& n = *modules[static_cast<std::size_t>(report.module - 1)].node;
     const app::NodeCounters& nc = n.counters();
-    report.stats["peers_lost"] = nc.peers_lost;
-    report.stats["peers_back"] = nc.peers_back;
-    report.stats["rewirings"] = nc.rewirings;
-    report.stats["role_changes"] = nc.role_changes;
-    report.stats["role_refusals"] = nc.role_refusals;
-    report.stats["implied_syncs"] = nc.implied_syncs;
-    report.stats["estimated_phases"] = nc.estimated_phases;
-    report.stats["gapped_horizons"] = nc.gapped_horizons;
-    report.stats["mended_rewards"] = nc.mended_rewards;
-    report.stats["mended_samples"] = nc.mended_samples;
-    report.stats["joint_stalls"] = nc.joint_stalls;
-    report.stats["feeder_module"] = n.feeder() + 1;
-    report.stats["plays_head"] = n.role() == 0;
+    for (const NodeReadCounter& c : kNodeReadCounters) report.stats[c.key] = nc.*c.counter;
+    report.stats[kNodeReadWiring[0]] = n.feeder() + 1;
+    report.stats[kNodeReadWiring[1]] = n.role() == 0;
   }
 
   const RunFacts facts{"in-process", cycles, options.command_line};

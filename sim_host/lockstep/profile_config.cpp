@@ -52,10 +52,11 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     int advance = p.phase_advance;
     int lag = p.phase_lag;
     const int last = static_cast<int>(p.phases) - 1;
+    // The reader takes a value only within the range; one outside it is reported and leaves the profile's own.
     t.integer("phase_advance", advance, 1, last);
     t.integer("phase_lag", lag, 0, last);
-    p.phase_advance = static_cast<std::uint8_t>(std::clamp(advance, 1, last));
-    p.phase_lag = static_cast<std::uint8_t>(std::clamp(lag, 0, last));
+    p.phase_advance = static_cast<std::uint8_t>(advance);
+    p.phase_lag = static_cast<std::uint8_t>(lag);
   };
   // Who reads the goal bearing (robot_profile.hpp, wire_goal_bearing): every module, or the head alone.
   const auto read_bearing_scope = [&t](app::RobotProfile& p) {
@@ -263,6 +264,8 @@ nlohmann::json profile_summary(const app::RobotProfile& profile) {
             {"inputs", inputs}}}};
   // Only when not the default, so that a default run's summary is what it was before the key existed.
   if (profile.experience == app::Experience::kOwn) summary["learner"]["experience"] = "own";
+  // The wave step of every step alphabet, the default's too: the body's length chooses the default
+  // (snake_step_wave), so the summary says which it was.
   if (profile.alphabet_kind == app::AlphabetKind::kStep) {
     summary["neurons"]["phase_advance"] = profile.phase_advance;
     summary["neurons"]["phase_lag"] = profile.phase_lag;

@@ -23,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "firmware/app/node_counters.hpp"
 #include "firmware/app/robot_profile.hpp"
 #include "hal/host/in_process_bus.hpp"
 #include "protocol/rule_record.hpp"
@@ -78,10 +79,26 @@ nlohmann::json module_counters(const ModuleView& view, const ModuleHeard& heard)
 // nodes once the run is over, in place of the pages' values, which can be a rotation old (the other keys'
 // staleness does not matter to the fault benchmarks; these are what they look at). Over SocketCAN they are the
 // pages' values.
-inline constexpr const char* kNodeReadCounters[] = {
-    "peers_lost",       "peers_back",      "rewirings",      "role_changes",   "role_refusals", "implied_syncs",
-    "estimated_phases", "gapped_horizons", "mended_rewards", "mended_samples", "feeder_module", "plays_head",
-    "joint_stalls"};
+// Each is a summary key and the node's counter it is read from, so the list of keys and what the runner reads
+// are one list.
+struct NodeReadCounter {
+  const char* key;
+  std::uint32_t app::NodeCounters::*counter;
+};
+inline constexpr NodeReadCounter kNodeReadCounters[] = {
+    {"peers_lost", &app::NodeCounters::peers_lost},
+    {"peers_back", &app::NodeCounters::peers_back},
+    {"rewirings", &app::NodeCounters::rewirings},
+    {"role_changes", &app::NodeCounters::role_changes},
+    {"role_refusals", &app::NodeCounters::role_refusals},
+    {"implied_syncs", &app::NodeCounters::implied_syncs},
+    {"estimated_phases", &app::NodeCounters::estimated_phases},
+    {"gapped_horizons", &app::NodeCounters::gapped_horizons},
+    {"mended_rewards", &app::NodeCounters::mended_rewards},
+    {"mended_samples", &app::NodeCounters::mended_samples},
+    {"joint_stalls", &app::NodeCounters::joint_stalls}};
+// The wiring, read off the node the same way: the module it takes its phase from and whether it plays the head.
+inline constexpr const char* kNodeReadWiring[] = {"feeder_module", "plays_head"};
 
 // What a runner did with a module's learner image file before the first cycle: the one part of the report that
 // does not come from the frames. A node restores its image inside init(), before it is on the bus, and no

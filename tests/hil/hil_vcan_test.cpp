@@ -173,7 +173,8 @@ TEST(Hil, Snake6RunMovesForwardAndMatchesTheInProcessRun) {
     lm.erase("image");
     // The liveness and lost-frame counters: from the STATUS pages over SocketCAN, read off the nodes in process;
     // a fault-free run has the same either way.
-    for (const char* key : sim::lockstep::kNodeReadCounters) EXPECT_FALSE(hm[key].is_null()) << key;
+    for (const auto& c : sim::lockstep::kNodeReadCounters) EXPECT_FALSE(hm[c.key].is_null()) << c.key;
+    for (const char* key : sim::lockstep::kNodeReadWiring) EXPECT_FALSE(hm[key].is_null()) << key;
     EXPECT_EQ(hm, lm) << "module " << j + 1;
     EXPECT_EQ(hm["decisions"], 200) << "module " << j + 1;
     EXPECT_EQ(keys_of(h_image), (std::set<std::string>{"saved_rules", "saved_samples"})) << h_image.dump();

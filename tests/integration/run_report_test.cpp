@@ -164,7 +164,8 @@ TEST(RunReport, EveryModuleEntryHasTheSameKeysWhateverTheRunsLength) {
       expected.insert({"module", "rule_table_size", "laws"});
       EXPECT_EQ(keys_of(m), expected) << m.dump();
       // The counters the in-process runner reads off its nodes are there whatever the pages said.
-      for (const char* key : kNodeReadCounters) EXPECT_FALSE(m[key].is_null()) << key;
+      for (const auto& c : kNodeReadCounters) EXPECT_FALSE(m[c.key].is_null()) << c.key;
+      for (const char* key : kNodeReadWiring) EXPECT_FALSE(m[key].is_null()) << key;
       EXPECT_EQ(m["decisions"].get<long>(), std::lround(seconds * 10)) << m.dump();
       EXPECT_TRUE(m["unknown_frames"].is_number()) << m.dump();
       EXPECT_EQ(m["missing_samples"].is_null(), seconds < 2.0) << m.dump();
