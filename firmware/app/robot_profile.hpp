@@ -371,7 +371,8 @@ constexpr bool same_learner_params(const core::LearnerParams& a, const core::Lea
          a.min_decision_length == b.min_decision_length && a.min_decision_inputs == b.min_decision_inputs &&
          a.decision == b.decision && same_bits(a.optimism, b.optimism) && a.slice_budget == b.slice_budget &&
          a.sample_work_in_budget == b.sample_work_in_budget && a.window == b.window &&
-         a.fixed_threshold == b.fixed_threshold && a.threshold == b.threshold;
+         a.fixed_threshold == b.fixed_threshold && a.threshold == b.threshold &&
+         a.retrial_samples == b.retrial_samples;
 }
 
 constexpr bool same_profile(const RobotProfile& a, const RobotProfile& b) {

@@ -125,6 +125,13 @@ struct LearnerParams {
   // enters (the default), or above `threshold` when `fixed_threshold` is set (rulemine uses the data's mean).
   bool fixed_threshold = false;
   std::int16_t threshold = 0;
+  // kOptimistic: how soon a rule that has had 2 samples may be taken as untried again, in samples added to the
+  // window. 0: as soon as its samples have left the window, so once a window. N: a rule is marked when it reaches
+  // 2 samples, every mark is cleared once N samples have been added, and a marked rule with fewer than 2 samples
+  // is passed over while another rule applies. A pooled window spans less time the more modules fill it, and each
+  // re-trial is every module taking the untried rule at once (docs/learning.md, "A long body re-tries more
+  // often"); N sets the re-trials apart by the same time whatever the module count.
+  std::uint32_t retrial_samples = 0;
 };
 
 template <class Cap>

@@ -1,10 +1,11 @@
 // How a learner decides: the output for neuron j seeing `levels`, by LearnerParams::decision:
 // - kBestLaw (the paper's rule): the applicable law with the highest estimate;
 // - kOptimistic: the applicable law or base rule with the highest bound estimate + optimism * sd / sqrt(n)
-//   (upper_bound_raw), a rule with fewer than 2 samples before any other. The base rules of length < d0 are
-//   every output in every context up to d0 - 1 predicates, so this compares the outputs within the neuron's
-//   context, including those no law speaks for yet; the bonus shrinks as a rule's support grows, so with a
-//   large window it tends to the best law's choice.
+//   (upper_bound_raw), a rule with fewer than 2 samples before any other, except one marked tried
+//   (LearnerParams::retrial_samples), which decides only where nothing else applies. The base rules of length
+//   < d0 are every output in every context up to d0 - 1 predicates, so this compares the outputs within the
+//   neuron's context, including those no law speaks for yet; the bonus shrinks as a rule's support grows, so
+//   with a large window it tends to the best law's choice.
 // A rule must also have min_decision_length predicates and min_decision_inputs X predicates. Ties: kBestLaw,
 // larger support, lower output index, smaller premise bytes; kOptimistic, the earlier rule in the table (whose
 // order the search's insertions and removals shuffle, so no output is favoured; docs/learning.md). With no
@@ -51,6 +52,8 @@ std::uint16_t choose_rule(const RuleTable<Cap>& table, const LearnerParams& para
   std::uint16_t best = kNoRule;
   bool best_untried = false;
   float best_bound = 0.0f;
+  const bool marks = params.retrial_samples != 0;
+  std::uint16_t passed_over = kNoRule;  // the first marked rule with fewer than 2 samples
   for (std::uint16_t i = 0; i < table.size(); ++i) {
     const RuleEntry<Cap>& e = table[i];
     if (!may_decide(e, params, optimistic) || !e.applies_to(j, levels, outputs)) continue;
@@ -61,6 +64,10 @@ std::uint16_t choose_rule(const RuleTable<Cap>& table, const LearnerParams& para
     // Fewer than 2 samples: no spread to bound, so the rule is tried before any rule that has one. Among
     // equals the earlier rule stays.
     const bool untried = e.own.n < 2;
+    if (untried && marks && e.tried()) {
+      if (passed_over == kNoRule) passed_over = i;
+      continue;
+    }
     const float bound = untried ? 0.0f : upper_bound_raw(e.own, params.optimism);
     const bool wins = best == kNoRule || (untried ? !best_untried : (!best_untried && bound > best_bound));
     if (!wins) continue;
@@ -68,7 +75,7 @@ std::uint16_t choose_rule(const RuleTable<Cap>& table, const LearnerParams& para
     best_untried = untried;
     best_bound = bound;
   }
-  return best;
+  return best != kNoRule ? best : passed_over;
 }
 
 // The whole decision: exploration, the deciding rule or a random output, and the counts of each kind.

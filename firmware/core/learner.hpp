@@ -89,6 +89,7 @@ class Learner {
     table_.clear();
     search_.restart(0);
     pending_sample_units_ = 0;
+    samples_since_marks_cleared_ = 0;
     for (std::uint8_t c = 0; c < scope_.max_outputs(); ++c) {
       Entry root;
       root.output = c;
@@ -309,12 +310,23 @@ class Learner {
     window_.push(slot, is_high);
     global_.add(slot.reward, is_high);
     std::uint32_t units = kUnitsPerSampleBookkeeping;
-    units += apply_to_all<+1>(table_.data(), table_.size(), slot, is_high);
+    const bool mark = params_.retrial_samples != 0;
+    units += apply_to_all<+1>(table_.data(), table_.size(), slot, is_high, mark);
+    if (mark && ++samples_since_marks_cleared_ >= params_.retrial_samples) units += clear_tried_marks();
     units += search_.sample_entered(slot, is_high);
     counters_.sample_units += units;
     note_sample_work(units);
     ++counters_.samples_added;
     return SampleStatus::kOk;
+  }
+
+  // Every rule may be re-tried again once its samples have left the window (LearnerParams::retrial_samples).
+  std::uint32_t clear_tried_marks() {
+    samples_since_marks_cleared_ = 0;
+    for (std::uint16_t i = 0; i < table_.size(); ++i) {
+      table_[i].flags = static_cast<std::uint8_t>(table_[i].flags & ~Entry::kTried);
+    }
+    return kUnitsPerMarkCleared * static_cast<std::uint32_t>(table_.size());
   }
 
   void evict_oldest() {
@@ -355,6 +367,7 @@ class Learner {
   RuleTable<Cap> table_{};
   Search<Cap> search_{};
   std::uint32_t pending_sample_units_ = 0;  // add_sample() work since the last slice
+  std::uint32_t samples_since_marks_cleared_ = 0;  // LearnerParams::retrial_samples
   Counters counters_{};
 };
 

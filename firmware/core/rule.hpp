@@ -29,6 +29,9 @@ template <class Cap>
 struct RuleEntry {
   static constexpr std::uint8_t kLaw = 0x01;   // passed its last law test
   static constexpr std::uint8_t kBase = 0x02;  // brute-force rule (length < d0, or a root (y=c)): never dropped
+  // Had 2 samples or more when a sample was added to it, or when it entered the table, since the marks were last
+  // cleared (LearnerParams::retrial_samples; set only when that is not 0).
+  static constexpr std::uint8_t kTried = 0x04;
 
   Stats own;
   std::array<Stats, Cap::kSubRules> sub{};  // in the order of the premise's removable predicates (P, x1, x2..)
@@ -44,6 +47,7 @@ struct RuleEntry {
 
   constexpr bool law() const { return (flags & kLaw) != 0; }
   constexpr bool base() const { return (flags & kBase) != 0; }
+  constexpr bool tried() const { return (flags & kTried) != 0; }
 
   // Removable predicates (P and X), i.e. length - 1.
   constexpr std::uint8_t removable() const {
@@ -70,10 +74,11 @@ struct RuleEntry {
     return true;
   }
 
-  // Adds (Sign = +1) or removes (Sign = -1) one window sample from the statistics it belongs to. Returns the
-  // work in units (work_units.hpp): Y rejecting the sample, or the predicate check plus each update.
+  // Adds (Sign = +1) or removes (Sign = -1) one window sample from the statistics it belongs to; with `mark`, an
+  // added sample that leaves the rule with 2 samples or more marks it tried. Returns the work in units
+  // (work_units.hpp): Y rejecting the sample, or the predicate check plus each update.
   template <int Sign>
-  constexpr std::uint32_t apply(const typename Window<Cap>::Slot& s, bool is_high) {
+  constexpr std::uint32_t apply(const typename Window<Cap>::Slot& s, bool is_high, bool mark = false) {
     static_assert(Sign == 1 || Sign == -1);
     if (s.output != output) return kUnitsRejectedByY;
     std::uint8_t fails = 0;
@@ -90,6 +95,7 @@ struct RuleEntry {
     }
     if (fails == 0) {
       update<Sign>(own, s.reward, is_high);
+      if (Sign > 0 && mark && own.n >= 2) flags = static_cast<std::uint8_t>(flags | kTried);
       for (std::uint8_t i = 0; i < index; ++i) update<Sign>(sub[i], s.reward, is_high);
       return kUnitsPredicateCheck + kUnitsPerStatsUpdate * (1u + index);
     }
@@ -128,11 +134,11 @@ struct RuleEntry {
 // because it rejects most rules.
 template <int Sign, class Cap>
 constexpr std::uint32_t apply_to_all(RuleEntry<Cap>* entries, std::size_t count,
-                                     const typename Window<Cap>::Slot& slot, bool is_high) {
+                                     const typename Window<Cap>::Slot& slot, bool is_high, bool mark = false) {
   std::uint32_t units = 0;
   const std::uint8_t output = slot.output;
   for (RuleEntry<Cap>* e = entries; e != entries + count; ++e) {
-    units += e->output != output ? kUnitsRejectedByY : e->template apply<Sign>(slot, is_high);
+    units += e->output != output ? kUnitsRejectedByY : e->template apply<Sign>(slot, is_high, mark);
   }
   return units;
 }

@@ -18,6 +18,7 @@ inline constexpr std::uint32_t kUnitsPerGeneratorStep = 6;      // one parent vi
 inline constexpr std::uint32_t kUnitsPerLookup = 4;             // plus 3 per 2 table rules, 2 per batch entry
 inline constexpr std::uint32_t kUnitsPerVictimCheck = 3;        // table full: per stored rule compared
 inline constexpr std::uint32_t kUnitsPerPhaseStep = 1;          // batch bookkeeping, closing a cycle
+inline constexpr std::uint32_t kUnitsPerMarkCleared = 1;        // clearing the tried marks: per stored rule
 
 // One comparison of the law test.
 inline constexpr std::uint32_t kUnitsPerShortCircuit = 4;  // min support or the means settle it

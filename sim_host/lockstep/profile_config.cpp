@@ -148,6 +148,9 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
   }
 }
 
+// The largest [learner] retrial_samples: 2^24 samples, about 19 hours of 24 pooled modules.
+constexpr int kMaxRetrialSamples = 1 << 24;
+
 void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profile) {
   core::LearnerParams& p = profile.learner;
   double alpha = p.alpha;
@@ -180,6 +183,11 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   double optimism = p.optimism;
   t.number("optimism", optimism, 0.0, static_cast<double>(core::LearnerParams::kMaxOptimism));
   p.optimism = static_cast<float>(optimism);
+  // How soon a rule once tried may be re-tried, in samples added to the window (LearnerParams::retrial_samples;
+  // 0, once a window). The reader takes only a value within its range.
+  int retrial = static_cast<int>(p.retrial_samples);
+  t.integer("retrial_samples", retrial, 0, kMaxRetrialSamples);
+  p.retrial_samples = static_cast<std::uint32_t>(retrial);
   // "own": each module learns from its own samples alone, not the pooled experience (the pooling's ablation).
   std::string experience = profile.experience == app::Experience::kOwn ? "own" : "pooled";
   t.choice("experience", experience, {"pooled", "own"});
@@ -264,6 +272,7 @@ nlohmann::json profile_summary(const app::RobotProfile& profile) {
             {"inputs", inputs}}}};
   // Only when not the default, so that a default run's summary is what it was before the key existed.
   if (profile.experience == app::Experience::kOwn) summary["learner"]["experience"] = "own";
+  if (l.retrial_samples != 0) summary["learner"]["retrial_samples"] = l.retrial_samples;
   // The wave step of every step alphabet, the default's too: the body's length chooses the default
   // (snake_step_wave), so the summary says which it was.
   if (profile.alphabet_kind == app::AlphabetKind::kStep) {

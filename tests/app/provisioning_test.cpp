@@ -30,8 +30,8 @@ constexpr std::size_t kProfileAt = 19;
 constexpr std::size_t kAlphabetAt = 26;
 constexpr std::size_t kInputsAt = 90;
 constexpr std::size_t kLearnerAt = 314;
-constexpr std::size_t kTimeoutAt = 346;
-constexpr std::size_t kCrcAt = 355;
+constexpr std::size_t kTimeoutAt = 350;
+constexpr std::size_t kCrcAt = 359;
 
 std::uint32_t get_u32(const Bytes& b, std::size_t at) {
   return std::uint32_t{b[at]} | (std::uint32_t{b[at + 1]} << 8) | (std::uint32_t{b[at + 2]} << 16) |
@@ -63,6 +63,7 @@ RobotProfile every_feature_profile() {
   p.learner.window = 4000;
   p.learner.fixed_threshold = true;
   p.learner.threshold = -321;
+  p.learner.retrial_samples = 8192;
   p.cycle_timeout_us = 777777;
   p.reward_horizon = 4;
   p.error_page_every = 3;
@@ -90,7 +91,7 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   const Provisioning p{3, 0x0123456789ABCDEFull, snake_step_profile(6)};
   const Bytes b = encoded(p);
   ASSERT_EQ(b.size(), kProvisioningBytes);
-  EXPECT_EQ(kProvisioningBytes, 359u);
+  EXPECT_EQ(kProvisioningBytes, 363u);
   EXPECT_LE(kProvisioningBytes, kMaxProvisioningBytes);
   EXPECT_EQ(b[0], 'V');
   EXPECT_EQ(b[1], 'T');
@@ -100,7 +101,7 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   EXPECT_EQ(b[5], Cap::kOutputs);
   EXPECT_EQ(b[6], Cap::kInputs);
   EXPECT_EQ(b[7], Cap::kLevels - 1);
-  EXPECT_EQ(b[8] | (b[9] << 8), 359);
+  EXPECT_EQ(b[8] | (b[9] << 8), 363);
   EXPECT_EQ(b[kModuleAt], 3);
   for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(b[kSeedAt + i], (0x0123456789ABCDEFull >> (8 * i)) & 0xFFu);
   EXPECT_EQ(b[kProfileAt], 6);                      // modules
@@ -119,6 +120,7 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   EXPECT_EQ(get_u32(b, bearing + 8), std::bit_cast<std::uint32_t>(p.profile.inputs[3].quantizer.hi()));
   EXPECT_EQ(get_u32(b, kLearnerAt), std::bit_cast<std::uint32_t>(p.profile.learner.alpha));
   EXPECT_EQ(get_u32(b, kLearnerAt + 20), p.profile.learner.slice_budget);
+  EXPECT_EQ(get_u32(b, kLearnerAt + 32), p.profile.learner.retrial_samples);
   EXPECT_EQ(get_u32(b, kTimeoutAt), p.profile.cycle_timeout_us);
   EXPECT_EQ(b[kTimeoutAt + 4], p.profile.reward_horizon);
   EXPECT_EQ(b[kTimeoutAt + 5], p.profile.error_page_every);
@@ -176,6 +178,7 @@ TEST(Provisioning, EveryFieldRoundTrips) {
   EXPECT_NE(p.learner.window, d.learner.window);
   EXPECT_NE(p.learner.fixed_threshold, d.learner.fixed_threshold);
   EXPECT_NE(p.learner.threshold, d.learner.threshold);
+  EXPECT_NE(p.learner.retrial_samples, d.learner.retrial_samples);
   EXPECT_NE(p.cycle_timeout_us, d.cycle_timeout_us);
   EXPECT_NE(p.reward_horizon, d.reward_horizon);
   EXPECT_NE(p.error_page_every, d.error_page_every);
@@ -286,7 +289,7 @@ TEST(Provisioning, AnotherCapacityOrLengthIsRefused) {
     EXPECT_EQ(decode_provisioning(b.data(), b.size(), out), ProvisioningError::kOtherCapacity) << at;
     EXPECT_TRUE(same_provisioning(out, sentinel()));
   }
-  for (const int length : {0, 356, 358, 0xFFFF}) {
+  for (const int length : {0, 359, 362, 0xFFFF}) {
     Bytes b = encoded({2, 5, snake_step_profile(6)});
     b[8] = static_cast<std::uint8_t>(length & 0xFF);
     b[9] = static_cast<std::uint8_t>(length >> 8);

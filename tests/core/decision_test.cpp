@@ -241,6 +241,76 @@ TEST(Decision, OptimisticRanksByEstimatePlusBonus) {
   }
 }
 
+// A learner for the re-trial tests: x1 in {0, 1}, three outputs, a 40-sample window, optimistic decisions by
+// "(x1=v) & (y=c)" rules, marks cleared every `retrial` samples (0: no marks).
+std::unique_ptr<Learner<Cap>> retrial_learner(std::uint32_t retrial) {
+  auto learner = std::make_unique<Learner<Cap>>();
+  LearnerParams p;
+  p.decision = DecisionRule::kOptimistic;
+  p.d0 = 3;
+  p.exploration = 0.0f;
+  p.min_decision_length = 2;
+  p.min_decision_inputs = 1;
+  p.window = 40;
+  p.retrial_samples = retrial;
+  EXPECT_TRUE(learner->configure(test::uniform_network<Cap>(1, 3, {2}), p, 0).ok());
+  return learner;
+}
+
+void add_samples(Learner<Cap>& learner, std::uint8_t x1, std::uint8_t y, int count, int reward) {
+  for (int i = 0; i < count; ++i) {
+    Sample<Cap> s;
+    s.levels[0] = x1;
+    s.output = y;
+    s.reward = static_cast<std::int16_t>(reward + i % 3);
+    learner.add_sample(s);
+  }
+  for (int i = 0; i < 5000 && !learner.converged(); ++i) learner.learn_slice();
+}
+
+TEST(Decision, ARuleTriedBeforeIsNotTriedAgainUntilTheMarksAreCleared) {
+  // y=1 and y=2 are tried in context x1 = 0, then 40 samples of y=0 push their samples out of the window.
+  for (const std::uint32_t retrial : {0u, 100u}) {
+    auto learner = retrial_learner(retrial);
+    add_samples(*learner, 0, 1, 2, 0);
+    add_samples(*learner, 0, 2, 2, 0);
+    add_samples(*learner, 0, 0, 40, 300);
+    Rng rng(11);
+    const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+    ASSERT_TRUE(d.valid);
+    EXPECT_FALSE(d.random) << retrial;
+    if (retrial == 0) {
+      // Their samples gone, y=1 and y=2 are untried again and come first.
+      EXPECT_NE(d.output, 0) << retrial;
+      EXPECT_EQ(d.stats.n, 0) << retrial;
+    } else {
+      // Marked, they wait: the rule with samples decides.
+      EXPECT_EQ(d.output, 0) << retrial;
+      EXPECT_EQ(d.stats.n, 40) << retrial;
+      // 44 samples so far: at the 100th the marks are cleared, and the untried outputs come first again.
+      add_samples(*learner, 0, 0, 55, 300);
+      EXPECT_EQ(learner->decide(0, with_x1(0), rng).output, 0);
+      add_samples(*learner, 0, 0, 1, 300);
+      const Decision<Cap> again = learner->decide(0, with_x1(0), rng);
+      EXPECT_NE(again.output, 0);
+      EXPECT_EQ(again.stats.n, 0);
+    }
+  }
+}
+
+TEST(Decision, AMarkedRuleStillDecidesWhereNothingElseApplies) {
+  // Every output is tried in context x1 = 0, then 40 samples of x1 = 1 leave x1 = 0 with no sample at all.
+  auto learner = retrial_learner(1000);
+  for (std::uint8_t y = 0; y < 3; ++y) add_samples(*learner, 0, y, 2, 100 * y);
+  add_samples(*learner, 1, 0, 40, 300);
+  Rng rng(12);
+  const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+  ASSERT_TRUE(d.valid);
+  EXPECT_FALSE(d.random);
+  EXPECT_EQ(d.stats.n, 0);
+  EXPECT_EQ(d.premise.levels[0], 0);
+}
+
 TEST(Decision, RulesWithoutAnInputDoNotDecideWhenInputsAreRequired) {
   // Neuron 0 alone is paid for y=1 whatever x1 is: "(i=0) & (y=1)" is a law. With min_decision_inputs = 1
   // it may not decide: a deciding rule reads x1.

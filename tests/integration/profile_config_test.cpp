@@ -232,7 +232,8 @@ TEST(ProfileConfig, EveryLearnerKeyIsRead) {
                         "decision = \"best_law\"\n"
                         "optimism = 2.5\n"
                         "reward_horizon = 5\n"
-                        "experience = \"own\"\n");
+                        "experience = \"own\"\n"
+                        "retrial_samples = 8192\n");
   ASSERT_TRUE(l.ok) << l.error;
   const core::LearnerParams& p = l.profile.learner;
   EXPECT_FLOAT_EQ(p.alpha, 0.01f);
@@ -251,8 +252,12 @@ TEST(ProfileConfig, EveryLearnerKeyIsRead) {
   EXPECT_EQ(l.profile.reward_horizon, 5);
   EXPECT_EQ(l.profile.experience, app::Experience::kOwn);
   EXPECT_EQ(profile_summary(l.profile)["learner"]["experience"], "own");
-  // The default, pooled experience, leaves the summary as it was before the key existed.
+  EXPECT_EQ(p.retrial_samples, 8192u);
+  EXPECT_EQ(profile_summary(l.profile)["learner"]["retrial_samples"], 8192);
+  // The defaults, pooled experience and re-trials once a window, leave the summary as it was before the keys
+  // existed.
   EXPECT_FALSE(profile_summary(load(kSnake).profile)["learner"].contains("experience"));
+  EXPECT_FALSE(profile_summary(load(kSnake).profile)["learner"].contains("retrial_samples"));
 }
 
 TEST(ProfileConfig, SnakeNeuronKeysShapeTheAlphabet) {
@@ -362,8 +367,10 @@ TEST(ProfileConfig, OutOfRangeValuesAreReportedWithLineAndKey) {
                         "decision = \"greedy\"\n"      // 5
                         "optimism = -1\n"              // 6
                         "min_decision_inputs = 9\n"   // 7
-                        "experience = \"shared\"\n");  // 8
+                        "experience = \"shared\"\n"  // 8
+                        "retrial_samples = -1\n");   // 9
   expect_error_at(d, 5, "learner.decision", "greedy");
+  expect_error_at(d, 9, "learner.retrial_samples", "out of range");
   expect_error_at(d, 8, "learner.experience", "shared");
   expect_error_at(d, 6, "learner.optimism", "out of range");
   expect_error_at(d, 7, "learner.min_decision_inputs", "out of range");
