@@ -268,34 +268,42 @@ void add_samples(Learner<Cap>& learner, std::uint8_t x1, std::uint8_t y, int cou
   for (int i = 0; i < 5000 && !learner.converged(); ++i) learner.learn_slice();
 }
 
+// y=1 and y=2 are tried in context x1 = 0, then 40 samples of y=0 push their samples out of the window.
+std::unique_ptr<Learner<Cap>> tried_then_forgotten(std::uint32_t retrial) {
+  auto learner = retrial_learner(retrial);
+  add_samples(*learner, 0, 1, 2, 0);
+  add_samples(*learner, 0, 2, 2, 0);
+  add_samples(*learner, 0, 0, 40, 300);
+  return learner;
+}
+
+TEST(Decision, WithoutMarksARuleWhoseSamplesLeftTheWindowIsTriedAgain) {
+  auto learner = tried_then_forgotten(0);
+  Rng rng(11);
+  const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+  ASSERT_TRUE(d.valid);
+  EXPECT_FALSE(d.random);
+  // Their samples gone, y=1 and y=2 are untried again and come first.
+  EXPECT_NE(d.output, 0);
+  EXPECT_EQ(d.stats.n, 0);
+}
+
 TEST(Decision, ARuleTriedBeforeIsNotTriedAgainUntilTheMarksAreCleared) {
-  // y=1 and y=2 are tried in context x1 = 0, then 40 samples of y=0 push their samples out of the window.
-  for (const std::uint32_t retrial : {0u, 100u}) {
-    auto learner = retrial_learner(retrial);
-    add_samples(*learner, 0, 1, 2, 0);
-    add_samples(*learner, 0, 2, 2, 0);
-    add_samples(*learner, 0, 0, 40, 300);
-    Rng rng(11);
-    const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
-    ASSERT_TRUE(d.valid);
-    EXPECT_FALSE(d.random) << retrial;
-    if (retrial == 0) {
-      // Their samples gone, y=1 and y=2 are untried again and come first.
-      EXPECT_NE(d.output, 0) << retrial;
-      EXPECT_EQ(d.stats.n, 0) << retrial;
-    } else {
-      // Marked, they wait: the rule with samples decides.
-      EXPECT_EQ(d.output, 0) << retrial;
-      EXPECT_EQ(d.stats.n, 40) << retrial;
-      // 44 samples so far: at the 100th the marks are cleared, and the untried outputs come first again.
-      add_samples(*learner, 0, 0, 55, 300);
-      EXPECT_EQ(learner->decide(0, with_x1(0), rng).output, 0);
-      add_samples(*learner, 0, 0, 1, 300);
-      const Decision<Cap> again = learner->decide(0, with_x1(0), rng);
-      EXPECT_NE(again.output, 0);
-      EXPECT_EQ(again.stats.n, 0);
-    }
-  }
+  auto learner = tried_then_forgotten(100);
+  Rng rng(11);
+  const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+  ASSERT_TRUE(d.valid);
+  EXPECT_FALSE(d.random);
+  // Marked, they wait: the rule with samples decides.
+  EXPECT_EQ(d.output, 0);
+  EXPECT_EQ(d.stats.n, 40);
+  // 44 samples so far: at the 100th the marks are cleared, and the untried outputs come first again.
+  add_samples(*learner, 0, 0, 55, 300);
+  EXPECT_EQ(learner->decide(0, with_x1(0), rng).output, 0);
+  add_samples(*learner, 0, 0, 1, 300);
+  const Decision<Cap> again = learner->decide(0, with_x1(0), rng);
+  EXPECT_NE(again.output, 0);
+  EXPECT_EQ(again.stats.n, 0);
 }
 
 TEST(Decision, AMarkedRuleStillDecidesWhereNothingElseApplies) {
