@@ -255,6 +255,9 @@ class ModuleNode {
       // lost): nothing staged can be paired with a reward any more.
       if (previous_.open) ++counters_.missing_rewards;
       if (current_.open && !sync.episode_start) ++counters_.missing_rewards;
+      // The body starts (again): its first cycles' samples would score a gait that is not there yet. A jump in
+      // the cycle count is lost frames, not a start, and does not restart the warm-up.
+      if (sync.episode_start || !current_.open) warmup_left_ = profile_.warmup_cycles;
       reset_cycles();
       if (!sync.episode_start) ++counters_.cycle_jumps;
     } else {
@@ -269,6 +272,8 @@ class ModuleNode {
     current_ = StagedCycle{};
     current_.open = true;
     current_.cycle = sync.cycle;
+    current_.warmup = warmup_left_ > 0;
+    if (warmup_left_ > 0) --warmup_left_;
     episode_start_ = sync.episode_start;
     sync_learning_ = sync.learning_enabled;
     sync_time_us_ = clock_.now_us();
@@ -360,10 +365,11 @@ class ModuleNode {
     feeder_reading_valid_ = true;
   }
 
-  // Cycle k-1 got its reward: its samples go to the reward horizon (reward_horizon.hpp), unless learning is off.
+  // Cycle k-1 got its reward: its samples go to the reward horizon (reward_horizon.hpp), unless learning is off or
+  // the cycle was one of the start-up's.
   void close_previous(std::int16_t reward, std::int16_t repeated) {
     previous_.open = false;
-    if (!learning()) {
+    if (!learning() || previous_.warmup) {
       horizon_.clear();
       return;
     }
@@ -383,7 +389,7 @@ class ModuleNode {
       ++counters_.missing_rewards;
       // Its samples wait for the rest of their reward horizon (dropped when it is 1: reward_horizon.hpp).
       previous_.open = false;
-      if (learning()) horizon_.unrewarded(previous_);
+      if (learning() && !previous_.warmup) horizon_.unrewarded(previous_);
     }
     if (!sensors_ready) ++counters_.missing_sensors;
     act();
@@ -593,6 +599,7 @@ class ModuleNode {
   bool decided_ = false;
   bool reward_in_ = false;
   bool episode_start_ = false;
+  std::uint16_t warmup_left_ = 0;  // cycles of the start-up still to come (RobotProfile::warmup_cycles)
   std::uint64_t sync_time_us_ = 0;
   hal::JointReading own_reading_{};
   JointStallCheck stall_{};

@@ -11,7 +11,7 @@
 //     [0..3]   magic "VTPR"
 //     [4]      format version (kProvisioningVersion)
 //     [5]      A, [6] K, [7] T: a record written for another capacity is refused
-//     [8..9]   total length in bytes, the CRC included (kProvisioningBytes: 363)
+//     [8..9]   total length in bytes, the CRC included (kProvisioningBytes: 365)
 //   identity, 9 bytes:
 //     [10]     module id (1..modules)
 //     [11..18] the node's seed (u64): the seed its node is initialised with, not the run's
@@ -26,8 +26,8 @@
 //                slice_budget u32, sample_work_in_budget (0/1), window u32, fixed_threshold (0/1), threshold i16,
 //                retrial_samples u32
 //     [350..353] cycle_timeout_us u32, [354] reward_horizon, [355] error_page_every, [356] experience,
-//     [357] phase_advance, [358] phase_lag
-//   trailer, 4 bytes: [359..362] CRC-32 (hal/crc32.hpp) of every byte before it
+//     [357] phase_advance, [358] phase_lag, [359..360] warmup_cycles u16
+//   trailer, 4 bytes: [361..364] CRC-32 (hal/crc32.hpp) of every byte before it
 // Enums are their underlying values. A quantizer is stored as its kind, levels, lo, hi and thresholds; a
 // decoded one is rebuilt with Quantizer's own factories, so only the states they make are accepted (an absent
 // quantizer is all zeroes, a uniform one has zero thresholds, a thresholds one zero lo/hi and zero thresholds
@@ -58,7 +58,8 @@ struct Provisioning {
 };
 
 inline constexpr std::array<std::uint8_t, 4> kProvisioningMagic = {'V', 'T', 'P', 'R'};
-inline constexpr std::uint8_t kProvisioningVersion = 3;  // 3: LearnerParams::retrial_samples
+// 3: LearnerParams::retrial_samples; 4: RobotProfile::warmup_cycles
+inline constexpr std::uint8_t kProvisioningVersion = 4;
 
 inline constexpr std::size_t kProvisioningHeaderBytes = 10;
 inline constexpr std::size_t kProvisioningIdentityBytes = 9;
@@ -66,7 +67,7 @@ inline constexpr std::size_t kProvisioningThresholds = Cap::kLevels - 1;
 inline constexpr std::size_t kProvisioningInputBytes = 4 + 4 * (kProvisioningThresholds + 2);
 inline constexpr std::size_t kProvisioningLearnerBytes = 36;
 inline constexpr std::size_t kProvisioningProfileBytes =
-    7 + 8 * Cap::kOutputs + Cap::kInputs * kProvisioningInputBytes + kProvisioningLearnerBytes + 9;
+    7 + 8 * Cap::kOutputs + Cap::kInputs * kProvisioningInputBytes + kProvisioningLearnerBytes + 11;
 inline constexpr std::size_t kProvisioningTrailerBytes = 4;
 // Every record of this format and capacity has this size.
 inline constexpr std::size_t kProvisioningBytes =
@@ -338,8 +339,8 @@ constexpr std::size_t encode_provisioning(const Provisioning& p, std::uint8_t* o
   w.u64(p.node_seed);
 
   const auto& [modules, outputs, alphabet_kind, phases, turn_outputs, turn_deviation, left_sign, alphabet, inputs,
-               learner, cycle_timeout_us, reward_horizon, error_page_every, experience, phase_advance,
-               phase_lag] = p.profile;
+               learner, cycle_timeout_us, reward_horizon, error_page_every, experience, phase_advance, phase_lag,
+               warmup_cycles] = p.profile;
   w.u8(modules);
   w.u8(outputs);
   w.e8(alphabet_kind);
@@ -365,6 +366,7 @@ constexpr std::size_t encode_provisioning(const Provisioning& p, std::uint8_t* o
   w.e8(experience);
   w.u8(phase_advance);
   w.u8(phase_lag);
+  w.u16(warmup_cycles);
 
   w.u32(hal::crc32(out, w.size()));
   return w.size();
@@ -417,6 +419,7 @@ constexpr ProvisioningError decode_provisioning(const std::uint8_t* in, std::siz
   f.experience = r.e8(Experience::kOwn);
   f.phase_advance = r.u8();
   f.phase_lag = r.u8();
+  f.warmup_cycles = r.u16();
 
   // The layout above reads exactly the body: anything else is a bug here, reported rather than trusted.
   if (r.overrun() || r.at() != body) return ProvisioningError::kBadLength;

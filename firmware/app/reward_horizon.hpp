@@ -27,6 +27,7 @@ namespace vertebra::app {
 // One cycle's samples, one per neuron, as the frames brought them.
 struct StagedCycle {
   bool open = false;
+  bool warmup = false;  // staged in the body's start-up (RobotProfile::warmup_cycles): not learned from
   std::uint32_t cycle = 0;
   std::array<bool, Cap::kNeurons> present{};
   std::array<core::Sample<Cap>, Cap::kNeurons> samples{};

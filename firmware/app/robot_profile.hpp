@@ -160,6 +160,11 @@ struct RobotProfile {
   // the body, which ties the frequency to the lag; other values set them apart (snake_step_wave).
   std::uint8_t phase_advance = 1;
   std::uint8_t phase_lag = 1;
+  // The body's start-up: the samples of the first `warmup_cycles` cycles of an episode (from its start, or from
+  // the first SYNC a node hears) are not learned from; the modules act on the rules they have meanwhile. A change
+  // the head makes reaches the tail only after as many periods as the body has joints, so on a long body the
+  // first samples score a wave that is not there yet (snake_step_wave). 0: every sample counts.
+  std::uint16_t warmup_cycles = 0;
 
   // The feeder of neuron `neuron` (0-based).
   static constexpr std::uint8_t feeder(std::uint8_t neuron) {
@@ -394,7 +399,8 @@ constexpr bool same_profile(const RobotProfile& a, const RobotProfile& b) {
   }
   return same_learner_params(a.learner, b.learner) && a.cycle_timeout_us == b.cycle_timeout_us &&
          a.reward_horizon == b.reward_horizon && a.error_page_every == b.error_page_every &&
-         a.experience == b.experience && a.phase_advance == b.phase_advance && a.phase_lag == b.phase_lag;
+         a.experience == b.experience && a.phase_advance == b.phase_advance && a.phase_lag == b.phase_lag &&
+         a.warmup_cycles == b.warmup_cycles;
 }
 
 // The learner settings both robots start from (docs/learning.md has the measurements behind them):
@@ -596,16 +602,24 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // (2.5 Hz, 0.79 rad per joint) is 95-99% of snake24's reference scripted, but learned towards a goal snake24 made
 // 14% of it towards the goal against 27% with this wave, on tuning seeds (docs/learning.md, "A faster wave for a
 // long snake: the wave step").
+// A long snake also waits out its start-up (RobotProfile::warmup_cycles) for as many cycles as it has joints plus
+// one reward horizon: the wave that "(y=0)" starts at the head reaches the tail only after a period per joint,
+// and the first trial of "(y=0)", scored on a body that is still straight, had put the wave below every
+// deviation until its samples left the window. With it snake24 reached half of its reference in 11 s instead of
+// 29 s on tuning seeds (docs/learning.md, "A long body's start-up").
 struct SnakeStepWave {
   std::uint8_t steps;
   float amplitude;
   bool turns;
-  std::uint32_t window;  // core::LearnerParams::window
+  std::uint32_t window;         // core::LearnerParams::window
+  std::uint16_t warmup_cycles;  // RobotProfile::warmup_cycles
 };
 inline constexpr std::uint8_t kLongSnakeJoints = 10;
 constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
-  if (joints >= kLongSnakeJoints) return {8, 0.7f, false, 4096};
-  return {6, 1.0f, true, 2048};
+  if (joints >= kLongSnakeJoints) {
+    return {8, 0.7f, false, 4096, static_cast<std::uint16_t>(joints + kStepRewardHorizon)};
+  }
+  return {6, 1.0f, true, 2048, 0};
 }
 
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs

@@ -85,6 +85,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
                    : app::snake_cycle_profile(n, s, a, ab, bb);
     if (step) {
       profile.learner.window = wave.window;  // the [learner] table, read next, may set another
+      profile.warmup_cycles = wave.warmup_cycles;
       read_wave_step(profile);
     }
     read_bearing_scope(profile);
@@ -195,6 +196,11 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   int horizon = profile.reward_horizon;
   t.integer("reward_horizon", horizon, 1, app::kMaxRewardHorizon);
   profile.reward_horizon = static_cast<std::uint8_t>(horizon);
+  // Cycles of the body's start-up that are not learned from (RobotProfile::warmup_cycles; a long snake's
+  // default is its joints plus a reward horizon, snake_step_wave).
+  int warmup = profile.warmup_cycles;
+  t.integer("warmup_cycles", warmup, 0, 0xFFFF);
+  profile.warmup_cycles = static_cast<std::uint16_t>(warmup);
   if (d0 > d_max) errors.add(t.where("d0"), t.dotted("d0"), "d0 must not exceed d_max");
   if (decision_inputs >= d_max) {
     errors.add(t.where("min_decision_inputs"), t.dotted("min_decision_inputs"),
@@ -273,6 +279,7 @@ nlohmann::json profile_summary(const app::RobotProfile& profile) {
   // Only when not the default, so that a default run's summary is what it was before the key existed.
   if (profile.experience == app::Experience::kOwn) summary["learner"]["experience"] = "own";
   if (l.retrial_samples != 0) summary["learner"]["retrial_samples"] = l.retrial_samples;
+  if (profile.warmup_cycles != 0) summary["learner"]["warmup_cycles"] = profile.warmup_cycles;
   // The wave step of every step alphabet, the default's too: the body's length chooses the default
   // (snake_step_wave), so the summary says which it was.
   if (profile.alphabet_kind == app::AlphabetKind::kStep) {

@@ -221,6 +221,44 @@ TEST(NodeExperience, LearningOffByServiceStoresNothing) {
   EXPECT_EQ(h.node().learner().window_size(), 5u);
 }
 
+// The body's start-up (RobotProfile::warmup_cycles): the samples of an episode's first W cycles never enter the
+// window, and their rewards credit no later cycle; the node decides and sends as usual meanwhile. An episode start
+// begins the start-up again; a jump in the cycle count (lost frames) does not.
+TEST(NodeExperience, TheStartUpsCyclesAreNotLearnedFrom) {
+  RobotProfile profile = test_snake();
+  profile.reward_horizon = 3;
+  profile.warmup_cycles = 4;
+  Harness h(3);
+  h.start(profile, 3);
+  // REWARD(k - 1) arrives in cycle k with the raw reward 100 k: cycle k's reward is 100 (k + 1).
+  auto play = [&](std::uint32_t k, bool episode_start = false) {
+    const Sent s = h.cycle(3, k, 0.0f, static_cast<std::int16_t>(100 * k), episode_start);
+    EXPECT_EQ(s.motors.size(), 1u) << "cycle " << k;
+    ASSERT_EQ(s.summaries.size(), 1u);
+    EXPECT_EQ(s.summaries[0].state, protocol::NodeState::kRunning) << "cycle " << k;
+    for (const std::uint8_t m : std::array<std::uint8_t, 4>{1, 2, 4, 5}) {
+      h.sample(m, k, 1, m == 1 ? snake_head_levels(kAbsent, 4) : snake_follower_levels(kAbsent));
+    }
+  };
+  play(0, true);
+  for (std::uint32_t k = 1; k <= 6; ++k) play(k);  // REWARD(5) in cycle 6 completes cycle 3's horizon, not 4's
+  EXPECT_EQ(h.node().learner().window_size(), 0u) << "a start-up cycle's samples entered";
+  play(7);  // REWARD(6): cycle 4, the first after the start-up, has its three rewards
+  ASSERT_EQ(h.node().learner().window_size(), 5u);
+  EXPECT_EQ(h.node().learner().window_sample(0).reward, 600) << "cycle 4: (500 + 600 + 700) / 3";
+  EXPECT_EQ(h.node().counters().decisions, 8u);
+  // Cycles lost in between (a jump from 7 to 10) do not start the start-up again: cycle 10's samples enter.
+  for (std::uint32_t k = 10; k <= 13; ++k) play(k);
+  EXPECT_EQ(h.node().learner().window_size(), 10u) << "cycles 5 and 6 were dropped by the jump, 10 entered";
+  // An episode start does: cycles 20-23 are its start-up, 24 the first learned from.
+  const std::size_t before = h.node().learner().window_size();
+  play(20, true);
+  for (std::uint32_t k = 21; k <= 26; ++k) play(k);
+  EXPECT_EQ(h.node().learner().window_size(), before);
+  play(27);
+  EXPECT_EQ(h.node().learner().window_size(), before + 5);
+}
+
 // A reward horizon H > 1 credits each cycle with the mean of its own reward and the next H-1 ones: cycle k's
 // samples enter the window once REWARD(k+H-1) is in; a reward that never comes drops the cycles waiting for it.
 TEST(NodeExperience, ARewardHorizonCreditsTheMeanOfTheNextRewards) {

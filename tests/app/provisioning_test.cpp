@@ -31,7 +31,7 @@ constexpr std::size_t kAlphabetAt = 26;
 constexpr std::size_t kInputsAt = 90;
 constexpr std::size_t kLearnerAt = 314;
 constexpr std::size_t kTimeoutAt = 350;
-constexpr std::size_t kCrcAt = 359;
+constexpr std::size_t kCrcAt = 361;
 
 std::uint32_t get_u32(const Bytes& b, std::size_t at) {
   return std::uint32_t{b[at]} | (std::uint32_t{b[at + 1]} << 8) | (std::uint32_t{b[at + 2]} << 16) |
@@ -70,6 +70,7 @@ RobotProfile every_feature_profile() {
   p.experience = Experience::kOwn;
   p.phase_advance = 2;
   p.phase_lag = 3;
+  p.warmup_cycles = 0x1234;
   return p;
 }
 
@@ -88,10 +89,11 @@ RobotProfile unused_states_profile() {
 }
 
 TEST(Provisioning, LayoutIsTheDocumentedOne) {
-  const Provisioning p{3, 0x0123456789ABCDEFull, snake_step_profile(6)};
+  Provisioning p{3, 0x0123456789ABCDEFull, snake_step_profile(6)};
+  p.profile.warmup_cycles = 0x0203;  // two different bytes, so that their order shows
   const Bytes b = encoded(p);
   ASSERT_EQ(b.size(), kProvisioningBytes);
-  EXPECT_EQ(kProvisioningBytes, 363u);
+  EXPECT_EQ(kProvisioningBytes, 365u);
   EXPECT_LE(kProvisioningBytes, kMaxProvisioningBytes);
   EXPECT_EQ(b[0], 'V');
   EXPECT_EQ(b[1], 'T');
@@ -101,7 +103,7 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   EXPECT_EQ(b[5], Cap::kOutputs);
   EXPECT_EQ(b[6], Cap::kInputs);
   EXPECT_EQ(b[7], Cap::kLevels - 1);
-  EXPECT_EQ(b[8] | (b[9] << 8), 363);
+  EXPECT_EQ(b[8] | (b[9] << 8), 365);
   EXPECT_EQ(b[kModuleAt], 3);
   for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(b[kSeedAt + i], (0x0123456789ABCDEFull >> (8 * i)) & 0xFFu);
   EXPECT_EQ(b[kProfileAt], 6);                      // modules
@@ -127,6 +129,8 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   EXPECT_EQ(b[kTimeoutAt + 6], static_cast<int>(Experience::kPooled));
   EXPECT_EQ(b[kTimeoutAt + 7], p.profile.phase_advance);
   EXPECT_EQ(b[kTimeoutAt + 8], p.profile.phase_lag);
+  EXPECT_EQ(b[kTimeoutAt + 9], 0x03);
+  EXPECT_EQ(b[kTimeoutAt + 10], 0x02);
   EXPECT_EQ(get_u32(b, kCrcAt), hal::crc32(b.data(), kCrcAt));
 }
 

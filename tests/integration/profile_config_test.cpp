@@ -63,6 +63,7 @@ void expect_same(const app::RobotProfile& got, const app::RobotProfile& expected
   EXPECT_EQ(got.left_sign, expected.left_sign);
   EXPECT_EQ(got.phase_advance, expected.phase_advance);
   EXPECT_EQ(got.phase_lag, expected.phase_lag);
+  EXPECT_EQ(got.warmup_cycles, expected.warmup_cycles);
   for (std::size_t y = 0; y < expected.target_count(); ++y) {
     EXPECT_FLOAT_EQ(got.alphabet[y].horizontal, expected.alphabet[y].horizontal) << y;
     EXPECT_FLOAT_EQ(got.alphabet[y].vertical, expected.alphabet[y].vertical) << y;
@@ -181,9 +182,10 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
   // From 10 joints on: 8 phases of 0.7 rad, five deviations and no turns.
   const Loaded long_snake = load("[robot]\nkind = \"snake\"\nsegments = 11\n");
   ASSERT_TRUE(long_snake.ok) << long_snake.error;
-  // A long snake's step profile, with the long snake's window (robot_profile.hpp, snake_step_wave).
+  // A long snake's step profile, with the long snake's window and start-up (robot_profile.hpp, snake_step_wave).
   const auto long_step_profile = [](app::RobotProfile p) {
-    p.learner.window = app::snake_step_wave(app::kLongSnakeJoints).window;
+    p.learner.window = app::snake_step_wave(p.modules).window;
+    p.warmup_cycles = app::snake_step_wave(p.modules).warmup_cycles;
     return p;
   };
   expect_same(long_snake.profile, long_step_profile(app::snake_step_profile(10, 8, 5, 0.7f, 0, 5, false)));
@@ -196,6 +198,14 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
   const Loaded windowed = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nwindow = 1024\n");
   ASSERT_TRUE(windowed.ok) << windowed.error;
   EXPECT_EQ(windowed.profile.learner.window, 1024u);
+  // A start-up of its joints plus a reward horizon (10 + 6 cycles), where the short snake has none; [learner]
+  // warmup_cycles still wins.
+  EXPECT_EQ(short_snake.profile.warmup_cycles, 0);
+  EXPECT_EQ(long_snake.profile.warmup_cycles, 16);
+  EXPECT_EQ(windowed.profile.warmup_cycles, 29);
+  const Loaded no_warmup = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nwarmup_cycles = 0\n");
+  ASSERT_TRUE(no_warmup.ok) << no_warmup.error;
+  EXPECT_EQ(no_warmup.profile.warmup_cycles, 0);
   // The file's own keys still win, and the cycle alphabet keeps the short snake's wave.
   const Loaded keyed = load("[robot]\nkind = \"snake\"\nsegments = 12\n[neurons]\ncycle_steps = 6\n"
                             "output_amplitude = 1.0\nturns = true\n");
@@ -233,7 +243,8 @@ TEST(ProfileConfig, EveryLearnerKeyIsRead) {
                         "optimism = 2.5\n"
                         "reward_horizon = 5\n"
                         "experience = \"own\"\n"
-                        "retrial_samples = 8192\n");
+                        "retrial_samples = 8192\n"
+                        "warmup_cycles = 40\n");
   ASSERT_TRUE(l.ok) << l.error;
   const core::LearnerParams& p = l.profile.learner;
   EXPECT_FLOAT_EQ(p.alpha, 0.01f);
@@ -254,10 +265,13 @@ TEST(ProfileConfig, EveryLearnerKeyIsRead) {
   EXPECT_EQ(profile_summary(l.profile)["learner"]["experience"], "own");
   EXPECT_EQ(p.retrial_samples, 8192u);
   EXPECT_EQ(profile_summary(l.profile)["learner"]["retrial_samples"], 8192);
-  // The defaults, pooled experience and re-trials once a window, leave the summary as it was before the keys
-  // existed.
+  EXPECT_EQ(l.profile.warmup_cycles, 40);
+  EXPECT_EQ(profile_summary(l.profile)["learner"]["warmup_cycles"], 40);
+  // The defaults, pooled experience, re-trials once a window and no start-up, leave the summary as it was
+  // before the keys existed.
   EXPECT_FALSE(profile_summary(load(kSnake).profile)["learner"].contains("experience"));
   EXPECT_FALSE(profile_summary(load(kSnake).profile)["learner"].contains("retrial_samples"));
+  EXPECT_FALSE(profile_summary(load(kSnake).profile)["learner"].contains("warmup_cycles"));
 }
 
 TEST(ProfileConfig, SnakeNeuronKeysShapeTheAlphabet) {
@@ -368,8 +382,10 @@ TEST(ProfileConfig, OutOfRangeValuesAreReportedWithLineAndKey) {
                         "optimism = -1\n"              // 6
                         "min_decision_inputs = 9\n"   // 7
                         "experience = \"shared\"\n"  // 8
-                        "retrial_samples = -1\n");   // 9
+                        "retrial_samples = -1\n"    // 9
+                        "warmup_cycles = 65536\n");  // 10
   expect_error_at(d, 5, "learner.decision", "greedy");
+  expect_error_at(d, 10, "learner.warmup_cycles", "out of range");
   expect_error_at(d, 9, "learner.retrial_samples", "out of range");
   expect_error_at(d, 8, "learner.experience", "shared");
   expect_error_at(d, 6, "learner.optimism", "out of range");
