@@ -605,21 +605,28 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // A long snake also waits out its start-up (RobotProfile::warmup_cycles) for as many cycles as it has joints plus
 // one reward horizon: the wave that "(y=0)" starts at the head reaches the tail only after a period per joint,
 // and the first trial of "(y=0)", scored on a body that is still straight, had put the wave below every
-// deviation until its samples left the window. With it snake24 reached half of its reference in 11 s instead of
-// 29 s on tuning seeds (docs/learning.md, "A long body's start-up").
+// deviation until its samples left the window. And it re-tries a rule once tried every kLongSnakeRetrialCycles
+// cycles (LearnerParams::retrial_samples, that many cycles of its joints' samples), about a short snake's window
+// at the 0.1 s period, rather than once a window, which the pooled samples of many joints make a short time
+// (18 s for snake24). With both, snake24 made 55% (quartiles 53-56%) of its reference on tuning seeds, 16 runs of
+// 20 at half of it, in 11 s, against 49% (31-51%), 8 runs, 28 s with neither (docs/learning.md, "A long body's
+// start-up").
 struct SnakeStepWave {
   std::uint8_t steps;
   float amplitude;
   bool turns;
-  std::uint32_t window;         // core::LearnerParams::window
-  std::uint16_t warmup_cycles;  // RobotProfile::warmup_cycles
+  std::uint32_t window;           // core::LearnerParams::window
+  std::uint16_t warmup_cycles;    // RobotProfile::warmup_cycles
+  std::uint32_t retrial_samples;  // core::LearnerParams::retrial_samples
 };
 inline constexpr std::uint8_t kLongSnakeJoints = 10;
+inline constexpr std::uint32_t kLongSnakeRetrialCycles = 360;
 constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
   if (joints >= kLongSnakeJoints) {
-    return {8, 0.7f, false, 4096, static_cast<std::uint16_t>(joints + kStepRewardHorizon)};
+    return {8, 0.7f, false, 4096, static_cast<std::uint16_t>(joints + kStepRewardHorizon),
+            kLongSnakeRetrialCycles * joints};
   }
-  return {6, 1.0f, true, 2048, 0};
+  return {6, 1.0f, true, 2048, 0, 0};
 }
 
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs

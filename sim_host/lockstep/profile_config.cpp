@@ -86,6 +86,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     if (step) {
       profile.learner.window = wave.window;  // the [learner] table, read next, may set another
       profile.warmup_cycles = wave.warmup_cycles;
+      profile.learner.retrial_samples = wave.retrial_samples;
       read_wave_step(profile);
     }
     read_bearing_scope(profile);

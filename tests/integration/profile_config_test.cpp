@@ -186,6 +186,7 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
   const auto long_step_profile = [](app::RobotProfile p) {
     p.learner.window = app::snake_step_wave(p.modules).window;
     p.warmup_cycles = app::snake_step_wave(p.modules).warmup_cycles;
+    p.learner.retrial_samples = app::snake_step_wave(p.modules).retrial_samples;
     return p;
   };
   expect_same(long_snake.profile, long_step_profile(app::snake_step_profile(10, 8, 5, 0.7f, 0, 5, false)));
@@ -206,6 +207,14 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
   const Loaded no_warmup = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nwarmup_cycles = 0\n");
   ASSERT_TRUE(no_warmup.ok) << no_warmup.error;
   EXPECT_EQ(no_warmup.profile.warmup_cycles, 0);
+  // A re-trial every 360 cycles of its joints' samples, where the short snake re-tries once a window; [learner]
+  // retrial_samples still wins.
+  EXPECT_EQ(short_snake.profile.learner.retrial_samples, 0u);
+  EXPECT_EQ(long_snake.profile.learner.retrial_samples, 3600u);
+  EXPECT_EQ(windowed.profile.learner.retrial_samples, 8280u);
+  const Loaded once_a_window = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nretrial_samples = 0\n");
+  ASSERT_TRUE(once_a_window.ok) << once_a_window.error;
+  EXPECT_EQ(once_a_window.profile.learner.retrial_samples, 0u);
   // The file's own keys still win, and the cycle alphabet keeps the short snake's wave.
   const Loaded keyed = load("[robot]\nkind = \"snake\"\nsegments = 12\n[neurons]\ncycle_steps = 6\n"
                             "output_amplitude = 1.0\nturns = true\n");
