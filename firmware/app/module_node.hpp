@@ -9,7 +9,8 @@
 //   SENSOR(k)        this module's angles arrive through the JointIo; the feeder's, when the wiring needs them,
 //                    as the feeder's SENSOR frame.
 //   REWARD(k-1)      closes cycle k-1: its staged samples enter the window, each with this reward, in neuron
-//                    order (so every module's window is the same); with Experience::kOwn only its own.
+//                    order (so every module's window is the same); with Experience::kOwn only its own; none
+//                    while learning is off or in the body's start-up (RobotProfile::warmup_cycles).
 //   act              once REWARD(k-1) (or an episode start) and the SENSOR frames are in, or `cycle_timeout_us`
 //                    after SYNC(k): one learning slice, read the inputs, decide, send MOTOR(k) (through the
 //                    JointIo) and SAMPLE(k), and a STATUS page.

@@ -1,6 +1,7 @@
 #include "sim_host/lockstep/profile_config.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include <toml++/toml.h>
@@ -200,7 +201,7 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   // Cycles of the body's start-up that are not learned from (RobotProfile::warmup_cycles; a long snake's
   // default is its joints plus a reward horizon, snake_step_wave).
   int warmup = profile.warmup_cycles;
-  t.integer("warmup_cycles", warmup, 0, 0xFFFF);
+  t.integer("warmup_cycles", warmup, 0, std::numeric_limits<std::uint16_t>::max());
   profile.warmup_cycles = static_cast<std::uint16_t>(warmup);
   if (d0 > d_max) errors.add(t.where("d0"), t.dotted("d0"), "d0 must not exceed d_max");
   if (decision_inputs >= d_max) {
@@ -277,7 +278,8 @@ nlohmann::json profile_summary(const app::RobotProfile& profile) {
             {"phases", profile.phases},
             {"turn_outputs", profile.turn_outputs},
             {"inputs", inputs}}}};
-  // Only when not the default, so that a default run's summary is what it was before the key existed.
+  // Only when not the default (for the re-trial period and the start-up: when not 0, as a body shorter than a
+  // long snake has them), so that such a run's summary is what it was before the key existed.
   if (profile.experience == app::Experience::kOwn) summary["learner"]["experience"] = "own";
   if (l.retrial_samples != 0) summary["learner"]["retrial_samples"] = l.retrial_samples;
   if (profile.warmup_cycles != 0) summary["learner"]["warmup_cycles"] = profile.warmup_cycles;
