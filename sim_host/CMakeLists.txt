@@ -111,6 +111,7 @@ target_link_libraries(vertebra_cli PUBLIC vertebra_baselines)
 # Host-in-the-loop over SocketCAN (sim_host/hil, docs/hil.md): `vertebra node`, `vertebra sim`, `vertebra hil`.
 add_library(vertebra_hil STATIC
   hil/io_wait.cpp
+  hil/line_waker.cpp
   hil/node_runner.cpp
   hil/provisioning_file.cpp
   hil/qemu_node.cpp

@@ -18,12 +18,16 @@
 
 #include "firmware/boards/mps2_an386/serial_can/provisioning_address.hpp"
 #include "protocol/slcan.hpp"
+#include "sim_host/hil/line_waker.hpp"
 #include "sim_host/hil/spawn.hpp"
 
 namespace vertebra::sim::hil {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// How long bytes may wait unread on the line to the bus before the relay wakes its reader (line_waker.hpp). A
+// wake-up is harmless (a reader that was only slow gets an empty line), so this errs short.
+constexpr std::chrono::milliseconds kWakeAfter{50};
 
 std::string describe(int status) {
   if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
@@ -233,6 +237,7 @@ Result<void> run_qemu_node(const QemuNodeOptions& o, StopSignals& stop) {
   Result<void> outcome = {};
   bool running = true;
   bool ended = false;  // QEMU has ended (and was reaped)
+  LineWaker waker(m, pty->slave.get(), kWakeAfter);
   while (running) {
     int status = 0;
     if (::waitpid(pid, &status, WNOHANG) == pid) {
@@ -241,7 +246,7 @@ Result<void> run_qemu_node(const QemuNodeOptions& o, StopSignals& stop) {
       break;
     }
     pollfd fds[4] = {{u, POLLIN, 0}, {m, POLLIN, 0}, {stop.fd(), POLLIN, 0}, {out, POLLIN, 0}};
-    if (::poll(fds, 4, 200) < 0) {
+    if (::poll(fds, 4, waker.poll_timeout_ms(200)) < 0) {
       if (errno == EINTR) continue;
       outcome = Error{errno_text("poll")};
       break;
@@ -280,6 +285,11 @@ Result<void> run_qemu_node(const QemuNodeOptions& o, StopSignals& stop) {
       const ssize_t n = ::read(out, buffer, sizeof buffer);
       if (n > 0) messages.add(buffer, static_cast<std::size_t>(n));
     }
+    waker.service(Clock::now());
+  }
+  if (waker.wakeups() > 0) {
+    std::fprintf(stderr, "qemu-node: %s: bytes waited unread on the line %u time(s); an empty line woke its reader\n",
+                 o.tty_link.c_str(), static_cast<unsigned>(waker.wakeups()));
   }
   if (!ended) stop_child(pid);
   for (;;) {  // what QEMU said as it ended

@@ -98,7 +98,11 @@ void drain(int fd, Absorb&& absorb) {
   absorb();
 }
 
-// For the status file: the live modules whose frames of this cycle are still missing, "3 (MOTOR SAMPLE STATUS)".
+// Timed-out cycles whose missing reports are printed.
+constexpr std::uint32_t kTimeoutsReported = 5;
+
+// For the status file and a timed-out cycle's message: the live modules whose frames of this cycle are still
+// missing, "3 (MOTOR SAMPLE STATUS)".
 template <class PlantNode>
 std::string missing_reports(const PlantNode& plant_node) {
   std::string out;
@@ -182,7 +186,13 @@ Result<nlohmann::json> run_sim(const LoadedConfig& config, const app::RobotProfi
       if (status.enabled()) status.set(k, "collecting", deadline, missing_reports(plant_node));
       const auto now = Clock::now();
       if (now >= deadline) {
-        ++timed_out;
+        // The first few say what was missing; a lossy run (frame faults) would otherwise print one per cycle.
+        if (++timed_out <= kTimeoutsReported) {
+          std::fprintf(stderr, "sim: cycle %u timed out after %.1f s, %s%s\n", k, options.timeout_s,
+                       missing_reports(plant_node).c_str(),
+                       timed_out == kTimeoutsReported ? " (later ones are only counted: socketcan.cycles_timed_out)"
+                                                      : "");
+        }
         break;
       }
       const unsigned woke = wait_readable({port.fd(), stop.fd()}, deadline - now);

@@ -25,8 +25,8 @@ set_tests_properties(hil.vcan PROPERTIES LABELS "vcan;hil" TIMEOUT 700)
 vertebra_hil_gtest(candump_decode_test candump_decode_test.cpp)
 gtest_discover_tests(hil_candump_decode_test TEST_PREFIX "hil." PROPERTIES LABELS hil)
 
-# The processes' waits and status files (sim_host/hil): no CAN needed.
-vertebra_hil_gtest(process_test io_wait_test.cpp status_file_test.cpp)
+# The processes' waits, the relay's line waker and the status files (sim_host/hil): no CAN needed.
+vertebra_hil_gtest(process_test io_wait_test.cpp line_waker_test.cpp status_file_test.cpp)
 target_link_libraries(hil_process_test PRIVATE vertebra_hil)
 gtest_discover_tests(hil_process_test TEST_PREFIX "hil." PROPERTIES LABELS hil)
 

@@ -1,0 +1,130 @@
+// The relay's wake-up of a serial line that left its bytes unread
+// (sim_host/hil/line_waker.hpp), on a real pseudo-terminal whose reader is this
+// test: a CR goes in only once the same bytes have waited the quiet time, never
+// while the reader keeps up, and never past the unread bound.
+#include "sim_host/hil/line_waker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fcntl.h>
+#include <string>
+#include <sys/ioctl.h>
+#include <termios.h>
+#include <unistd.h>
+
+namespace vertebra::sim::hil {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct RawPty {
+  int master = -1;
+  int slave = -1;
+  RawPty() {
+    master = ::posix_openpt(O_RDWR | O_NOCTTY);
+    EXPECT_GE(master, 0);
+    EXPECT_EQ(::grantpt(master), 0);
+    EXPECT_EQ(::unlockpt(master), 0);
+    slave = ::open(::ptsname(master), O_RDWR | O_NOCTTY | O_NONBLOCK);
+    EXPECT_GE(slave, 0);
+    termios t{};
+    EXPECT_EQ(::tcgetattr(slave, &t), 0);
+    ::cfmakeraw(&t);
+    EXPECT_EQ(::tcsetattr(slave, TCSANOW, &t), 0);
+  }
+  ~RawPty() {
+    ::close(slave);
+    ::close(master);
+  }
+  RawPty(const RawPty &) = delete;
+  RawPty &operator=(const RawPty &) = delete;
+
+  void put(const std::string &bytes) const {
+    ASSERT_EQ(::write(master, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+  }
+  // What the reader has waiting; the pty moves written bytes to the slave's
+  // queue asynchronously, so it waits (up to a second) for `expected`.
+  int unread(int expected) const {
+    int n = 0;
+    for (int i = 0; i < 1000; ++i) {
+      if (::ioctl(slave, FIONREAD, &n) != 0) return -1;
+      if (n == expected) break;
+      ::usleep(1000);
+    }
+    return n;
+  }
+  std::string take() const {
+    char buffer[4096];
+    const ssize_t n = ::read(slave, buffer, sizeof buffer);
+    return n > 0 ? std::string(buffer, static_cast<std::size_t>(n)) : std::string();
+  }
+};
+
+const LineWaker::Clock::time_point t0{};
+
+TEST(LineWaker, BytesLeftUnreadForTheQuietTimeGetOneEmptyLine) {
+  RawPty pty;
+  LineWaker waker(pty.master, pty.slave, 50ms);
+  EXPECT_EQ(waker.poll_timeout_ms(200),
+            200);  // nothing waits: the relay sleeps as long as it likes
+  pty.put("t1238\r");
+  ASSERT_EQ(pty.unread(6), 6);
+  EXPECT_FALSE(waker.service(t0));  // first seen now
+  EXPECT_EQ(waker.poll_timeout_ms(200), 50);
+  EXPECT_FALSE(waker.service(t0 + 49ms));
+  EXPECT_EQ(pty.unread(6), 6);
+  EXPECT_TRUE(waker.service(t0 + 50ms));
+  EXPECT_EQ(waker.wakeups(), 1u);
+  EXPECT_EQ(pty.unread(7), 7);
+  // Still unread: another quiet time, another CR.
+  EXPECT_FALSE(waker.service(t0 + 99ms));
+  EXPECT_TRUE(waker.service(t0 + 100ms));
+  EXPECT_EQ(pty.unread(8), 8);
+  EXPECT_EQ(pty.take(), "t1238\r\r\r");
+  EXPECT_FALSE(waker.service(t0 + 200ms));
+  EXPECT_EQ(waker.poll_timeout_ms(200), 200);
+  EXPECT_EQ(waker.wakeups(), 2u);
+}
+
+TEST(LineWaker, AReaderThatKeepsUpIsNeverWoken) {
+  RawPty pty;
+  LineWaker waker(pty.master, pty.slave, 50ms);
+  for (int k = 0; k < 10; ++k) {
+    pty.put("t12380\r");
+    ASSERT_EQ(pty.unread(7), 7);
+    EXPECT_FALSE(waker.service(t0 + k * 40ms));
+    EXPECT_EQ(pty.take(), "t12380\r");
+    EXPECT_FALSE(waker.service(t0 + k * 40ms + 20ms));
+  }
+  // More coming in resets the wait too: the reader is not stuck on bytes that
+  // are still arriving.
+  pty.put("t1238\r");
+  ASSERT_EQ(pty.unread(6), 6);
+  EXPECT_FALSE(waker.service(t0 + 1000ms));
+  pty.put("t1239\r");
+  ASSERT_EQ(pty.unread(12), 12);
+  EXPECT_FALSE(waker.service(t0 + 1040ms));
+  EXPECT_FALSE(waker.service(t0 + 1080ms));
+  EXPECT_EQ(waker.wakeups(), 0u);
+}
+
+TEST(LineWaker, AReaderGoneForGoodGetsNoMoreThanTheBound) {
+  RawPty pty;
+  LineWaker waker(pty.master, pty.slave, 1ms);
+  const std::string line = "t123" + std::string(LineWaker::kMaxUnreadBytes - 7, '0') + "\r";
+  pty.put(line);
+  const int start = static_cast<int>(line.size());
+  ASSERT_EQ(pty.unread(start), start);
+  auto now = t0;
+  for (int i = 0; i < 100; ++i) {
+    waker.service(now);
+    now += 1ms;
+    pty.unread(start + static_cast<int>(waker.wakeups()));
+  }
+  EXPECT_EQ(waker.wakeups(), static_cast<std::uint32_t>(LineWaker::kMaxUnreadBytes - start + 1));
+  EXPECT_EQ(pty.unread(LineWaker::kMaxUnreadBytes + 1), LineWaker::kMaxUnreadBytes + 1);
+}
+
+}  // namespace
+}  // namespace vertebra::sim::hil
