@@ -8,8 +8,7 @@
 namespace vertebra::sim::hil {
 namespace {
 
-// Bytes the line holds that its reader has not taken; 0 when that cannot be
-// told.
+// Bytes the line holds that its reader has not taken; 0 when that cannot be told.
 int unread_bytes(int slave) {
   int n = 0;
   return ::ioctl(slave, FIONREAD, &n) == 0 ? n : 0;

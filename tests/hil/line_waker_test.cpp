@@ -1,7 +1,6 @@
-// The relay's wake-up of a serial line that left its bytes unread
-// (sim_host/hil/line_waker.hpp), on a real pseudo-terminal whose reader is this
-// test: a CR goes in only once the same bytes have waited the quiet time, never
-// while the reader keeps up, and never past the unread bound.
+// The relay's wake-up of a serial line that left its bytes unread (sim_host/hil/line_waker.hpp), on a real
+// pseudo-terminal whose reader is this test: a CR goes in only once the same bytes have waited the quiet time,
+// never while the reader keeps up, and never past the unread bound.
 #include "sim_host/hil/line_waker.hpp"
 
 #include <gtest/gtest.h>
@@ -43,8 +42,8 @@ struct RawPty {
   void put(const std::string &bytes) const {
     ASSERT_EQ(::write(master, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
   }
-  // What the reader has waiting; the pty moves written bytes to the slave's
-  // queue asynchronously, so it waits (up to a second) for `expected`.
+  // What the reader has waiting; the pty moves written bytes to the slave's queue asynchronously, so it waits (up
+  // to a second) for `expected`.
   int unread(int expected) const {
     int n = 0;
     for (int i = 0; i < 1000; ++i) {
@@ -66,8 +65,7 @@ const LineWaker::Clock::time_point t0{};
 TEST(LineWaker, BytesLeftUnreadForTheQuietTimeGetOneEmptyLine) {
   RawPty pty;
   LineWaker waker(pty.master, pty.slave, 50ms);
-  EXPECT_EQ(waker.poll_timeout_ms(200),
-            200);  // nothing waits: the relay sleeps as long as it likes
+  EXPECT_EQ(waker.poll_timeout_ms(200), 200);  // nothing waits: the relay sleeps as long as it likes
   pty.put("t1238\r");
   ASSERT_EQ(pty.unread(6), 6);
   EXPECT_FALSE(waker.service(t0));  // first seen now
@@ -97,8 +95,7 @@ TEST(LineWaker, AReaderThatKeepsUpIsNeverWoken) {
     EXPECT_EQ(pty.take(), "t12380\r");
     EXPECT_FALSE(waker.service(t0 + k * 40ms + 20ms));
   }
-  // More coming in resets the wait too: the reader is not stuck on bytes that
-  // are still arriving.
+  // More coming in resets the wait too: the reader is not stuck on bytes that are still arriving.
   pty.put("t1238\r");
   ASSERT_EQ(pty.unread(6), 6);
   EXPECT_FALSE(waker.service(t0 + 1000ms));
