@@ -36,10 +36,10 @@ struct RawPty {
     ::close(slave);
     ::close(master);
   }
-  RawPty(const RawPty &) = delete;
-  RawPty &operator=(const RawPty &) = delete;
+  RawPty(const RawPty&) = delete;
+  RawPty& operator=(const RawPty&) = delete;
 
-  void put(const std::string &bytes) const {
+  void put(const std::string& bytes) const {
     ASSERT_EQ(::write(master, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
   }
   // What the reader has waiting; the pty moves written bytes to the slave's queue asynchronously, so it waits (up
