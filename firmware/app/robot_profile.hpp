@@ -611,6 +611,12 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // (18 s for snake24). With both, snake24 made 55% (quartiles 53-56%) of its reference on tuning seeds, 16 runs of
 // 20 at half of it, in 11 s, against 49% (31-51%), 8 runs, 28 s with neither (docs/learning.md, "A long body's
 // start-up").
+// And a long snake has seven deviations, 0, +1, -1, +2, -2, +3 and -3 (snake_step_deviations), where a short one
+// has five: every module taking +1 is the wave at twice the frequency (2.5 Hz, 95-99% of snake24's reference
+// scripted) and every module taking -3 the same wave tail first, so the body can go fast either way. With five,
+// the fast wave had no reverse, and a body that faced away from the goal left it for the slow reverse wave (-2),
+// whose ceiling is about 59% of snake24's reference; with seven, snake24 made 75% (quartiles 47-87%) of its
+// reference on tuning seeds, against 55% (53-56%) (docs/learning.md, "A long snake goes fast both ways").
 struct SnakeStepWave {
   std::uint8_t steps;
   float amplitude;
@@ -627,6 +633,13 @@ constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
             kLongSnakeRetrialCycles * joints};
   }
   return {6, 1.0f, true, 2048, 0, 0};
+}
+// The default deviations of a snake's step alphabet of `steps` phases: for a long snake steps - 1, every one but
+// the last in the order 0, +1, -1, ... (for an even P, the jump by half an oscillation, which aliases the wave);
+// for a short one five, 0, +1, -1, +2 and -2.
+constexpr std::uint8_t snake_step_deviations(std::uint8_t joints, std::uint8_t steps) {
+  if (joints >= kLongSnakeJoints) return static_cast<std::uint8_t>(steps - 1);
+  return steps < 5 ? steps : std::uint8_t{5};
 }
 
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs

@@ -37,8 +37,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
   t.choice("alphabet", alphabet, {"levels", "cycle", "step"});
   const bool phased = alphabet == "cycle" || alphabet == "step";
   // The step alphabet's outputs: deviations from continuing the wave (0, +1, -1, +2, ...), at most the phases.
-  const auto read_deviations = [&t](int steps) {
-    int deviations = std::min(5, steps);
+  const auto read_deviations = [&t](int steps, int deviations) {
     t.integer("deviations", deviations, 1, steps);
     return static_cast<std::uint8_t>(deviations);
   };
@@ -82,7 +81,9 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     const auto a = static_cast<float>(amplitude);
     const auto ab = static_cast<std::uint8_t>(bins);
     const auto bb = static_cast<std::uint8_t>(bearing_bins);
-    profile = step ? app::snake_step_profile(n, s, read_deviations(steps), a, ab, bb, read_turns(wave.turns))
+    const std::uint8_t deviations = app::snake_step_deviations(step ? n : std::uint8_t{0}, s);
+    profile = step ? app::snake_step_profile(n, s, read_deviations(steps, deviations), a, ab, bb,
+                                             read_turns(wave.turns))
                    : app::snake_cycle_profile(n, s, a, ab, bb);
     if (step) {
       profile.learner.window = wave.window;  // the [learner] table, read next, may set another
@@ -118,7 +119,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     if (step) {
       int bearing_bins = 5;  // multiped_step_profile's default
       t.integer("bearing_bins", bearing_bins, 0, max_bins);
-      profile = app::multiped_step_profile(n, s, read_deviations(steps), static_cast<float>(swing),
+      profile = app::multiped_step_profile(n, s, read_deviations(steps, std::min(5, steps)), static_cast<float>(swing),
                                            static_cast<float>(lift), static_cast<float>(lift_phase),
                                            static_cast<std::uint8_t>(bearing_bins), read_turns(true));
       read_wave_step(profile);

@@ -179,7 +179,8 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
   const Loaded short_snake = load("[robot]\nkind = \"snake\"\nsegments = 10\n");
   ASSERT_TRUE(short_snake.ok) << short_snake.error;
   expect_same(short_snake.profile, app::snake_step_profile(9, 6, 5, 1.0f, 0, 5, true));
-  // From 10 joints on: 8 phases of 0.7 rad, five deviations and no turns.
+  // From 10 joints on: 8 phases of 0.7 rad, seven deviations (the faster waves, +1 and -3, among them) and no
+  // turns; [neurons] deviations still wins.
   const Loaded long_snake = load("[robot]\nkind = \"snake\"\nsegments = 11\n");
   ASSERT_TRUE(long_snake.ok) << long_snake.error;
   // A long snake's step profile, with the long snake's window and start-up (robot_profile.hpp, snake_step_wave).
@@ -189,8 +190,12 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
     p.learner.retrial_samples = app::snake_step_wave(p.modules).retrial_samples;
     return p;
   };
-  expect_same(long_snake.profile, long_step_profile(app::snake_step_profile(10, 8, 5, 0.7f, 0, 5, false)));
+  expect_same(long_snake.profile, long_step_profile(app::snake_step_profile(10, 8, 7, 0.7f, 0, 5, false)));
   EXPECT_EQ(long_snake.profile.phases, 8);
+  EXPECT_EQ(long_snake.profile.outputs, 7);
+  const Loaded five = load("[robot]\nkind = \"snake\"\nsegments = 24\n[neurons]\ndeviations = 5\n");
+  ASSERT_TRUE(five.ok) << five.error;
+  EXPECT_EQ(five.profile.outputs, 5);
   EXPECT_EQ(long_snake.profile.turn_outputs, 0);
   EXPECT_NEAR(long_snake.profile.alphabet[2].horizontal, 0.7f, 1e-5f);  // phase 2 of 8: 0.7 sin(pi / 2)
   // And a window of 4,096 samples where the short snake keeps 2,048; [learner] window still wins.
