@@ -196,12 +196,14 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   std::string experience = profile.experience == app::Experience::kOwn ? "own" : "pooled";
   t.choice("experience", experience, {"pooled", "own"});
   profile.experience = experience == "own" ? app::Experience::kOwn : app::Experience::kPooled;
-  int horizon = profile.reward_horizon;
+  const int default_horizon = profile.reward_horizon;
+  int horizon = default_horizon;
   t.integer("reward_horizon", horizon, 1, app::kMaxRewardHorizon);
   profile.reward_horizon = static_cast<std::uint8_t>(horizon);
   // Cycles of the body's start-up that are not learned from (RobotProfile::warmup_cycles; a long snake's
-  // default is its joints plus a reward horizon, snake_step_wave).
+  // default is its joints plus a reward horizon, snake_step_wave): the default follows the horizon read.
   int warmup = profile.warmup_cycles;
+  if (warmup != 0) warmup += horizon - default_horizon;
   t.integer("warmup_cycles", warmup, 0, std::numeric_limits<std::uint16_t>::max());
   profile.warmup_cycles = static_cast<std::uint16_t>(warmup);
   if (d0 > d_max) errors.add(t.where("d0"), t.dotted("d0"), "d0 must not exceed d_max");

@@ -209,6 +209,14 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
   EXPECT_EQ(short_snake.profile.warmup_cycles, 0);
   EXPECT_EQ(long_snake.profile.warmup_cycles, 16);
   EXPECT_EQ(windowed.profile.warmup_cycles, 29);
+  // The default follows the reward horizon the file sets: 23 joints + 3.
+  const Loaded short_horizon = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nreward_horizon = 3\n");
+  ASSERT_TRUE(short_horizon.ok) << short_horizon.error;
+  EXPECT_EQ(short_horizon.profile.warmup_cycles, 26);
+  const Loaded both =
+      load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nreward_horizon = 3\nwarmup_cycles = 40\n");
+  ASSERT_TRUE(both.ok) << both.error;
+  EXPECT_EQ(both.profile.warmup_cycles, 40);
   const Loaded no_warmup = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nwarmup_cycles = 0\n");
   ASSERT_TRUE(no_warmup.ok) << no_warmup.error;
   EXPECT_EQ(no_warmup.profile.warmup_cycles, 0);
