@@ -36,7 +36,8 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
   std::string alphabet = "step";
   t.choice("alphabet", alphabet, {"levels", "cycle", "step"});
   const bool phased = alphabet == "cycle" || alphabet == "step";
-  // The step alphabet's outputs: deviations from continuing the wave (0, +1, -1, +2, ...), at most the phases.
+  // The step alphabet's outputs: deviations from continuing the wave (0, +1, -1, +2, ...), at most the phases;
+  // `deviations` unless the file sets them.
   const auto read_deviations = [&t](int steps, int deviations) {
     t.integer("deviations", deviations, 1, steps);
     return static_cast<std::uint8_t>(deviations);
@@ -119,8 +120,9 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     if (step) {
       int bearing_bins = 5;  // multiped_step_profile's default
       t.integer("bearing_bins", bearing_bins, 0, max_bins);
-      profile = app::multiped_step_profile(n, s, read_deviations(steps, std::min(5, steps)), static_cast<float>(swing),
-                                           static_cast<float>(lift), static_cast<float>(lift_phase),
+      profile = app::multiped_step_profile(n, s, read_deviations(steps, std::min(5, steps)),
+                                           static_cast<float>(swing), static_cast<float>(lift),
+                                           static_cast<float>(lift_phase),
                                            static_cast<std::uint8_t>(bearing_bins), read_turns(true));
       read_wave_step(profile);
       read_bearing_scope(profile);
