@@ -616,7 +616,8 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // scripted) and every module taking -3 the same wave tail first, so the body can go fast either way. With five,
 // the fast wave had no reverse, and a body that faced away from the goal left it for the slow reverse wave (-2),
 // whose ceiling is about 59% of snake24's reference; with seven, snake24 made 75% (quartiles 47-87%) of its
-// reference on tuning seeds, against 55% (53-56%) (docs/learning.md, "A long snake goes fast both ways").
+// reference on tuning seeds, against 55% (53-56%), and 54% (46-90%) on the reported seeds, where its runs split
+// between the fast waves and the slow ones (docs/learning.md, "A long snake goes fast both ways").
 struct SnakeStepWave {
   std::uint8_t steps;
   float amplitude;
