@@ -627,6 +627,8 @@ struct SnakeStepWave {
   std::uint32_t retrial_samples;  // core::LearnerParams::retrial_samples
 };
 inline constexpr std::uint8_t kLongSnakeJoints = 10;
+// The step alphabet's default deviations, a short snake's and the multiped's: 0, +1, -1, +2 and -2.
+inline constexpr std::uint8_t kStepDeviations = 5;
 inline constexpr std::uint32_t kLongSnakeRetrialCycles = 360;
 constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
   if (joints >= kLongSnakeJoints) {
@@ -637,10 +639,10 @@ constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
 }
 // The default deviations of a snake's step alphabet of `steps` phases: for a long snake steps - 1, every one but
 // the last in the order 0, +1, -1, ... (for an even P, the jump by half an oscillation, which aliases the wave);
-// for a short one five, 0, +1, -1, +2 and -2.
+// for a short one kStepDeviations, at most the phases.
 constexpr std::uint8_t snake_step_deviations(std::uint8_t joints, std::uint8_t steps) {
   if (joints >= kLongSnakeJoints) return static_cast<std::uint8_t>(steps - 1);
-  return steps < 5 ? steps : std::uint8_t{5};
+  return steps < kStepDeviations ? steps : kStepDeviations;
 }
 
 // The snake with the *step* alphabet (the default): the cycle alphabet's `steps` phases, `deviations` outputs
@@ -649,7 +651,8 @@ constexpr std::uint8_t snake_step_deviations(std::uint8_t joints, std::uint8_t s
 // the goal bearing, every module's, in `bearing_bins` sectors (0: none): 5 by default, with the two turn
 // outputs (Turn), the multiped's defaults too. With the bearing read by every module, the snake steers by them:
 // it reached a goal point in every one of 20 tuning runs (docs/learning.md, "Steering").
-constexpr RobotProfile snake_step_profile(std::uint8_t joints, std::uint8_t steps = 6, std::uint8_t deviations = 5,
+constexpr RobotProfile snake_step_profile(std::uint8_t joints, std::uint8_t steps = 6,
+                                          std::uint8_t deviations = kStepDeviations,
                                           float amplitude = 1.0f, std::uint8_t angle_bins = 0,
                                           std::uint8_t bearing_bins = 5, bool turns = true) {
   RobotProfile p = snake_cycle_profile(joints, steps, amplitude, angle_bins, bearing_bins);
@@ -721,7 +724,8 @@ constexpr RobotProfile multiped_cycle_profile(std::uint8_t modules, std::uint8_t
 // default the two turn outputs (Turn), with which it holds the goal's direction far more often. The paper's
 // multiped reads the previous module's leg angles instead: a step needs the phase it steps from, and with the
 // cycle alphabet the leg's cell is only a delayed, quantized image of that phase.
-constexpr RobotProfile multiped_step_profile(std::uint8_t modules, std::uint8_t steps = 6, std::uint8_t deviations = 5,
+constexpr RobotProfile multiped_step_profile(std::uint8_t modules, std::uint8_t steps = 6,
+                                             std::uint8_t deviations = kStepDeviations,
                                              float swing = 1.2f, float lift = 0.2f, float lift_phase = 1.0472f,
                                              std::uint8_t bearing_bins = 5, bool turns = true) {
   RobotProfile p = multiped_cycle_profile(modules, steps, swing, lift, lift_phase);

@@ -120,7 +120,7 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
     if (step) {
       int bearing_bins = 5;  // multiped_step_profile's default
       t.integer("bearing_bins", bearing_bins, 0, max_bins);
-      profile = app::multiped_step_profile(n, s, read_deviations(steps, std::min(5, steps)),
+      profile = app::multiped_step_profile(n, s, read_deviations(steps, std::min<int>(app::kStepDeviations, steps)),
                                            static_cast<float>(swing), static_cast<float>(lift),
                                            static_cast<float>(lift_phase),
                                            static_cast<std::uint8_t>(bearing_bins), read_turns(true));
@@ -203,7 +203,8 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   t.integer("reward_horizon", horizon, 1, app::kMaxRewardHorizon);
   profile.reward_horizon = static_cast<std::uint8_t>(horizon);
   // Cycles of the body's start-up that are not learned from (RobotProfile::warmup_cycles; a long snake's
-  // default is its joints plus a reward horizon, snake_step_wave): the default follows the horizon read.
+  // default is its joints plus a reward horizon, snake_step_wave): the default follows the horizon read. Only
+  // that default is nonzero, and it was made with the profile's own horizon, read above as default_horizon.
   int warmup = profile.warmup_cycles;
   if (warmup != 0) warmup += horizon - default_horizon;
   t.integer("warmup_cycles", warmup, 0, std::numeric_limits<std::uint16_t>::max());
