@@ -11,7 +11,7 @@
 //     [0..3]   magic "VTPR"
 //     [4]      format version (kProvisioningVersion)
 //     [5]      A, [6] K, [7] T: a record written for another capacity is refused
-//     [8..9]   total length in bytes, the CRC included (kProvisioningBytes: 365)
+//     [8..9]   total length in bytes, the CRC included (kProvisioningBytes: 366)
 //   identity, 9 bytes:
 //     [10]     module id (1..modules)
 //     [11..18] the node's seed (u64): the seed its node is initialised with, not the run's
@@ -21,13 +21,13 @@
 //     [26..89]   alphabet: A entries of {horizontal f32, vertical f32}
 //     [90..313]  inputs: K slots of 4 + 4 (T + 2) bytes: source, scope, quantizer kind, quantizer levels,
 //                lo f32, hi f32, T thresholds f32
-//     [314..349] learner (core::LearnerParams, 36 bytes): alpha f32, min_support u16, d0, d_max, test,
+//     [314..350] learner (core::LearnerParams, 37 bytes): alpha f32, min_support u16, d0, d_max, test,
 //                exploration f32, min_decision_length, min_decision_inputs, decision, optimism f32,
 //                slice_budget u32, sample_work_in_budget (0/1), window u32, fixed_threshold (0/1), threshold i16,
-//                retrial_samples u32
-//     [350..353] cycle_timeout_us u32, [354] reward_horizon, [355] error_page_every, [356] experience,
-//     [357] phase_advance, [358] phase_lag, [359..360] warmup_cycles u16
-//   trailer, 4 bytes: [361..364] CRC-32 (hal/crc32.hpp) of every byte before it
+//                retrial_samples u32, first_root
+//     [351..354] cycle_timeout_us u32, [355] reward_horizon, [356] error_page_every, [357] experience,
+//     [358] phase_advance, [359] phase_lag, [360..361] warmup_cycles u16
+//   trailer, 4 bytes: [362..365] CRC-32 (hal/crc32.hpp) of every byte before it
 // Enums are their underlying values. A quantizer is stored as its kind, levels, lo, hi and thresholds; a
 // decoded one is rebuilt with Quantizer's own factories, so only the states they make are accepted (an absent
 // quantizer is all zeroes, a uniform one has zero thresholds, a thresholds one zero lo/hi and zero thresholds
@@ -58,14 +58,14 @@ struct Provisioning {
 };
 
 inline constexpr std::array<std::uint8_t, 4> kProvisioningMagic = {'V', 'T', 'P', 'R'};
-// 3: LearnerParams::retrial_samples; 4: RobotProfile::warmup_cycles
-inline constexpr std::uint8_t kProvisioningVersion = 4;
+// 3: LearnerParams::retrial_samples; 4: RobotProfile::warmup_cycles; 5: LearnerParams::first_root
+inline constexpr std::uint8_t kProvisioningVersion = 5;
 
 inline constexpr std::size_t kProvisioningHeaderBytes = 10;
 inline constexpr std::size_t kProvisioningIdentityBytes = 9;
 inline constexpr std::size_t kProvisioningThresholds = Cap::kLevels - 1;
 inline constexpr std::size_t kProvisioningInputBytes = 4 + 4 * (kProvisioningThresholds + 2);
-inline constexpr std::size_t kProvisioningLearnerBytes = 36;
+inline constexpr std::size_t kProvisioningLearnerBytes = 37;
 inline constexpr std::size_t kProvisioningProfileBytes =
     7 + 8 * Cap::kOutputs + Cap::kInputs * kProvisioningInputBytes + kProvisioningLearnerBytes + 11;
 inline constexpr std::size_t kProvisioningTrailerBytes = 4;
@@ -280,7 +280,8 @@ constexpr Quantizer get_quantizer(Reader& r) {
 
 constexpr void put_learner(Writer& w, const core::LearnerParams& l) {
   const auto& [alpha, min_support, d0, d_max, test, exploration, min_decision_length, min_decision_inputs, decision,
-               optimism, slice_budget, sample_work_in_budget, window, fixed_threshold, threshold, retrial_samples] = l;
+               optimism, slice_budget, sample_work_in_budget, window, fixed_threshold, threshold, retrial_samples,
+               first_root] = l;
   w.f32(alpha);
   w.u16(min_support);
   w.u8(d0);
@@ -297,6 +298,7 @@ constexpr void put_learner(Writer& w, const core::LearnerParams& l) {
   w.u8(fixed_threshold ? 1 : 0);
   w.u16(static_cast<std::uint16_t>(threshold));
   w.u32(retrial_samples);
+  w.u8(first_root);
 }
 
 constexpr core::LearnerParams get_learner(Reader& r) {
@@ -317,6 +319,7 @@ constexpr core::LearnerParams get_learner(Reader& r) {
   l.fixed_threshold = r.flag();
   l.threshold = r.i16();
   l.retrial_samples = r.u32();
+  l.first_root = r.u8();
   return l;
 }
 

@@ -303,6 +303,7 @@ struct RobotProfile {
       }
     }
     if (!core::validate<Cap>(learner).ok()) return ProfileError::kBadLearnerParams;
+    if (learner.first_root >= outputs) return ProfileError::kBadLearnerParams;
     // The quantizers are checked above; this checks the counts against the capacity without building network().
     if (!shape().validate().ok()) return ProfileError::kBadInput;
     if (cycle_timeout_us == 0) return ProfileError::kBadTimeout;
@@ -377,7 +378,7 @@ constexpr bool same_learner_params(const core::LearnerParams& a, const core::Lea
          a.decision == b.decision && same_bits(a.optimism, b.optimism) && a.slice_budget == b.slice_budget &&
          a.sample_work_in_budget == b.sample_work_in_budget && a.window == b.window &&
          a.fixed_threshold == b.fixed_threshold && a.threshold == b.threshold &&
-         a.retrial_samples == b.retrial_samples;
+         a.retrial_samples == b.retrial_samples && a.first_root == b.first_root;
 }
 
 constexpr bool same_profile(const RobotProfile& a, const RobotProfile& b) {
@@ -625,17 +626,20 @@ struct SnakeStepWave {
   std::uint32_t window;           // core::LearnerParams::window
   std::uint16_t warmup_cycles;    // RobotProfile::warmup_cycles
   std::uint32_t retrial_samples;  // core::LearnerParams::retrial_samples
+  std::uint8_t first_root;        // core::LearnerParams::first_root
 };
 inline constexpr std::uint8_t kLongSnakeJoints = 10;
 // The step alphabet's default deviations, a short snake's and the multiped's: 0, +1, -1, +2 and -2.
 inline constexpr std::uint8_t kStepDeviations = 5;
-inline constexpr std::uint32_t kLongSnakeRetrialCycles = 360;
+inline constexpr std::uint32_t kLongSnakeRetrialCycles = 600;
+// The output of +1, every module's fast wave (step_deviation(1)).
+inline constexpr std::uint8_t kLongSnakeFirstRoot = 1;
 constexpr SnakeStepWave snake_step_wave(std::uint8_t joints) {
   if (joints >= kLongSnakeJoints) {
     return {8, 0.7f, false, 4096, static_cast<std::uint16_t>(joints + kStepRewardHorizon),
-            kLongSnakeRetrialCycles * joints};
+            kLongSnakeRetrialCycles * joints, kLongSnakeFirstRoot};
   }
-  return {6, 1.0f, true, 2048, 0, 0};
+  return {6, 1.0f, true, 2048, 0, 0, 0};
 }
 // The default deviations of a snake's step alphabet of `steps` phases: for a long snake steps - 1, every one but
 // the last in the order 0, +1, -1, ... (for an even P, the jump by half an oscillation, which aliases the wave);

@@ -132,6 +132,12 @@ struct LearnerParams {
   // re-trial is every module taking the untried rule at once (docs/learning.md, "A long body re-tries more
   // often"); N sets the re-trials apart by the same time whatever the module count.
   std::uint32_t retrial_samples = 0;
+  // The output whose root "(y=first_root)" enters the table first; the other roots follow in output order. Among
+  // rules with fewer than 2 samples kOptimistic takes the earliest in the table, so a fresh learner tries this
+  // output first, and a body whose start-up is not learned from (RobotProfile::warmup_cycles) runs it all
+  // through the start-up: a long snake's is its fast wave (docs/learning.md, "A long snake starts on its fast
+  // wave"). Must be below the capacity's outputs; a neuron with fewer outputs has no root for it and starts at 0.
+  std::uint8_t first_root = 0;
 };
 
 template <class Cap>
@@ -156,6 +162,7 @@ template <class Cap>
   if (p.slice_budget == 0 || p.slice_budget > LearnerParams::kMaxSliceBudget) {
     return {ConfigError::kBadSliceBudget};
   }
+  if (p.first_root >= Cap::kOutputs) return {ConfigError::kBadFirstRoot};
   return {};
 }
 

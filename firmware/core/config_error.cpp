@@ -26,6 +26,7 @@ const char* describe(ConfigError error) {
     case ConfigError::kTableTooSmall: return "rule table too small for the brute-force rules below d0";
     case ConfigError::kBadDecision: return "unknown decision rule";
     case ConfigError::kBadOptimism: return "optimism outside [0, 100]";
+    case ConfigError::kBadFirstRoot: return "first root outside the output capacity";
   }
   return "unknown error";
 }

@@ -29,6 +29,7 @@ enum class ConfigError : std::uint8_t {
   kTableTooSmall,          // the brute-force rules of length < d0 alone would fill the rule table
   kBadDecision,            // unknown decision rule
   kBadOptimism,            // optimism not finite or outside [0, LearnerParams::kMaxOptimism]
+  kBadFirstRoot,           // LearnerParams::first_root not below the capacity's outputs
 };
 
 // Where a configuration error is: neuron and input index (0-based), kNoIndex when not applicable.

@@ -90,9 +90,12 @@ class Learner {
     search_.restart(0);
     pending_sample_units_ = 0;
     samples_since_marks_cleared_ = 0;
-    for (std::uint8_t c = 0; c < scope_.max_outputs(); ++c) {
+    // The roots, "(y=first_root)" first (LearnerParams::first_root), then the others in output order.
+    const std::uint8_t outputs = scope_.max_outputs();
+    const std::uint8_t first = params_.first_root < outputs ? params_.first_root : std::uint8_t{0};
+    for (std::uint8_t i = 0; i < outputs; ++i) {
       Entry root;
-      root.output = c;
+      root.output = i == 0 ? first : static_cast<std::uint8_t>(i <= first ? i - 1 : i);
       root.flags = Entry::kBase;
       if (scope_.keeps(root)) table_.append(root);
     }

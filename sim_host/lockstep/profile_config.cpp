@@ -90,6 +90,8 @@ void read_neurons(TableReader& t, ConfigErrors& errors, const RobotConfig& robot
       profile.learner.window = wave.window;  // the [learner] table, read next, may set another
       profile.warmup_cycles = wave.warmup_cycles;
       profile.learner.retrial_samples = wave.retrial_samples;
+      // The fast wave first, if the deviations set in the file include it.
+      profile.learner.first_root = wave.first_root < profile.deviations() ? wave.first_root : std::uint8_t{0};
       read_wave_step(profile);
     }
     read_bearing_scope(profile);
@@ -194,6 +196,10 @@ void read_learner(TableReader& t, ConfigErrors& errors, app::RobotProfile& profi
   int retrial = static_cast<int>(p.retrial_samples);
   t.integer("retrial_samples", retrial, 0, kMaxRetrialSamples);
   p.retrial_samples = static_cast<std::uint32_t>(retrial);
+  // The output a fresh learner tries first (LearnerParams::first_root): one the alphabet has.
+  int first_root = p.first_root;
+  t.integer("first_root", first_root, 0, std::max(0, static_cast<int>(profile.outputs) - 1));
+  p.first_root = static_cast<std::uint8_t>(first_root);
   // "own": each module learns from its own samples alone, not the pooled experience (the pooling's ablation).
   std::string experience = profile.experience == app::Experience::kOwn ? "own" : "pooled";
   t.choice("experience", experience, {"pooled", "own"});
@@ -284,10 +290,11 @@ nlohmann::json profile_summary(const app::RobotProfile& profile) {
             {"phases", profile.phases},
             {"turn_outputs", profile.turn_outputs},
             {"inputs", inputs}}}};
-  // Only when not the default (for the re-trial period and the start-up: when not 0, as a body shorter than a
-  // long snake has them), so that such a run's summary is what it was before the key existed.
+  // Only when not the default (for the re-trial period, the first root and the start-up: when not 0, as a body
+  // shorter than a long snake has them), so that such a run's summary is what it was before the key existed.
   if (profile.experience == app::Experience::kOwn) summary["learner"]["experience"] = "own";
   if (l.retrial_samples != 0) summary["learner"]["retrial_samples"] = l.retrial_samples;
+  if (l.first_root != 0) summary["learner"]["first_root"] = l.first_root;
   if (profile.warmup_cycles != 0) summary["learner"]["warmup_cycles"] = profile.warmup_cycles;
   // The wave step of every step alphabet, the default's too: the body's length chooses the default
   // (snake_step_wave), so the summary says which it was.

@@ -30,8 +30,8 @@ constexpr std::size_t kProfileAt = 19;
 constexpr std::size_t kAlphabetAt = 26;
 constexpr std::size_t kInputsAt = 90;
 constexpr std::size_t kLearnerAt = 314;
-constexpr std::size_t kTimeoutAt = 350;
-constexpr std::size_t kCrcAt = 361;
+constexpr std::size_t kTimeoutAt = 351;
+constexpr std::size_t kCrcAt = 362;
 
 std::uint32_t get_u32(const Bytes& b, std::size_t at) {
   return std::uint32_t{b[at]} | (std::uint32_t{b[at + 1]} << 8) | (std::uint32_t{b[at + 2]} << 16) |
@@ -64,6 +64,7 @@ RobotProfile every_feature_profile() {
   p.learner.fixed_threshold = true;
   p.learner.threshold = -321;
   p.learner.retrial_samples = 8192;
+  p.learner.first_root = 3;
   p.cycle_timeout_us = 777777;
   p.reward_horizon = 4;
   p.error_page_every = 3;
@@ -93,7 +94,7 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   p.profile.warmup_cycles = 0x0203;  // two different bytes, so that their order shows
   const Bytes b = encoded(p);
   ASSERT_EQ(b.size(), kProvisioningBytes);
-  EXPECT_EQ(kProvisioningBytes, 365u);
+  EXPECT_EQ(kProvisioningBytes, 366u);
   EXPECT_LE(kProvisioningBytes, kMaxProvisioningBytes);
   EXPECT_EQ(b[0], 'V');
   EXPECT_EQ(b[1], 'T');
@@ -103,7 +104,7 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   EXPECT_EQ(b[5], Cap::kOutputs);
   EXPECT_EQ(b[6], Cap::kInputs);
   EXPECT_EQ(b[7], Cap::kLevels - 1);
-  EXPECT_EQ(b[8] | (b[9] << 8), 365);
+  EXPECT_EQ(b[8] | (b[9] << 8), 366);
   EXPECT_EQ(b[kModuleAt], 3);
   for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(b[kSeedAt + i], (0x0123456789ABCDEFull >> (8 * i)) & 0xFFu);
   EXPECT_EQ(b[kProfileAt], 6);                      // modules
@@ -123,6 +124,7 @@ TEST(Provisioning, LayoutIsTheDocumentedOne) {
   EXPECT_EQ(get_u32(b, kLearnerAt), std::bit_cast<std::uint32_t>(p.profile.learner.alpha));
   EXPECT_EQ(get_u32(b, kLearnerAt + 20), p.profile.learner.slice_budget);
   EXPECT_EQ(get_u32(b, kLearnerAt + 32), p.profile.learner.retrial_samples);
+  EXPECT_EQ(b[kLearnerAt + 36], p.profile.learner.first_root);
   EXPECT_EQ(get_u32(b, kTimeoutAt), p.profile.cycle_timeout_us);
   EXPECT_EQ(b[kTimeoutAt + 4], p.profile.reward_horizon);
   EXPECT_EQ(b[kTimeoutAt + 5], p.profile.error_page_every);
@@ -183,6 +185,7 @@ TEST(Provisioning, EveryFieldRoundTrips) {
   EXPECT_NE(p.learner.fixed_threshold, d.learner.fixed_threshold);
   EXPECT_NE(p.learner.threshold, d.learner.threshold);
   EXPECT_NE(p.learner.retrial_samples, d.learner.retrial_samples);
+  EXPECT_NE(p.learner.first_root, d.learner.first_root);
   EXPECT_NE(p.cycle_timeout_us, d.cycle_timeout_us);
   EXPECT_NE(p.reward_horizon, d.reward_horizon);
   EXPECT_NE(p.error_page_every, d.error_page_every);
@@ -407,13 +410,15 @@ TEST(Provisioning, AProfileItsOwnValidationRefusesIsRefusedWithItsReason) {
   bad_target.alphabet[0].horizontal = 4.0f;
   RobotProfile bad_learner = snake_step_profile(6);
   bad_learner.learner.alpha = 0.0f;
+  RobotProfile bad_first_root = snake_step_profile(6);
+  bad_first_root.learner.first_root = bad_first_root.outputs;  // no root for it
   RobotProfile bad_wave = snake_step_profile(6);
   bad_wave.phase_advance = bad_wave.phases;  // a whole turn a period
   const std::vector<Case> cases = {
       {ProfileError::kBadTimeout, no_timeout}, {ProfileError::kBadRewardHorizon, no_horizon},
       {ProfileError::kNoModules, no_modules},  {ProfileError::kTooManyModules, too_many},
       {ProfileError::kBadTarget, bad_target},  {ProfileError::kBadLearnerParams, bad_learner},
-      {ProfileError::kBadPhases, bad_wave},
+      {ProfileError::kBadPhases, bad_wave},    {ProfileError::kBadLearnerParams, bad_first_root},
   };
   for (const Case& c : cases) {
     ASSERT_EQ(c.profile.validate(), c.why);

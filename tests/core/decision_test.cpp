@@ -208,6 +208,35 @@ TEST(Decision, OptimisticTriesAnOutputWithFewerThanTwoSamplesFirst) {
   EXPECT_EQ(d1.premise.levels[0], 1);
 }
 
+// A fresh learner deciding by its roots alone (d0 = 2): the untried root earliest in the table decides, and the
+// table starts with "(y=first_root)", the other roots after it in output order.
+TEST(Decision, AFreshLearnerTriesTheFirstRootFirst) {
+  for (const std::uint8_t first : {0, 1, 2}) {
+    auto learner = std::make_unique<Learner<Cap>>();
+    LearnerParams p;
+    p.decision = DecisionRule::kOptimistic;
+    p.exploration = 0.0f;
+    p.first_root = first;
+    ASSERT_TRUE(learner->configure(test::uniform_network<Cap>(1, 3, {2}), p, 0).ok());
+    ASSERT_EQ(learner->rule_count(), 3u);
+    const std::uint8_t order[3][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}};
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(learner->rule(i).premise.output, order[first][i]) << +first;
+    Rng rng(5);
+    const Decision<Cap> d = learner->decide(0, with_x1(0), rng);
+    ASSERT_TRUE(d.valid);
+    EXPECT_FALSE(d.random);
+    EXPECT_EQ(d.output, first);
+    EXPECT_EQ(d.stats.n, 0);
+  }
+  // A first root no neuron's alphabet has is refused by the capacity check, or, within it, starts at 0.
+  auto learner = std::make_unique<Learner<Cap>>();
+  LearnerParams p;
+  p.first_root = 5;
+  ASSERT_LT(p.first_root, Cap::kOutputs);
+  ASSERT_TRUE(learner->configure(test::uniform_network<Cap>(1, 3, {2}), p, 0).ok());
+  EXPECT_EQ(learner->rule(0).premise.output, 0);
+}
+
 TEST(Decision, OptimisticRanksByEstimatePlusBonus) {
   // y=1 has 20 samples of mean 250 and sd ~100: its bound passes y=0's (300, sd 6, 60 samples) once
   // c * 100 / sqrt(20) > 50 + c * 6 / sqrt(60), i.e. c > ~2.3. y=2 stays untried, so x1 = 0 is asked after

@@ -72,6 +72,9 @@ TEST(LearnerConfig, RejectsBadParameters) {
   p.optimism = LearnerParams::kMaxOptimism * 2.0f;
   expect(p, ConfigError::kBadOptimism);
   p = {};
+  p.first_root = Cap::kOutputs;
+  expect(p, ConfigError::kBadFirstRoot);
+  p = {};
   p.d_max = 3;
   p.min_decision_inputs = 3;  // a premise of length 3 holds Y and at most 2 inputs
   expect(p, ConfigError::kBadDepth);

@@ -93,7 +93,7 @@ TEST(Quantizer, InvalidConfigurationsAreReportedNotQuantized) {
 }
 
 TEST(Quantizer, DescribesEveryError) {
-  for (int e = 0; e <= static_cast<int>(ConfigError::kBadOptimism); ++e) {
+  for (int e = 0; e <= static_cast<int>(ConfigError::kBadFirstRoot); ++e) {
     const char* text = describe(static_cast<ConfigError>(e));
     ASSERT_NE(text, nullptr);
     EXPECT_STRNE(text, "unknown error") << e;

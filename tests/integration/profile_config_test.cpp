@@ -188,6 +188,7 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
     p.learner.window = app::snake_step_wave(p.modules).window;
     p.warmup_cycles = app::snake_step_wave(p.modules).warmup_cycles;
     p.learner.retrial_samples = app::snake_step_wave(p.modules).retrial_samples;
+    p.learner.first_root = app::snake_step_wave(p.modules).first_root;
     return p;
   };
   expect_same(long_snake.profile, long_step_profile(app::snake_step_profile(10, 8, 7, 0.7f, 0, 5, false)));
@@ -220,14 +221,25 @@ TEST(ProfileConfig, ALongSnakesWaveIsSlowerAndSmallerWithoutTurns) {
   const Loaded no_warmup = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nwarmup_cycles = 0\n");
   ASSERT_TRUE(no_warmup.ok) << no_warmup.error;
   EXPECT_EQ(no_warmup.profile.warmup_cycles, 0);
-  // A re-trial every 360 cycles of its joints' samples, where the short snake re-tries once a window; [learner]
+  // A re-trial every 600 cycles of its joints' samples, where the short snake re-tries once a window; [learner]
   // retrial_samples still wins.
   EXPECT_EQ(short_snake.profile.learner.retrial_samples, 0u);
-  EXPECT_EQ(long_snake.profile.learner.retrial_samples, 3600u);
-  EXPECT_EQ(windowed.profile.learner.retrial_samples, 8280u);
+  EXPECT_EQ(long_snake.profile.learner.retrial_samples, 6000u);
+  EXPECT_EQ(windowed.profile.learner.retrial_samples, 13800u);
   const Loaded once_a_window = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nretrial_samples = 0\n");
   ASSERT_TRUE(once_a_window.ok) << once_a_window.error;
   EXPECT_EQ(once_a_window.profile.learner.retrial_samples, 0u);
+  // The fast wave's root, +1, first, where the short snake starts at 0; [learner] first_root still wins, and a
+  // file whose deviations leave +1 out starts at 0.
+  EXPECT_EQ(short_snake.profile.learner.first_root, 0);
+  EXPECT_EQ(long_snake.profile.learner.first_root, 1);
+  EXPECT_EQ(app::step_deviation(long_snake.profile.learner.first_root), 1);
+  const Loaded first_zero = load("[robot]\nkind = \"snake\"\nsegments = 24\n[learner]\nfirst_root = 0\n");
+  ASSERT_TRUE(first_zero.ok) << first_zero.error;
+  EXPECT_EQ(first_zero.profile.learner.first_root, 0);
+  const Loaded one_deviation = load("[robot]\nkind = \"snake\"\nsegments = 24\n[neurons]\ndeviations = 1\n");
+  ASSERT_TRUE(one_deviation.ok) << one_deviation.error;
+  EXPECT_EQ(one_deviation.profile.learner.first_root, 0);
   // The file's own keys still win, and the cycle alphabet keeps the short snake's wave.
   const Loaded keyed = load("[robot]\nkind = \"snake\"\nsegments = 12\n[neurons]\ncycle_steps = 6\n"
                             "output_amplitude = 1.0\nturns = true\n");
@@ -405,8 +417,10 @@ TEST(ProfileConfig, OutOfRangeValuesAreReportedWithLineAndKey) {
                         "min_decision_inputs = 9\n"   // 7
                         "experience = \"shared\"\n"  // 8
                         "retrial_samples = -1\n"    // 9
-                        "warmup_cycles = 65536\n");  // 10
+                        "warmup_cycles = 65536\n"   // 10
+                        "first_root = 7\n");         // 11 (snake6 has seven outputs, 0..6)
   expect_error_at(d, 5, "learner.decision", "greedy");
+  expect_error_at(d, 11, "learner.first_root", "out of range");
   expect_error_at(d, 10, "learner.warmup_cycles", "out of range");
   expect_error_at(d, 9, "learner.retrial_samples", "out of range");
   expect_error_at(d, 8, "learner.experience", "shared");
