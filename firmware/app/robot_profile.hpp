@@ -607,11 +607,11 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // one reward horizon: the wave that "(y=0)" starts at the head reaches the tail only after a period per joint,
 // and the first trial of "(y=0)", scored on a body that is still straight, had put the wave below every
 // deviation until its samples left the window. And it re-tries a rule once tried every kLongSnakeRetrialCycles
-// cycles (LearnerParams::retrial_samples, that many cycles of its joints' samples), about a short snake's window
-// at the 0.1 s period, rather than once a window, which the pooled samples of many joints make a short time
-// (18 s for snake24). With both, snake24 made 55% (quartiles 53-56%) of its reference on tuning seeds, 16 runs of
-// 20 at half of it, in 11 s, against 49% (31-51%), 8 runs, 28 s with neither (docs/learning.md, "A long body's
-// start-up").
+// cycles (LearnerParams::retrial_samples, that many cycles of its joints' samples) rather than once a window,
+// which the pooled samples of many joints make a short time (18 s for snake24). With both (and 360 cycles, about a
+// short snake's window at the 0.1 s period), snake24 made 55% (quartiles 53-56%) of its reference on tuning
+// seeds, 16 runs of 20 at half of it, in 11 s, against 49% (31-51%), 8 runs, 28 s with neither (docs/learning.md,
+// "A long body's start-up").
 // And a long snake has seven deviations, 0, +1, -1, +2, -2, +3 and -3 (snake_step_deviations), where a short one
 // has five: every module taking +1 is the wave at twice the frequency (2.5 Hz, 95-99% of snake24's reference
 // scripted) and every module taking -3 the same wave tail first, so the body can go fast either way. With five,
@@ -619,6 +619,12 @@ constexpr void add_turns(RobotProfile& p, std::int8_t deviation, std::int8_t lef
 // whose ceiling is about 59% of snake24's reference; with seven, snake24 made 75% (quartiles 47-87%) of its
 // reference on tuning seeds, against 55% (53-56%), and 54% (46-90%) on the reported seeds, where its runs split
 // between the fast waves and the slow ones (docs/learning.md, "A long snake goes fast both ways").
+// And a long snake starts on the fast wave: its learner's first root is +1's (kLongSnakeFirstRoot,
+// LearnerParams::first_root), so the modules run the fast wave through the start-up and its first trial scores it
+// on a body it has reached from head to tail, where "(y=0)" first had made the slow wave the one every later trial
+// was measured against. With that and a re-trial period of 600 cycles instead of 360, snake24 reached half its
+// reference in 13 s instead of 16 s on the reported seeds, and made 60% (56-97%) of it against 54% (46-90%)
+// (docs/learning.md, "A long snake starts on its fast wave").
 struct SnakeStepWave {
   std::uint8_t steps;
   float amplitude;
