@@ -661,13 +661,14 @@ TEST(Hil, FrameLossAndJitterOnTheNodesPortsAreReported) {
 }
 
 // --kill and --revive: the supervisor kills node 3 at 1 s of simulated time and starts it again at 1.5 s; the
-// simulator fails module 3 and takes it back, and the run ends ok (a kill asked for is no failure). A process
-// takes a second or two to start inside user-mode Linux on a loaded machine: the run leaves it 6.5 s before
-// cycle 100, when the nodes' liveness pages go out the second time (one page every 10 cycles, seven in turn).
+// simulator fails module 3 and takes it back, and the run ends ok (a kill asked for is no failure). The revived
+// node is heard again only seconds after its start inside user-mode Linux: at 5.8 s of the run on an idle
+// machine, and not within the 9.5 s that an 11 s run left it on a loaded one. So the run is 25 s, which leaves
+// the node 23.5 s to come back and the others' liveness pages (one every 10 cycles, seven in turn) time to say so.
 TEST(Hil, AKilledAndRevivedNodeIsFailedAndTakenBack) {
   const std::string dir = work_dir("kill_revive");
   const std::string out = dir + "/run";
-  ASSERT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "11", "--seed", "6", "--out", out,
+  ASSERT_EQ(run({kExe, "hil", "--iface", kBus, "--robot", kSnake6, "--seconds", "25", "--seed", "6", "--out", out,
                  "--realtime", "--timeout-ms", "500", "--kill", "3@1", "--revive", "3@1.5"},
                 dir, "hil", 120s),
             0)
@@ -677,14 +678,14 @@ TEST(Hil, AKilledAndRevivedNodeIsFailedAndTakenBack) {
   EXPECT_NE(hil_out.find("hil: node 3 started again (pid "), std::string::npos) << hil_out;
   const nlohmann::json s = read_json(out + "/summary.json");
   ASSERT_TRUE(s.is_object()) << "no summary.json";
-  EXPECT_EQ(s["socketcan"]["cycles"], 110);
+  EXPECT_EQ(s["socketcan"]["cycles"], 250);
   // Module 3: failed once, from the kill on, then back after the revive. Any other module may only have
   // answered late once (failed and recovered in the same way on a loaded machine).
   std::vector<nlohmann::json> three;
   for (const nlohmann::json& f : s["module_failures"]) {
     if (f["module"] == 3) three.push_back(f);
   }
-  ASSERT_EQ(three.size(), 2u) << s["module_failures"];
+  ASSERT_EQ(three.size(), 2u) << s["module_failures"] << "\n" << read_file(dir + "/hil.err");
   EXPECT_FALSE(three[0]["recovered"].get<bool>());
   EXPECT_GE(three[0]["cycle"].get<int>(), 10);
   EXPECT_LT(three[0]["cycle"].get<int>(), 15);
