@@ -93,11 +93,9 @@ class Learner {
     // The roots, "(y=first_root)" first (LearnerParams::first_root), then the others in output order.
     const std::uint8_t outputs = scope_.max_outputs();
     const std::uint8_t first = params_.first_root < outputs ? params_.first_root : std::uint8_t{0};
-    for (std::uint8_t i = 0; i < outputs; ++i) {
-      Entry root;
-      root.output = i == 0 ? first : static_cast<std::uint8_t>(i <= first ? i - 1 : i);
-      root.flags = Entry::kBase;
-      if (scope_.keeps(root)) table_.append(root);
+    append_root(first);
+    for (std::uint8_t c = 0; c < outputs; ++c) {
+      if (c != first) append_root(c);
     }
     configured_ = true;
     return {};
@@ -291,6 +289,14 @@ class Learner {
   std::uint32_t max_step_units() const { return Search<Cap>::max_step_units(law_, scope_); }
 
  private:
+  // Appends the root "(y=output)" if a kept neuron's alphabet has that output (LearnerScope::keeps).
+  void append_root(std::uint8_t output) {
+    Entry root;
+    root.output = output;
+    root.flags = Entry::kBase;
+    if (scope_.keeps(root)) table_.append(root);
+  }
+
   // --- Window bookkeeping: every statistic stays an exact sum over the window --------------------------------
 
   // Fisher binarisation: strictly above the current window mean (exact integer comparison), or the fixed one.
