@@ -114,6 +114,7 @@ add_library(vertebra_hil STATIC
   hil/line_waker.cpp
   hil/node_runner.cpp
   hil/provisioning_file.cpp
+  hil/pty.cpp
   hil/qemu_node.cpp
   hil/sim_runner.cpp
   hil/spawn.cpp

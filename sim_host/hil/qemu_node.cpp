@@ -12,13 +12,13 @@
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <sys/wait.h>
-#include <termios.h>
 #include <thread>
 #include <unistd.h>
 
 #include "firmware/boards/mps2_an386/serial_can/provisioning_address.hpp"
 #include "protocol/slcan.hpp"
 #include "sim_host/hil/line_waker.hpp"
+#include "sim_host/hil/pty.hpp"
 #include "sim_host/hil/spawn.hpp"
 
 namespace vertebra::sim::hil {
@@ -36,33 +36,6 @@ std::string describe(int status) {
 }
 
 std::string errno_text(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
-
-// A file descriptor closed when it goes out of scope.
-class Fd {
- public:
-  Fd() = default;
-  explicit Fd(int fd) : fd_(fd) {}
-  Fd(Fd&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
-  Fd& operator=(Fd&& o) noexcept {
-    if (this != &o) {
-      reset();
-      fd_ = o.fd_;
-      o.fd_ = -1;
-    }
-    return *this;
-  }
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  ~Fd() { reset(); }
-  int get() const { return fd_; }
-  void reset() {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = -1;
-  }
-
- private:
-  int fd_ = -1;
-};
 
 struct Child {
   pid_t pid = -1;
@@ -135,31 +108,6 @@ Result<Fd> connect_uart(const std::string& path, pid_t qemu, Clock::time_point d
     if (Clock::now() >= deadline) return Error{path + ": the emulator's UART socket did not open in time"};
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-}
-
-// A pseudo-terminal in raw mode: the master for the relay, the slave's path for the link. The slave stays open
-// here too, so the master never reports a hang-up while nobody has the line open.
-struct Pty {
-  Fd master;
-  Fd slave;
-  std::string path;
-};
-
-Result<Pty> open_pty() {
-  Pty p;
-  p.master = Fd(::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC));
-  if (p.master.get() < 0) return Error{errno_text("posix_openpt")};
-  if (::grantpt(p.master.get()) != 0 || ::unlockpt(p.master.get()) != 0) return Error{errno_text("grantpt")};
-  char name[128];
-  if (::ptsname_r(p.master.get(), name, sizeof name) != 0) return Error{errno_text("ptsname")};
-  p.path = name;
-  p.slave = Fd(::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC));
-  if (p.slave.get() < 0) return Error{errno_text(name)};
-  termios t{};
-  if (::tcgetattr(p.slave.get(), &t) != 0) return Error{errno_text("tcgetattr")};
-  ::cfmakeraw(&t);
-  if (::tcsetattr(p.slave.get(), TCSANOW, &t) != 0) return Error{errno_text("tcsetattr")};
-  return p;
 }
 
 // Writes all of `data` to a blocking descriptor; false on an error (the other end is gone).

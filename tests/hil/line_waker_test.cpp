@@ -5,39 +5,34 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fcntl.h>
 #include <string>
 #include <sys/ioctl.h>
-#include <termios.h>
 #include <unistd.h>
+#include <utility>
+
+#include "sim_host/hil/pty.hpp"
 
 namespace vertebra::sim::hil {
 namespace {
 
 using namespace std::chrono_literals;
 
+// The relay's pty (pty.hpp), read here as user-mode Linux would read its serial line.
 struct RawPty {
+  Pty pty;
   int master = -1;
   int slave = -1;
   RawPty() {
-    master = ::posix_openpt(O_RDWR | O_NOCTTY);
-    EXPECT_GE(master, 0);
-    EXPECT_EQ(::grantpt(master), 0);
-    EXPECT_EQ(::unlockpt(master), 0);
-    slave = ::open(::ptsname(master), O_RDWR | O_NOCTTY | O_NONBLOCK);
-    EXPECT_GE(slave, 0);
-    termios t{};
-    EXPECT_EQ(::tcgetattr(slave, &t), 0);
-    ::cfmakeraw(&t);
-    EXPECT_EQ(::tcsetattr(slave, TCSANOW, &t), 0);
+    auto opened = open_pty();
+    EXPECT_TRUE(opened.ok()) << (opened ? std::string() : opened.error().message);
+    if (!opened) return;
+    pty = std::move(opened.value());
+    master = pty.master.get();
+    slave = pty.slave.get();
+    // take() must never block the test when the bytes it waited for did not come.
+    EXPECT_EQ(::fcntl(slave, F_SETFL, ::fcntl(slave, F_GETFL) | O_NONBLOCK), 0);
   }
-  ~RawPty() {
-    ::close(slave);
-    ::close(master);
-  }
-  RawPty(const RawPty&) = delete;
-  RawPty& operator=(const RawPty&) = delete;
 
   void put(const std::string& bytes) const {
     ASSERT_EQ(::write(master, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
