@@ -48,6 +48,11 @@ struct RuleEntry {
   constexpr bool law() const { return (flags & kLaw) != 0; }
   constexpr bool base() const { return (flags & kBase) != 0; }
   constexpr bool tried() const { return (flags & kTried) != 0; }
+  // With `mark` (LearnerParams::retrial_samples != 0), a rule with 2 samples or more has been tried: the one
+  // place that sets kTried, for a sample added to the rule and for a rule entering the table.
+  constexpr void mark_if_tried(bool mark) {
+    if (mark && own.n >= 2) flags = static_cast<std::uint8_t>(flags | kTried);
+  }
 
   // Removable predicates (P and X), i.e. length - 1.
   constexpr std::uint8_t removable() const {
@@ -95,7 +100,7 @@ struct RuleEntry {
     }
     if (fails == 0) {
       update<Sign>(own, s.reward, is_high);
-      if (Sign > 0 && mark && own.n >= 2) flags = static_cast<std::uint8_t>(flags | kTried);
+      if (Sign > 0) mark_if_tried(mark);
       for (std::uint8_t i = 0; i < index; ++i) update<Sign>(sub[i], s.reward, is_high);
       return kUnitsPredicateCheck + kUnitsPerStatsUpdate * (1u + index);
     }

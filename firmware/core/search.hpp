@@ -283,10 +283,8 @@ class Search {
     const bool law = passes_law_test(candidate, c.law, c.global, units);
     const bool base = is_base_rule(candidate.length(), c.params.d0);
     if (!law && !base) return;
-    // A rule that enters the table with 2 samples has been tried (LearnerParams::retrial_samples).
-    const bool tried = c.params.retrial_samples != 0 && candidate.own.n >= 2;
-    candidate.flags = static_cast<std::uint8_t>((law ? Entry::kLaw : 0u) | (base ? Entry::kBase : 0u) |
-                                                (tried ? Entry::kTried : 0u));
+    candidate.flags = static_cast<std::uint8_t>((law ? Entry::kLaw : 0u) | (base ? Entry::kBase : 0u));
+    candidate.mark_if_tried(c.params.retrial_samples != 0);  // a rule entering with 2 samples has been tried
     if (c.table.store(candidate, units, c.counters)) {
       ++changes_;
       if (law) ++c.counters.laws_accepted;
