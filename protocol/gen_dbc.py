@@ -65,7 +65,7 @@ def read_params():
 PARAMS = read_params()
 RULE_RECORD_SEGMENTS = 5
 # protocol/messages.hpp
-NODE_STATES = [(0, "booting"), (1, "running"), (2, "learning_off"), (3, "error")]
+NODE_STATES = [(0, "booting"), (1, "running"), (2, "learning_off"), (3, "error"), (4, "starting_up")]
 STATUS_PAGES = [(0, "summary"), (1, "frame_errors"), (2, "learning_errors"), (3, "io_errors"), (4, "liveness"),
                 (5, "role_and_joint"), (6, "lost_frames"), (7, "mended_frames")]
 ABSENT_LEVEL = 255
@@ -163,7 +163,7 @@ def cycle_signals():
 
 def status_signals():
     sig = [Signal("page", 0, 8, lo=0, hi=len(STATUS_PAGES) - 1, mux="M", comment="Page index.", values=STATUS_PAGES),
-           Signal("state", 8, 8, lo=0, hi=3, mux="m0", values=NODE_STATES),
+           Signal("state", 8, 8, lo=0, hi=4, mux="m0", values=NODE_STATES),
            Signal("common_rules", 16, 16, unit="rules", mux="m0", comment="Rules without P in the table."),
            Signal("specific_rules", 32, 16, unit="rules", mux="m0", comment="Rules with P = this module."),
            Signal("cycle_low", 48, 16, mux="m0", comment="Low 16 bits of the last SYNC seen.")]

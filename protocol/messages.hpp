@@ -125,8 +125,9 @@ enum class NodeState : std::uint8_t {
   kRunning = 1,      // acting and learning
   kLearningOff = 2,  // acting on its rules, not learning
   kError = 3,        // a fault stopped it (joint limp)
+  kStartingUp = 4,   // acting, its samples not learned from: the body's start-up (RobotProfile::warmup_cycles)
 };
-inline constexpr std::uint8_t kNodeStateCount = 4;
+inline constexpr std::uint8_t kNodeStateCount = 5;
 
 struct StatusSummary {
   std::uint8_t node = 0;

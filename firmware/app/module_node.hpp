@@ -512,10 +512,18 @@ class ModuleNode {
     if (port_.send(f) != hal::SendStatus::kOk) ++counters_.send_failures;
   }
 
+  // What the summary page says: learning off while the SYNC or a service turned learning off; starting up while
+  // the cycle is one of the body's start-up, whose samples do not join the window.
+  protocol::NodeState reported_state() const {
+    if (!learning()) return protocol::NodeState::kLearningOff;
+    if (state_ == protocol::NodeState::kRunning && current_.warmup) return protocol::NodeState::kStartingUp;
+    return state_;
+  }
+
   void send_status() {
     protocol::StatusSummary s;
     s.node = id_;
-    s.state = learning() ? state_ : protocol::NodeState::kLearningOff;
+    s.state = reported_state();
     s.common_rules = common_rules();
     s.specific_rules = specific_rules();
     s.cycle = protocol::cycle_low(current_.cycle);

@@ -222,8 +222,9 @@ TEST(NodeExperience, LearningOffByServiceStoresNothing) {
 }
 
 // The body's start-up (RobotProfile::warmup_cycles): the samples of an episode's first W cycles never enter the
-// window, and their rewards credit no later cycle; the node decides and sends as usual meanwhile. An episode start
-// begins the start-up again; a jump in the cycle count (lost frames) does not.
+// window, and their rewards credit no later cycle; the node decides and sends as usual meanwhile, and its STATUS
+// summary says kStartingUp. An episode start begins the start-up again; a jump in the cycle count (lost frames)
+// does not.
 TEST(NodeExperience, TheStartUpsCyclesAreNotLearnedFrom) {
   RobotProfile profile = test_snake();
   profile.reward_horizon = 3;
@@ -235,7 +236,9 @@ TEST(NodeExperience, TheStartUpsCyclesAreNotLearnedFrom) {
     const Sent s = h.cycle(3, k, 0.0f, static_cast<std::int16_t>(100 * k), episode_start);
     EXPECT_EQ(s.motors.size(), 1u) << "cycle " << k;
     ASSERT_EQ(s.summaries.size(), 1u);
-    EXPECT_EQ(s.summaries[0].state, protocol::NodeState::kRunning) << "cycle " << k;
+    const bool start_up = k <= 3 || (k >= 20 && k <= 23);
+    EXPECT_EQ(s.summaries[0].state, start_up ? protocol::NodeState::kStartingUp : protocol::NodeState::kRunning)
+        << "cycle " << k;
     for (const std::uint8_t m : std::array<std::uint8_t, 4>{1, 2, 4, 5}) {
       h.sample(m, k, 1, m == 1 ? snake_head_levels(kAbsent, 4) : snake_follower_levels(kAbsent));
     }

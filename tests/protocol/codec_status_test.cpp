@@ -35,7 +35,7 @@ TEST(Status, EveryStateRoundTrips) {
     EXPECT_EQ(out, summary);
   }
   CanFrame frame;
-  EXPECT_EQ(encode(StatusSummary{1, static_cast<NodeState>(4), 0, 0, 0}, frame),
+  EXPECT_EQ(encode(StatusSummary{1, static_cast<NodeState>(kNodeStateCount), 0, 0, 0}, frame),
             CodecResult::failure(CodecStatus::kOutOfRange, 1));
 }
 
@@ -148,7 +148,7 @@ TEST(Status, DecodeErrors) {
   EXPECT_EQ(decode(make_frame(id, {1, 1, 0, 0, 0, 0, 0, 0}), fe), CodecResult::failure(CodecStatus::kOutOfRange, 1));
   // An unknown state.
   StatusSummary summary;
-  EXPECT_EQ(decode(make_frame(id, {0, 4, 0, 0, 0, 0, 0, 0}), summary),
+  EXPECT_EQ(decode(make_frame(id, {0, kNodeStateCount, 0, 0, 0, 0, 0, 0}), summary),
             CodecResult::failure(CodecStatus::kOutOfRange, 1));
   // An unknown page.
   StatusPage page;
