@@ -23,8 +23,15 @@ int LineWaker::poll_timeout_ms(int idle_ms) const {
 
 bool LineWaker::service(Clock::time_point now) {
   const int unread = unread_bytes(slave_);
-  if (unread != unread_) {  // the reader took some, or more came: it is not stuck on these
-    unread_ = unread;
+  // The pty moves written bytes to the reader's queue asynchronously, so for a moment fewer may be unread than
+  // were written and not taken: that reads as bytes taken, a reason to wait longer, never to wake early.
+  const auto pending = static_cast<std::uint64_t>(unread);
+  const std::uint64_t taken = written_ > pending ? written_ - pending : 0;
+  const bool moved = taken != taken_ || written_ != seen_written_;
+  unread_ = unread;
+  taken_ = taken;
+  seen_written_ = written_;
+  if (moved) {  // the reader took some, or more came: it is not stuck on these
     since_ = now;
     return false;
   }
@@ -37,6 +44,8 @@ bool LineWaker::service(Clock::time_point now) {
   since_ = now;
   if (n != 1) return false;
   ++wakeups_;
+  ++written_;
+  seen_written_ = written_;
   unread_ = unread + 1;
   return true;
 }

@@ -8,10 +8,16 @@
 // An SLCAN reader ignores an empty line (slcan takes a line of 5 bytes or more as a frame), so a lone CR written
 // after the bytes have stayed unread for `quiet` raises the signal again and changes nothing on the bus.
 //
-// Host code. The relay calls poll_timeout_ms() before it polls and service() after, with the same clock.
+// Whether the reader is stuck is judged by what it has taken, not by what the line holds: a reader that keeps up
+// with a steady stream can leave the same count unread at every look while it reads every byte. So the relay
+// reports every byte it writes to the line (wrote()), and the bytes taken are those written less those unread.
+//
+// Host code. The relay calls poll_timeout_ms() before it polls, wrote() for what it writes, and service() after
+// the poll, with the same clock.
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 
 namespace vertebra::sim::hil {
@@ -29,8 +35,11 @@ class LineWaker {
   // How long the relay's poll may sleep: `idle_ms` while nothing waits unread, else no longer than the quiet time.
   int poll_timeout_ms(int idle_ms) const;
 
-  // Looks at what the line holds unread; writes one CR to the master when the same count has stayed unread for
-  // the quiet time. True when it did.
+  // The relay wrote `bytes` to the master (the CRs service() writes are counted by it).
+  void wrote(std::size_t bytes) { written_ += bytes; }
+
+  // Looks at what the line holds unread; writes one CR to the master when bytes are waiting and the reader has
+  // taken none, and none have come, for the quiet time. True when it did.
   bool service(Clock::time_point now);
 
   // CRs written so far.
@@ -40,8 +49,11 @@ class LineWaker {
   int master_;
   int slave_;
   std::chrono::milliseconds quiet_;
-  int unread_ = 0;             // what the line held at the last look
-  Clock::time_point since_{};  // when that count was first seen
+  std::uint64_t written_ = 0;  // every byte written to the master, the CRs included
+  int unread_ = 0;              // what the line held at the last look
+  std::uint64_t seen_written_ = 0;  // written_ at the last look
+  std::uint64_t taken_ = 0;         // written_ - unread_ at the last look: what the reader had taken
+  Clock::time_point since_{};       // when the reader last took bytes or more came
   std::uint32_t wakeups_ = 0;
 };
 

@@ -219,6 +219,7 @@ Result<void> run_qemu_node(const QemuNodeOptions& o, StopSignals& stop) {
           outcome = Error{errno_text("writing to the pseudo-terminal")};
           running = false;
         }
+        waker.wrote(end);
         line.erase(0, end);
       }
     }

@@ -1,6 +1,6 @@
 // The relay's wake-up of a serial line that left its bytes unread (sim_host/hil/line_waker.hpp), on a real
-// pseudo-terminal whose reader is this test: a CR goes in only once the same bytes have waited the quiet time,
-// never while the reader keeps up, and never past the unread bound.
+// pseudo-terminal whose reader is this test: a CR goes in only once the reader has taken nothing, and nothing has
+// come, for the quiet time; never while the reader keeps up, and never past the unread bound.
 #include "sim_host/hil/line_waker.hpp"
 
 #include <gtest/gtest.h>
@@ -34,8 +34,10 @@ struct RawPty {
     EXPECT_EQ(::fcntl(slave, F_SETFL, ::fcntl(slave, F_GETFL) | O_NONBLOCK), 0);
   }
 
-  void put(const std::string& bytes) const {
+  // Writes as the relay does: to the master, telling the waker.
+  void put(const std::string& bytes, LineWaker& waker) const {
     ASSERT_EQ(::write(master, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+    waker.wrote(bytes.size());
   }
   // What the reader has waiting; the pty moves written bytes to the slave's queue asynchronously, so it waits (up
   // to a second) for `expected`.
@@ -61,7 +63,7 @@ TEST(LineWaker, BytesLeftUnreadForTheQuietTimeGetOneEmptyLine) {
   RawPty pty;
   LineWaker waker(pty.master, pty.slave, 50ms);
   EXPECT_EQ(waker.poll_timeout_ms(200), 200);  // nothing waits: the relay sleeps as long as it likes
-  pty.put("t1238\r");
+  pty.put("t1238\r", waker);
   ASSERT_EQ(pty.unread(6), 6);
   EXPECT_FALSE(waker.service(t0));  // first seen now
   EXPECT_EQ(waker.poll_timeout_ms(200), 50);
@@ -84,28 +86,48 @@ TEST(LineWaker, AReaderThatKeepsUpIsNeverWoken) {
   RawPty pty;
   LineWaker waker(pty.master, pty.slave, 50ms);
   for (int k = 0; k < 10; ++k) {
-    pty.put("t12380\r");
+    pty.put("t12380\r", waker);
     ASSERT_EQ(pty.unread(7), 7);
     EXPECT_FALSE(waker.service(t0 + k * 40ms));
     EXPECT_EQ(pty.take(), "t12380\r");
     EXPECT_FALSE(waker.service(t0 + k * 40ms + 20ms));
   }
   // More coming in resets the wait too: the reader is not stuck on bytes that are still arriving.
-  pty.put("t1238\r");
+  pty.put("t1238\r", waker);
   ASSERT_EQ(pty.unread(6), 6);
   EXPECT_FALSE(waker.service(t0 + 1000ms));
-  pty.put("t1239\r");
+  pty.put("t1239\r", waker);
   ASSERT_EQ(pty.unread(12), 12);
   EXPECT_FALSE(waker.service(t0 + 1040ms));
   EXPECT_FALSE(waker.service(t0 + 1080ms));
   EXPECT_EQ(waker.wakeups(), 0u);
 }
 
+// A reader that takes, between two looks, as many bytes as came meanwhile leaves the same count unread at every
+// look; it is keeping up, and is never woken.
+TEST(LineWaker, AReaderThatTakesWhatComesBetweenLooksIsNeverWoken) {
+  RawPty pty;
+  LineWaker waker(pty.master, pty.slave, 50ms);
+  pty.put("t1238\r", waker);
+  ASSERT_EQ(pty.unread(6), 6);
+  EXPECT_FALSE(waker.service(t0));
+  for (int k = 1; k <= 10; ++k) {
+    EXPECT_EQ(pty.take(), "t1238\r");
+    pty.put("t1238\r", waker);
+    ASSERT_EQ(pty.unread(6), 6);
+    EXPECT_FALSE(waker.service(t0 + k * 60ms)) << "look " << k;
+  }
+  EXPECT_EQ(waker.wakeups(), 0u);
+  // Once it stops taking, the same six bytes wait the quiet time and get their CR.
+  EXPECT_TRUE(waker.service(t0 + 660ms));
+  EXPECT_EQ(waker.wakeups(), 1u);
+}
+
 TEST(LineWaker, AReaderGoneForGoodGetsNoMoreThanTheBound) {
   RawPty pty;
   LineWaker waker(pty.master, pty.slave, 1ms);
   const std::string line = "t123" + std::string(LineWaker::kMaxUnreadBytes - 7, '0') + "\r";
-  pty.put(line);
+  pty.put(line, waker);
   const int start = static_cast<int>(line.size());
   ASSERT_EQ(pty.unread(start), start);
   auto now = t0;
