@@ -130,6 +130,30 @@ check "a guest that dies gives 125" 125 "$?"
 check "its console is shown" yes "$(grep -q 'Kernel panic - not syncing: test' "$work/err" && echo yes)"
 no_leftovers "dying guest"
 
+# ---- a guest that aborts as it powers off, after the command has finished ---------------------------------
+# UML now and then ends on SIGABRT after the guest wrote the command's result: the result stands, and bash's
+# report of the signal stays out of the command's stderr (it is shown with -v).
+cat >"$work/aborting-uml" <<'EOF'
+#!/bin/sh
+[ "$1" = --version ] && { echo 6.1.0; exit 0; }
+for a in "$@"; do case $a in vcan_run_dir=*) dir=${a#vcan_run_dir=} ;; esac; done
+echo "its output" >"$dir/stdout"
+echo "its error" >"$dir/stderr"
+echo 7 >"$dir/status"
+kill -ABRT $$
+EOF
+chmod +x "$work/aborting-uml"
+VCAN_RUN_UML=$work/aborting-uml VCAN_RUN_UML_MODULES=$fake_modules \
+  "$vcan_run" --mode uml -- true >"$work/out" 2>"$work/err"
+check "an abort after the command gives its status" 7 "$?"
+check "an abort after the command keeps its stdout" "its output" "$(cat "$work/out")"
+check "an abort after the command keeps its stderr alone" "its error" "$(cat "$work/err")"
+VCAN_RUN_UML=$work/aborting-uml VCAN_RUN_UML_MODULES=$fake_modules \
+  "$vcan_run" -v --mode uml -- true >/dev/null 2>"$work/err"
+check "-v reports the abort" yes \
+  "$(grep -q "user-mode Linux ended abnormally after 'true' finished; its result stands: .*Aborted" "$work/err" && echo yes)"
+no_leftovers "aborting guest"
+
 # ---- the native paths: a private network namespace, and the shared one ------------------------------------
 # Where this kernel has no vcan, user-mode Linux provides one that has: run the native checks there.
 # Each vcan-run start costs many processes, slow under user-mode Linux: two runs cover both paths.
