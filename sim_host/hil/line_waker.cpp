@@ -23,13 +23,11 @@ int LineWaker::poll_timeout_ms(int idle_ms) const {
 
 bool LineWaker::service(Clock::time_point now) {
   const int unread = unread_bytes(slave_);
-  // The pty moves written bytes to the reader's queue asynchronously, so for a moment fewer may be unread than
-  // were written and not taken: that reads as bytes taken, a reason to wait longer, never to wake early.
-  const auto pending = static_cast<std::uint64_t>(unread);
-  const std::uint64_t taken = written_ > pending ? written_ - pending : 0;
-  const bool moved = taken != taken_ || written_ != seen_written_;
+  // The bytes taken are those written less those unread: with nothing written since the last look, the reader
+  // took some exactly when the unread count changed. (The pty moves written bytes to the reader's queue
+  // asynchronously, so a count that lags reads as bytes taken: a reason to wait longer, never to wake early.)
+  const bool moved = written_ != seen_written_ || unread != unread_;
   unread_ = unread;
-  taken_ = taken;
   seen_written_ = written_;
   if (moved) {  // the reader took some, or more came: it is not stuck on these
     since_ = now;

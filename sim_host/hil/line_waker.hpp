@@ -49,10 +49,9 @@ class LineWaker {
   int master_;
   int slave_;
   std::chrono::milliseconds quiet_;
-  std::uint64_t written_ = 0;  // every byte written to the master, the CRs included
-  int unread_ = 0;              // what the line held at the last look
+  std::uint64_t written_ = 0;       // every byte written to the master, the CRs included
   std::uint64_t seen_written_ = 0;  // written_ at the last look
-  std::uint64_t taken_ = 0;         // written_ - unread_ at the last look: what the reader had taken
+  int unread_ = 0;                  // what the line held at the last look
   Clock::time_point since_{};       // when the reader last took bytes or more came
   std::uint32_t wakeups_ = 0;
 };
